@@ -3,8 +3,9 @@
 Ours: the event-located stride map and its exact Jacobian from the generated,
 compiled CasADi functions (``symgait.walkers.poincare``).  Baseline: what a
 user would write: ``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-10,
-event location) on a NumPy right-hand side, Jacobian by forward differences
-(n + 1 strides).  Both at the period-one gait.
+event location) on a NumPy right-hand side (the five-link biped: its CasADi
+closed-loop field called from Python, as a user embedding our model would),
+Jacobian by forward differences (n + 1 strides).  Both at the period-one gait.
 """
 
 from __future__ import annotations
@@ -19,7 +20,23 @@ def _scipy_stride_and_jac(model: str, x: np.ndarray, params: dict) -> np.ndarray
 
     from symgait.walkers import checks as c
 
-    if model == "simplest":
+    if model == "fivelink":
+        from symgait.walkers.fivelink import stride_functions
+
+        f, imp_f, grd = stride_functions()
+        gam = params["gamma"]
+
+        def rhs(t, y):
+            return np.asarray(f(y, gam)[0]).ravel()
+
+        def imp(y):
+            return np.asarray(imp_f(y, gam)[0]).ravel()
+
+        def ev(t, y):
+            return float(np.asarray(grd(y, gam))[0, 0])
+
+        t_min, t_max = 0.05, 1.0
+    elif model == "simplest":
         gam = params["gamma"]
 
         def rhs(t, y):
@@ -63,7 +80,7 @@ def run(quick: bool) -> list[dict]:
 
     rows = []
     reps = 3 if quick else 7
-    for model in ("simplest", "compass"):
+    for model in ("simplest", "compass", "fivelink"):
         g = find_gait(model)
         sm = stride_map(model)
         p = parameter_vector(sm.info, g.params)

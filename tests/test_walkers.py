@@ -175,7 +175,8 @@ def test_cli_strides_csv(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv", [
-    ["walker", "continue", "--model", "fivelink", "--gamma-min", "0", "--gamma-max", "0.01"],
+    ["walker", "continue", "--model", "compass", "--gamma-min", "0.01", "--gamma-max", "0.02",
+     "--steps", "0"],
     ["walker", "floquet", "--model", "simplest", "--guess", "0.5,1,-1,0"],
     ["walker", "floquet", "--model", "simplest", "--guess", "1,2"],
     ["walker", "floquet", "--model", "simplest", "--gamma", "0.03"],

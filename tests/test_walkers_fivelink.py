@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 
 from symgait.cli import main
 from symgait.io import read_csv_columns
+from symgait.walkers.poincare import find_gait
 
 
 @pytest.fixture(scope="module")
@@ -142,4 +143,29 @@ def test_cli_errors(capsys):
     assert main(["walker", "floquet", "--model", "fivelink", "--guess", "0,0,0,0,0,0,0,0,0,0"]) == 2
     assert "falls" in capsys.readouterr().err
     assert main(["walker", "continue", "--model", "fivelink", "--gamma-min", "0",
-                 "--gamma-max", "0.01"]) == 2
+                 "--gamma-max", "0.01", "--steps", "-3"]) == 2
+    assert "--steps" in capsys.readouterr().err
+
+
+def test_family_uphill_fold_is_a_saddle_node():
+    """Referee: a fold is where a stable and an unstable gait merge, so just inside it a
+    second gait exists, unstable, and the pair's separation shrinks like sqrt(distance)."""
+    from symgait.walkers.continuation import continue_gait, fold_partner, stability_boundary
+
+    loss = stability_boundary("fivelink", 0.0, -0.06, steps=13, tol=1e-4)
+    assert loss.kind == "fold" and abs(loss.multiplier - 1) < 0.03
+    gam = loss.gamma + 0.004
+    fam = continue_gait("fivelink", np.linspace(0.0, gam, 10))
+    assert fam.gamma[-1] == pytest.approx(gam)
+    g1 = find_gait("fivelink", {"gamma": gam}, fam.fixed_points[-1])
+    g2 = fold_partner("fivelink", g1)
+    assert g1.stable and g2 is not None and not g2.stable
+    assert g2.multipliers[0].real > 1 and abs(g2.multipliers[0].imag) < 1e-9  # through +1
+
+
+def test_cli_continue_fivelink_reports_the_end(capsys):
+    assert main(["walker", "continue", "--model", "fivelink", "--gamma-min", "0",
+                 "--gamma-max", "0.012", "--steps", "7", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["family"] and all(r["stable"] for r in d["family"])
+    assert d["stopped"].startswith("gamma = ")

@@ -637,10 +637,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* walkers_simplest_impact:(x[4],p)->(xplus[4],jac_xplus_x[16]) */
+/* impact_map:(i0[4],i1)->(o0[4]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  casadi_real a0, a1, a2;
   a0=arg[0]? arg[0][0] : 0;
   a1=arg[0]? arg[0][1] : 0;
   a0=(a0-a1);
@@ -648,39 +648,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0=(-a1);
   if (res[0]!=0) res[0][1]=a0;
   a0=arg[0]? arg[0][2] : 0;
-  a2=cos(a1);
-  a3=(a0*a2);
-  if (res[0]!=0) res[0][2]=a3;
-  a3=1.;
-  a4=(a3-a2);
-  a5=(a0*a4);
-  a6=(a5*a2);
-  if (res[0]!=0) res[0][3]=a6;
-  if (res[1]!=0) res[1][0]=a3;
-  a3=-1.;
-  if (res[1]!=0) res[1][1]=a3;
-  a6=0.;
-  if (res[1]!=0) res[1][2]=a6;
-  if (res[1]!=0) res[1][3]=a6;
-  if (res[1]!=0) res[1][4]=a6;
-  if (res[1]!=0) res[1][5]=a3;
-  if (res[1]!=0) res[1][6]=a6;
-  if (res[1]!=0) res[1][7]=a6;
-  if (res[1]!=0) res[1][8]=a6;
-  a1=sin(a1);
+  a1=cos(a1);
+  a2=(a0*a1);
+  if (res[0]!=0) res[0][2]=a2;
+  a2=1.;
+  a2=(a2-a1);
+  a0=(a0*a2);
   a0=(a0*a1);
-  a3=(-a0);
-  if (res[1]!=0) res[1][9]=a3;
-  if (res[1]!=0) res[1][10]=a2;
-  if (res[1]!=0) res[1][11]=a6;
-  if (res[1]!=0) res[1][12]=a6;
-  a0=(a2*a0);
-  a5=(a5*a1);
-  a0=(a0-a5);
-  if (res[1]!=0) res[1][13]=a0;
-  a2=(a2*a4);
-  if (res[1]!=0) res[1][14]=a2;
-  if (res[1]!=0) res[1][15]=a6;
+  if (res[0]!=0) res[0][3]=a0;
   return 0;
 }
 
@@ -3035,227 +3010,93 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* fwd4_walkers_simplest_impact:(x[4],p,out_xplus[4x1,0nz],out_jac_xplus_x[16x1,0nz],fwd_x[4x4],fwd_p[1x4])->(fwd_xplus[4x4],fwd_jac_xplus_x[16x4]) */
+/* fwd4_impact_map:(i0[4],i1,out_o0[4x1,0nz],fwd_i0[4x4],fwd_i1[1x4])->(fwd_o0[4x4]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24;
-  a00=arg[4]? arg[4][0] : 0;
-  a01=arg[4]? arg[4][1] : 0;
-  a00=(a00-a01);
-  if (res[0]!=0) res[0][0]=a00;
-  a00=(-a01);
-  if (res[0]!=0) res[0][1]=a00;
-  a00=arg[0]? arg[0][1] : 0;
-  a02=cos(a00);
-  a03=arg[4]? arg[4][2] : 0;
-  a04=(a02*a03);
-  a05=arg[0]? arg[0][2] : 0;
-  a06=sin(a00);
-  a07=(a06*a01);
-  a08=(a05*a07);
-  a04=(a04-a08);
-  if (res[0]!=0) res[0][2]=a04;
-  a04=1.;
-  a04=(a04-a02);
-  a08=(a04*a03);
-  a09=(a05*a07);
-  a08=(a08+a09);
-  a09=(a02*a08);
-  a10=(a05*a04);
-  a11=(a10*a07);
-  a09=(a09-a11);
-  if (res[0]!=0) res[0][3]=a09;
-  a09=arg[4]? arg[4][4] : 0;
-  a11=arg[4]? arg[4][5] : 0;
-  a09=(a09-a11);
-  if (res[0]!=0) res[0][4]=a09;
-  a09=(-a11);
-  if (res[0]!=0) res[0][5]=a09;
-  a09=arg[4]? arg[4][6] : 0;
-  a12=(a02*a09);
-  a13=(a06*a11);
-  a14=(a05*a13);
-  a12=(a12-a14);
-  if (res[0]!=0) res[0][6]=a12;
-  a12=(a04*a09);
-  a14=(a05*a13);
-  a12=(a12+a14);
-  a14=(a02*a12);
-  a15=(a10*a13);
-  a14=(a14-a15);
-  if (res[0]!=0) res[0][7]=a14;
-  a14=arg[4]? arg[4][8] : 0;
-  a15=arg[4]? arg[4][9] : 0;
-  a14=(a14-a15);
-  if (res[0]!=0) res[0][8]=a14;
-  a14=(-a15);
-  if (res[0]!=0) res[0][9]=a14;
-  a14=arg[4]? arg[4][10] : 0;
-  a16=(a02*a14);
-  a17=(a06*a15);
-  a18=(a05*a17);
-  a16=(a16-a18);
-  if (res[0]!=0) res[0][10]=a16;
-  a16=(a04*a14);
-  a18=(a05*a17);
-  a16=(a16+a18);
-  a18=(a02*a16);
-  a19=(a10*a17);
-  a18=(a18-a19);
-  if (res[0]!=0) res[0][11]=a18;
-  a18=arg[4]? arg[4][12] : 0;
-  a19=arg[4]? arg[4][13] : 0;
-  a18=(a18-a19);
-  if (res[0]!=0) res[0][12]=a18;
-  a18=(-a19);
-  if (res[0]!=0) res[0][13]=a18;
-  a18=arg[4]? arg[4][14] : 0;
-  a20=(a02*a18);
-  a06=(a06*a19);
-  a21=(a05*a06);
-  a20=(a20-a21);
-  if (res[0]!=0) res[0][14]=a20;
-  a20=(a04*a18);
-  a21=(a05*a06);
-  a20=(a20+a21);
-  a21=(a02*a20);
-  a22=(a10*a06);
-  a21=(a21-a22);
-  if (res[0]!=0) res[0][15]=a21;
-  a21=0.;
-  if (res[1]!=0) res[1][0]=a21;
-  if (res[1]!=0) res[1][1]=a21;
-  if (res[1]!=0) res[1][2]=a21;
-  if (res[1]!=0) res[1][3]=a21;
-  if (res[1]!=0) res[1][4]=a21;
-  if (res[1]!=0) res[1][5]=a21;
-  if (res[1]!=0) res[1][6]=a21;
-  if (res[1]!=0) res[1][7]=a21;
-  if (res[1]!=0) res[1][8]=a21;
-  a22=sin(a00);
-  a03=(a22*a03);
-  a00=cos(a00);
-  a01=(a00*a01);
-  a23=(a05*a01);
-  a03=(a03+a23);
-  a23=(-a03);
-  if (res[1]!=0) res[1][9]=a23;
-  a23=(-a07);
-  if (res[1]!=0) res[1][10]=a23;
-  if (res[1]!=0) res[1][11]=a21;
-  if (res[1]!=0) res[1][12]=a21;
-  a03=(a02*a03);
-  a23=(a05*a22);
-  a24=(a23*a07);
-  a03=(a03-a24);
-  a08=(a22*a08);
-  a01=(a10*a01);
-  a08=(a08+a01);
-  a03=(a03-a08);
-  if (res[1]!=0) res[1][13]=a03;
-  a03=(a02*a07);
-  a07=(a04*a07);
-  a03=(a03-a07);
-  if (res[1]!=0) res[1][14]=a03;
-  if (res[1]!=0) res[1][15]=a21;
-  if (res[1]!=0) res[1][16]=a21;
-  if (res[1]!=0) res[1][17]=a21;
-  if (res[1]!=0) res[1][18]=a21;
-  if (res[1]!=0) res[1][19]=a21;
-  if (res[1]!=0) res[1][20]=a21;
-  if (res[1]!=0) res[1][21]=a21;
-  if (res[1]!=0) res[1][22]=a21;
-  if (res[1]!=0) res[1][23]=a21;
-  if (res[1]!=0) res[1][24]=a21;
-  a09=(a22*a09);
-  a11=(a00*a11);
-  a03=(a05*a11);
-  a09=(a09+a03);
-  a03=(-a09);
-  if (res[1]!=0) res[1][25]=a03;
-  a03=(-a13);
-  if (res[1]!=0) res[1][26]=a03;
-  if (res[1]!=0) res[1][27]=a21;
-  if (res[1]!=0) res[1][28]=a21;
-  a09=(a02*a09);
-  a03=(a23*a13);
-  a09=(a09-a03);
-  a12=(a22*a12);
-  a11=(a10*a11);
-  a12=(a12+a11);
-  a09=(a09-a12);
-  if (res[1]!=0) res[1][29]=a09;
-  a09=(a02*a13);
-  a13=(a04*a13);
-  a09=(a09-a13);
-  if (res[1]!=0) res[1][30]=a09;
-  if (res[1]!=0) res[1][31]=a21;
-  if (res[1]!=0) res[1][32]=a21;
-  if (res[1]!=0) res[1][33]=a21;
-  if (res[1]!=0) res[1][34]=a21;
-  if (res[1]!=0) res[1][35]=a21;
-  if (res[1]!=0) res[1][36]=a21;
-  if (res[1]!=0) res[1][37]=a21;
-  if (res[1]!=0) res[1][38]=a21;
-  if (res[1]!=0) res[1][39]=a21;
-  if (res[1]!=0) res[1][40]=a21;
-  a14=(a22*a14);
-  a15=(a00*a15);
-  a09=(a05*a15);
-  a14=(a14+a09);
-  a09=(-a14);
-  if (res[1]!=0) res[1][41]=a09;
-  a09=(-a17);
-  if (res[1]!=0) res[1][42]=a09;
-  if (res[1]!=0) res[1][43]=a21;
-  if (res[1]!=0) res[1][44]=a21;
-  a14=(a02*a14);
-  a09=(a23*a17);
-  a14=(a14-a09);
-  a16=(a22*a16);
-  a15=(a10*a15);
-  a16=(a16+a15);
-  a14=(a14-a16);
-  if (res[1]!=0) res[1][45]=a14;
-  a14=(a02*a17);
-  a17=(a04*a17);
-  a14=(a14-a17);
-  if (res[1]!=0) res[1][46]=a14;
-  if (res[1]!=0) res[1][47]=a21;
-  if (res[1]!=0) res[1][48]=a21;
-  if (res[1]!=0) res[1][49]=a21;
-  if (res[1]!=0) res[1][50]=a21;
-  if (res[1]!=0) res[1][51]=a21;
-  if (res[1]!=0) res[1][52]=a21;
-  if (res[1]!=0) res[1][53]=a21;
-  if (res[1]!=0) res[1][54]=a21;
-  if (res[1]!=0) res[1][55]=a21;
-  if (res[1]!=0) res[1][56]=a21;
-  a18=(a22*a18);
-  a00=(a00*a19);
-  a05=(a05*a00);
-  a18=(a18+a05);
-  a05=(-a18);
-  if (res[1]!=0) res[1][57]=a05;
-  a05=(-a06);
-  if (res[1]!=0) res[1][58]=a05;
-  if (res[1]!=0) res[1][59]=a21;
-  if (res[1]!=0) res[1][60]=a21;
-  a18=(a02*a18);
-  a23=(a23*a06);
-  a18=(a18-a23);
-  a22=(a22*a20);
-  a10=(a10*a00);
-  a22=(a22+a10);
-  a18=(a18-a22);
-  if (res[1]!=0) res[1][61]=a18;
-  a02=(a02*a06);
-  a04=(a04*a06);
-  a02=(a02-a04);
-  if (res[1]!=0) res[1][62]=a02;
-  if (res[1]!=0) res[1][63]=a21;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
+  a0=arg[3]? arg[3][0] : 0;
+  a1=arg[3]? arg[3][1] : 0;
+  a0=(a0-a1);
+  if (res[0]!=0) res[0][0]=a0;
+  a0=(-a1);
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  a2=cos(a0);
+  a3=arg[3]? arg[3][2] : 0;
+  a4=(a2*a3);
+  a5=arg[0]? arg[0][2] : 0;
+  a0=sin(a0);
+  a1=(a0*a1);
+  a6=(a5*a1);
+  a4=(a4-a6);
+  if (res[0]!=0) res[0][2]=a4;
+  a4=1.;
+  a4=(a4-a2);
+  a3=(a4*a3);
+  a6=(a5*a1);
+  a3=(a3+a6);
+  a3=(a2*a3);
+  a6=(a5*a4);
+  a1=(a6*a1);
+  a3=(a3-a1);
+  if (res[0]!=0) res[0][3]=a3;
+  a3=arg[3]? arg[3][4] : 0;
+  a1=arg[3]? arg[3][5] : 0;
+  a3=(a3-a1);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=(-a1);
+  if (res[0]!=0) res[0][5]=a3;
+  a3=arg[3]? arg[3][6] : 0;
+  a7=(a2*a3);
+  a1=(a0*a1);
+  a8=(a5*a1);
+  a7=(a7-a8);
+  if (res[0]!=0) res[0][6]=a7;
+  a3=(a4*a3);
+  a7=(a5*a1);
+  a3=(a3+a7);
+  a3=(a2*a3);
+  a1=(a6*a1);
+  a3=(a3-a1);
+  if (res[0]!=0) res[0][7]=a3;
+  a3=arg[3]? arg[3][8] : 0;
+  a1=arg[3]? arg[3][9] : 0;
+  a3=(a3-a1);
+  if (res[0]!=0) res[0][8]=a3;
+  a3=(-a1);
+  if (res[0]!=0) res[0][9]=a3;
+  a3=arg[3]? arg[3][10] : 0;
+  a7=(a2*a3);
+  a1=(a0*a1);
+  a8=(a5*a1);
+  a7=(a7-a8);
+  if (res[0]!=0) res[0][10]=a7;
+  a3=(a4*a3);
+  a7=(a5*a1);
+  a3=(a3+a7);
+  a3=(a2*a3);
+  a1=(a6*a1);
+  a3=(a3-a1);
+  if (res[0]!=0) res[0][11]=a3;
+  a3=arg[3]? arg[3][12] : 0;
+  a1=arg[3]? arg[3][13] : 0;
+  a3=(a3-a1);
+  if (res[0]!=0) res[0][12]=a3;
+  a3=(-a1);
+  if (res[0]!=0) res[0][13]=a3;
+  a3=arg[3]? arg[3][14] : 0;
+  a7=(a2*a3);
+  a0=(a0*a1);
+  a1=(a5*a0);
+  a7=(a7-a1);
+  if (res[0]!=0) res[0][14]=a7;
+  a4=(a4*a3);
+  a5=(a5*a0);
+  a4=(a4+a5);
+  a2=(a2*a4);
+  a6=(a6*a0);
+  a2=(a2-a6);
+  if (res[0]!=0) res[0][15]=a2;
   return 0;
 }
 
@@ -4216,72 +4057,36 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* fwd1_walkers_simplest_impact:(x[4],p,out_xplus[4x1,0nz],out_jac_xplus_x[16x1,0nz],fwd_x[4],fwd_p)->(fwd_xplus[4],fwd_jac_xplus_x[16]) */
+/* fwd1_impact_map:(i0[4],i1,out_o0[4x1,0nz],fwd_i0[4],fwd_i1)->(fwd_o0[4]) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
-  a00=arg[4]? arg[4][0] : 0;
-  a01=arg[4]? arg[4][1] : 0;
-  a00=(a00-a01);
-  if (res[0]!=0) res[0][0]=a00;
-  a00=(-a01);
-  if (res[0]!=0) res[0][1]=a00;
-  a00=arg[0]? arg[0][1] : 0;
-  a02=cos(a00);
-  a03=arg[4]? arg[4][2] : 0;
-  a04=(a02*a03);
-  a05=arg[0]? arg[0][2] : 0;
-  a06=sin(a00);
-  a06=(a06*a01);
-  a07=(a05*a06);
-  a04=(a04-a07);
-  if (res[0]!=0) res[0][2]=a04;
-  a04=1.;
-  a04=(a04-a02);
-  a07=(a04*a03);
-  a08=(a05*a06);
-  a07=(a07+a08);
-  a08=(a02*a07);
-  a09=(a05*a04);
-  a10=(a09*a06);
-  a08=(a08-a10);
-  if (res[0]!=0) res[0][3]=a08;
-  a08=0.;
-  if (res[1]!=0) res[1][0]=a08;
-  if (res[1]!=0) res[1][1]=a08;
-  if (res[1]!=0) res[1][2]=a08;
-  if (res[1]!=0) res[1][3]=a08;
-  if (res[1]!=0) res[1][4]=a08;
-  if (res[1]!=0) res[1][5]=a08;
-  if (res[1]!=0) res[1][6]=a08;
-  if (res[1]!=0) res[1][7]=a08;
-  if (res[1]!=0) res[1][8]=a08;
-  a10=sin(a00);
-  a03=(a10*a03);
-  a00=cos(a00);
-  a00=(a00*a01);
-  a01=(a05*a00);
-  a03=(a03+a01);
-  a01=(-a03);
-  if (res[1]!=0) res[1][9]=a01;
-  a01=(-a06);
-  if (res[1]!=0) res[1][10]=a01;
-  if (res[1]!=0) res[1][11]=a08;
-  if (res[1]!=0) res[1][12]=a08;
-  a03=(a02*a03);
-  a05=(a05*a10);
-  a05=(a05*a06);
-  a03=(a03-a05);
-  a10=(a10*a07);
-  a09=(a09*a00);
-  a10=(a10+a09);
-  a03=(a03-a10);
-  if (res[1]!=0) res[1][13]=a03;
-  a02=(a02*a06);
-  a04=(a04*a06);
-  a02=(a02-a04);
-  if (res[1]!=0) res[1][14]=a02;
-  if (res[1]!=0) res[1][15]=a08;
+  casadi_real a0, a1, a2, a3, a4, a5;
+  a0=arg[3]? arg[3][0] : 0;
+  a1=arg[3]? arg[3][1] : 0;
+  a0=(a0-a1);
+  if (res[0]!=0) res[0][0]=a0;
+  a0=(-a1);
+  if (res[0]!=0) res[0][1]=a0;
+  a0=arg[0]? arg[0][1] : 0;
+  a2=cos(a0);
+  a3=arg[3]? arg[3][2] : 0;
+  a4=(a2*a3);
+  a5=arg[0]? arg[0][2] : 0;
+  a0=sin(a0);
+  a0=(a0*a1);
+  a1=(a5*a0);
+  a4=(a4-a1);
+  if (res[0]!=0) res[0][2]=a4;
+  a4=1.;
+  a4=(a4-a2);
+  a3=(a4*a3);
+  a1=(a5*a0);
+  a3=(a3+a1);
+  a2=(a2*a3);
+  a5=(a5*a4);
+  a5=(a5*a0);
+  a2=(a2-a5);
+  if (res[0]!=0) res[0][3]=a2;
   return 0;
 }
 
@@ -5409,8 +5214,8 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_int i, j;
-  casadi_real **res1=res+4, *rr, *w00=w+9481, w01, w02, *w03=w+9485, *w04=w+9885, *w05=w+10285, *w06=w+10289, *w07=w+10293, w11, w12;
-  casadi_real w13, *w14=w+10309, *w15=w+10325, *w16=w+11925, *w17=w+13525, *w18=w+13541, *w19=w+13545, *w20=w+13549, *w21=w+13553, *w22=w+13953, *w23=w+14353;
+  casadi_real **res1=res+4, *rr, *w00=w+9481, w01, w02, *w03=w+9485, *w04=w+9885, *w05=w+10285, *w06=w+10289, *w07=w+10293, w10, w11;
+  casadi_real w12, *w13=w+10309, *w14=w+10325, *w15=w+11925, *w16=w+13525, *w17=w+13541, *w18=w+13545, *w19=w+13549, *w20=w+13553, *w21=w+13953, *w22=w+14353;
   const casadi_real **arg1=arg+3, *cs;
   /* #0: @0 = input[0][0] */
   casadi_copy(arg[0], 4, w00);
@@ -5436,199 +5241,192 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[2]=w04;
   res1[0]=w05;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  /* #8: {@6, NULL} = walkers_simplest_impact(@5, @1) */
+  /* #8: @6 = impact_map(@5, @1) */
   arg1[0]=w05;
   arg1[1]=(&w01);
   res1[0]=w06;
-  res1[1]=0;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   /* #9: output[0][0] = @6 */
   casadi_copy(w06, 4, res[0]);
   /* #10: @7 = zeros(4x4) */
   casadi_clear(w07, 16);
   /* #11: @8 = zeros(4x1,0nz) */
-  /* #12: @9 = zeros(16x1,0nz) */
-  /* #13: @10 = zeros(4x1,0nz) */
-  /* #14: @2 = ones(4x1,1nz) */
+  /* #12: @9 = zeros(4x1,0nz) */
+  /* #13: @2 = ones(4x1,1nz) */
   w02 = 1.;
+  /* #14: @10 = ones(4x1,1nz) */
+  w10 = 1.;
   /* #15: @11 = ones(4x1,1nz) */
   w11 = 1.;
   /* #16: @12 = ones(4x1,1nz) */
   w12 = 1.;
-  /* #17: @13 = ones(4x1,1nz) */
-  w13 = 1.;
-  /* #18: @6 = horzcat(@2, @11, @12, @13) */
+  /* #17: @6 = horzcat(@2, @10, @11, @12) */
   rr=w06;
   *rr++ = w02;
+  *rr++ = w10;
   *rr++ = w11;
   *rr++ = w12;
-  *rr++ = w13;
-  /* #19: @14 = dense(@6) */
-  casadi_densify(w06, casadi_s2, w14, 0);
+  /* #18: @13 = dense(@6) */
+  casadi_densify(w06, casadi_s2, w13, 0);
+  /* #19: @14 = zeros(1x1600) */
+  casadi_clear(w14, 1600);
   /* #20: @15 = zeros(1x1600) */
   casadi_clear(w15, 1600);
-  /* #21: @16 = zeros(1x1600) */
-  casadi_clear(w16, 1600);
-  /* #22: @17 = fwd4_fold_rk4(@0, @3, @4, @10, @14, @15, @16) */
+  /* #21: @16 = fwd4_fold_rk4(@0, @3, @4, @9, @13, @14, @15) */
   arg1[0]=w00;
   arg1[1]=w03;
   arg1[2]=w04;
   arg1[3]=0;
-  arg1[4]=w14;
-  arg1[5]=w15;
-  arg1[6]=w16;
-  res1[0]=w17;
+  arg1[4]=w13;
+  arg1[5]=w14;
+  arg1[6]=w15;
+  res1[0]=w16;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
-  /* #23: @6 = zeros(1x4) */
+  /* #22: @6 = zeros(1x4) */
   casadi_clear(w06, 4);
-  /* #24: {@14, NULL} = fwd4_walkers_simplest_impact(@5, @1, @8, @9, @17, @6) */
+  /* #23: @13 = fwd4_impact_map(@5, @1, @8, @16, @6) */
   arg1[0]=w05;
   arg1[1]=(&w01);
   arg1[2]=0;
-  arg1[3]=0;
-  arg1[4]=w17;
-  arg1[5]=w06;
-  res1[0]=w14;
-  res1[1]=0;
+  arg1[3]=w16;
+  arg1[4]=w06;
+  res1[0]=w13;
   if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
-  /* #25: {@6, @18, @19, @20} = horzsplit(@14) */
-  casadi_copy(w14, 4, w06);
-  casadi_copy(w14+4, 4, w18);
-  casadi_copy(w14+8, 4, w19);
-  casadi_copy(w14+12, 4, w20);
-  /* #26: (@7[:16:4] = @6) */
+  /* #24: {@6, @17, @18, @19} = horzsplit(@13) */
+  casadi_copy(w13, 4, w06);
+  casadi_copy(w13+4, 4, w17);
+  casadi_copy(w13+8, 4, w18);
+  casadi_copy(w13+12, 4, w19);
+  /* #25: (@7[:16:4] = @6) */
   for (rr=w07+0, cs=w06; rr!=w07+16; rr+=4) *rr = *cs++;
-  /* #27: (@7[1:17:4] = @18) */
-  for (rr=w07+1, cs=w18; rr!=w07+17; rr+=4) *rr = *cs++;
-  /* #28: (@7[2:18:4] = @19) */
-  for (rr=w07+2, cs=w19; rr!=w07+18; rr+=4) *rr = *cs++;
-  /* #29: (@7[3:19:4] = @20) */
-  for (rr=w07+3, cs=w20; rr!=w07+19; rr+=4) *rr = *cs++;
-  /* #30: @14 = @7' */
-  for (i=0, rr=w14, cs=w07; i<4; ++i) for (j=0; j<4; ++j) rr[i+j*4] = *cs++;
-  /* #31: @7 = zeros(4x4) */
+  /* #26: (@7[1:17:4] = @17) */
+  for (rr=w07+1, cs=w17; rr!=w07+17; rr+=4) *rr = *cs++;
+  /* #27: (@7[2:18:4] = @18) */
+  for (rr=w07+2, cs=w18; rr!=w07+18; rr+=4) *rr = *cs++;
+  /* #28: (@7[3:19:4] = @19) */
+  for (rr=w07+3, cs=w19; rr!=w07+19; rr+=4) *rr = *cs++;
+  /* #29: @13 = @7' */
+  for (i=0, rr=w13, cs=w07; i<4; ++i) for (j=0; j<4; ++j) rr[i+j*4] = *cs++;
+  /* #30: @7 = zeros(4x4) */
   casadi_clear(w07, 16);
-  /* #32: @20 = zeros(1x4) */
-  casadi_clear(w20, 4);
-  /* #33: @8 = zeros(4x1,0nz) */
-  /* #34: @9 = zeros(16x1,0nz) */
-  /* #35: @10 = zeros(4x1,0nz) */
-  /* #36: @19 = zeros(4x1) */
+  /* #31: @19 = zeros(1x4) */
   casadi_clear(w19, 4);
-  /* #37: @2 = 0.0025 */
+  /* #32: @8 = zeros(4x1,0nz) */
+  /* #33: @9 = zeros(4x1,0nz) */
+  /* #34: @18 = zeros(4x1) */
+  casadi_clear(w18, 4);
+  /* #35: @2 = 0.0025 */
   w02 = 2.5000000000000001e-03;
-  /* #38: @21 = repmat(@2, 400) */
+  /* #36: @20 = repmat(@2, 400) */
   for (i=0;i<400;++i) {
-    casadi_copy((&w02), 1, w21+ i*1);
+    casadi_copy((&w02), 1, w20+ i*1);
   }
-  /* #39: @22 = zeros(1x400) */
-  casadi_clear(w22, 400);
-  /* #40: @18 = fwd1_fold_rk4(@0, @3, @4, @10, @19, @21, @22) */
+  /* #37: @21 = zeros(1x400) */
+  casadi_clear(w21, 400);
+  /* #38: @17 = fwd1_fold_rk4(@0, @3, @4, @9, @18, @20, @21) */
   arg1[0]=w00;
   arg1[1]=w03;
   arg1[2]=w04;
-  arg1[3]=0;
-  arg1[4]=w19;
-  arg1[5]=w21;
-  arg1[6]=w22;
-  res1[0]=w18;
-  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
-  /* #41: @2 = 0 */
-  w02 = 0.;
-  /* #42: {@19, NULL} = fwd1_walkers_simplest_impact(@5, @1, @8, @9, @18, @2) */
-  arg1[0]=w05;
-  arg1[1]=(&w01);
-  arg1[2]=0;
   arg1[3]=0;
   arg1[4]=w18;
-  arg1[5]=(&w02);
-  res1[0]=w19;
-  res1[1]=0;
-  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
-  /* #43: (@20[:4] = @19) */
-  for (rr=w20+0, cs=w19; rr!=w20+4; rr+=1) *rr = *cs++;
-  /* #44: @20 = @20' */
-  /* #45: @8 = zeros(4x1,0nz) */
-  /* #46: @9 = zeros(3x1,0nz) */
-  /* #47: @23 = zeros(3x1) */
-  casadi_clear(w23, 3);
-  /* #48: @2 = 1 */
-  w02 = 1.;
-  /* #49: (@23[0] += @2) */
-  for (rr=w23+0, cs=(&w02); rr!=w23+1; rr+=1) *rr += *cs++;
-  /* #50: {@19, NULL} = adj1_walkers_simplest_guard(@5, @1, @9, @23) */
+  arg1[5]=w20;
+  arg1[6]=w21;
+  res1[0]=w17;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
+  /* #39: @2 = 0 */
+  w02 = 0.;
+  /* #40: @18 = fwd1_impact_map(@5, @1, @8, @17, @2) */
   arg1[0]=w05;
   arg1[1]=(&w01);
   arg1[2]=0;
-  arg1[3]=w23;
-  res1[0]=w19;
+  arg1[3]=w17;
+  arg1[4]=(&w02);
+  res1[0]=w18;
+  if (casadi_f15(arg1, res1, iw, w, 0)) return 1;
+  /* #41: (@19[:4] = @18) */
+  for (rr=w19+0, cs=w18; rr!=w19+4; rr+=1) *rr = *cs++;
+  /* #42: @19 = @19' */
+  /* #43: @8 = zeros(4x1,0nz) */
+  /* #44: @9 = zeros(3x1,0nz) */
+  /* #45: @22 = zeros(3x1) */
+  casadi_clear(w22, 3);
+  /* #46: @2 = 1 */
+  w02 = 1.;
+  /* #47: (@22[0] += @2) */
+  for (rr=w22+0, cs=(&w02); rr!=w22+1; rr+=1) *rr += *cs++;
+  /* #48: {@18, NULL} = adj1_walkers_simplest_guard(@5, @1, @9, @22) */
+  arg1[0]=w05;
+  arg1[1]=(&w01);
+  arg1[2]=0;
+  arg1[3]=w22;
+  res1[0]=w18;
   res1[1]=0;
   if (casadi_f16(arg1, res1, iw, w, 0)) return 1;
-  /* #51: {@18, NULL, NULL} = adj1_fold_rk4(@0, @3, @4, @8, @19) */
+  /* #49: {@17, NULL, NULL} = adj1_fold_rk4(@0, @3, @4, @8, @18) */
   arg1[0]=w00;
   arg1[1]=w03;
   arg1[2]=w04;
   arg1[3]=0;
-  arg1[4]=w19;
-  res1[0]=w18;
+  arg1[4]=w18;
+  res1[0]=w17;
   res1[1]=0;
   res1[2]=0;
   if (casadi_f17(arg1, res1, iw, w, 0)) return 1;
-  /* #52: @18 = @18' */
-  /* #53: @7 = mac(@20,@18,@7) */
-  casadi_mtimes_dense(w20, 4, 1, w18, 4, w07, 0);
-  /* #54: @8 = zeros(3x1,0nz) */
-  /* #55: @9 = zeros(4x1,0nz) */
-  /* #56: @20 = zeros(4x1) */
-  casadi_clear(w20, 4);
-  /* #57: @2 = 0.0025 */
+  /* #50: @17 = @17' */
+  /* #51: @7 = mac(@19,@17,@7) */
+  casadi_mtimes_dense(w19, 4, 1, w17, 4, w07, 0);
+  /* #52: @8 = zeros(3x1,0nz) */
+  /* #53: @9 = zeros(4x1,0nz) */
+  /* #54: @19 = zeros(4x1) */
+  casadi_clear(w19, 4);
+  /* #55: @2 = 0.0025 */
   w02 = 2.5000000000000001e-03;
-  /* #58: @21 = repmat(@2, 400) */
+  /* #56: @20 = repmat(@2, 400) */
   for (i=0;i<400;++i) {
-    casadi_copy((&w02), 1, w21+ i*1);
+    casadi_copy((&w02), 1, w20+ i*1);
   }
-  /* #59: @22 = zeros(1x400) */
-  casadi_clear(w22, 400);
-  /* #60: @18 = fwd1_fold_rk4(@0, @3, @4, @9, @20, @21, @22) */
+  /* #57: @21 = zeros(1x400) */
+  casadi_clear(w21, 400);
+  /* #58: @17 = fwd1_fold_rk4(@0, @3, @4, @9, @19, @20, @21) */
   arg1[0]=w00;
   arg1[1]=w03;
   arg1[2]=w04;
   arg1[3]=0;
-  arg1[4]=w20;
-  arg1[5]=w21;
-  arg1[6]=w22;
-  res1[0]=w18;
+  arg1[4]=w19;
+  arg1[5]=w20;
+  arg1[6]=w21;
+  res1[0]=w17;
   if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
-  /* #61: @2 = 0 */
+  /* #59: @2 = 0 */
   w02 = 0.;
-  /* #62: @23 = fwd1_walkers_simplest_guard(@5, @1, @8, @18, @2) */
+  /* #60: @22 = fwd1_walkers_simplest_guard(@5, @1, @8, @17, @2) */
   arg1[0]=w05;
   arg1[1]=(&w01);
   arg1[2]=0;
-  arg1[3]=w18;
+  arg1[3]=w17;
   arg1[4]=(&w02);
-  res1[0]=w23;
+  res1[0]=w22;
   if (casadi_f21(arg1, res1, iw, w, 0)) return 1;
-  /* #63: @2 = @23[0] */
-  for (rr=(&w02), cs=w23+0; cs!=w23+1; cs+=1) *rr++ = *cs;
-  /* #64: @7 = (@7/@2) */
+  /* #61: @2 = @22[0] */
+  for (rr=(&w02), cs=w22+0; cs!=w22+1; cs+=1) *rr++ = *cs;
+  /* #62: @7 = (@7/@2) */
   for (i=0, rr=w07; i<16; ++i) (*rr++) /= w02;
-  /* #65: @14 = (@14-@7) */
-  for (i=0, rr=w14, cs=w07; i<16; ++i) (*rr++) -= (*cs++);
-  /* #66: @7 = @14' */
-  for (i=0, rr=w07, cs=w14; i<4; ++i) for (j=0; j<4; ++j) rr[i+j*4] = *cs++;
-  /* #67: output[1][0] = @7 */
+  /* #63: @13 = (@13-@7) */
+  for (i=0, rr=w13, cs=w07; i<16; ++i) (*rr++) -= (*cs++);
+  /* #64: @7 = @13' */
+  for (i=0, rr=w07, cs=w13; i<4; ++i) for (j=0; j<4; ++j) rr[i+j*4] = *cs++;
+  /* #65: output[1][0] = @7 */
   casadi_copy(w07, 16, res[1]);
-  /* #68: output[2][0] = @5 */
+  /* #66: output[2][0] = @5 */
   casadi_copy(w05, 4, res[2]);
-  /* #69: @23 = walkers_simplest_guard(@5, @1) */
+  /* #67: @22 = walkers_simplest_guard(@5, @1) */
   arg1[0]=w05;
   arg1[1]=(&w01);
-  res1[0]=w23;
+  res1[0]=w22;
   if (casadi_f22(arg1, res1, iw, w, 0)) return 1;
-  /* #70: @1 = @23[0] */
-  for (rr=(&w01), cs=w23+0; cs!=w23+1; cs+=1) *rr++ = *cs;
-  /* #71: output[3][0] = @1 */
+  /* #68: @1 = @22[0] */
+  for (rr=(&w01), cs=w22+0; cs!=w22+1; cs+=1) *rr++ = *cs;
+  /* #69: output[3][0] = @1 */
   if (res[3]) res[3][0] = w01;
   return 0;
 }

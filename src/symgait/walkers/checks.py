@@ -353,13 +353,14 @@ def _linear_referee(gait, dist: str, reps: int, M: int, seed: int) -> np.ndarray
 def estimators_tiny_noise() -> list[CheckResult]:
     """At noise 1e-7 the walkers' stride data are the linear map with the exact Jacobian (same
     noise draws), every estimator gives the same Jacobian on both, and the Yule-Walker
-    estimates of the nonzero multipliers average to the exact ones within 0.05."""
+    estimates of the multipliers with modulus > 0.05 average to the exact ones within 0.05
+    (the five-link biped: 4 x 200 strides, its dominant multiplier)."""
     from symgait.floquet.estimators import estimate_jacobian, match_to
     from symgait.walkers.truth import estimates, split_method
 
     out = []
-    sd, reps, seed = 1e-7, 8, 3
-    for model, M in (("simplest", 400), ("compass", 400)):
+    sd, seed = 1e-7, 3
+    for model, M, reps in (("simplest", 400, 8), ("compass", 400, 8), ("fivelink", 200, 4)):
         D, gait = _strides(model, M, sd, reps, seed)
         L = _linear_referee(gait, "normal", reps, M, seed)
         dev = float(np.abs((D - gait.fixed_point) / sd - L).max() / np.abs(L).max())
@@ -379,10 +380,12 @@ def estimators_tiny_noise() -> list[CheckResult]:
                                f"{model}: yw, burg, vaah, vaah/first-order Jacobian estimates on "
                                "walker vs linear-map data (max abs difference)", "walker",
                                "linear map", worst, 1e-3))
-        nz = np.abs(gait.multipliers) > 1e-8  # zero multipliers: see estimator_bias_laws
+        # zero and near-zero multipliers: estimated to O(1/sqrt(M)), see estimator_bias_laws
+        nz = np.abs(gait.multipliers) > 0.05
         w = match_to(gait.multipliers, estimates("yw", D)).mean(axis=0)[nz]
         out.append(CheckResult(f"walkers.{model}.estimators_recover", MODEL,
-                               f"{model}: mean Yule-Walker nonzero multipliers ({reps} x {M} "
+                               f"{model}: mean Yule-Walker multipliers |lambda| > 0.05 "
+                               f"({reps} x {M} "
                                "strides, noise 1e-7) vs the exact ones (max abs difference)",
                                str(np.round(w, 3)), str(np.round(gait.multipliers[nz], 3)),
                                float(np.abs(w - gait.multipliers[nz]).max()), 0.05))

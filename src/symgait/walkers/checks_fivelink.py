@@ -261,3 +261,44 @@ def fivelink_hzd_multiplier() -> list[CheckResult]:
                     "the zero dynamics' restricted Poincaré map (HZD theory)",
                     float(g.multipliers[0].real), lam, abs(g.multipliers[0] - lam), 1e-7),
     ]
+
+
+@check(MODEL)
+def fivelink_fold() -> list[CheckResult]:
+    """Uphill the five-link gait ends in a fold: the leading multiplier tends to +1 at the end,
+    and just inside it a second, unstable gait exists (Newton from the stable one along the
+    critical eigenvector), closer to the stable one the nearer the fold (saddle-node)."""
+    from symgait.walkers.continuation import continue_gait, fold_partner, stability_boundary
+    from symgait.walkers.poincare import find_gait
+
+    loss = stability_boundary("fivelink", 0.0, -0.06, steps=13, tol=1e-6)
+    out = [CheckResult("walkers.fivelink.fold", MODEL,
+                       f"fivelink: loss of stability uphill at gamma = {loss.gamma:.6f} is a fold "
+                       "(|leading multiplier - 1| at the end, passes < 0.01)", loss.kind,
+                       "fold", abs(loss.multiplier - 1) if loss.kind == "fold" else 1.0, 0.01)]
+    dist = []
+    x1 = continue_gait("fivelink", np.linspace(0.0, loss.gamma + 0.006, 10)).fixed_points[-1]
+    for off in (0.006, 0.0015):
+        g1 = find_gait("fivelink", {"gamma": loss.gamma + off}, x1)
+        x1 = g1.fixed_point
+        g2 = fold_partner("fivelink", g1)
+        if g2 is None:
+            out.append(CheckResult(f"walkers.fivelink.fold_partner_{off}", MODEL,
+                                   "fivelink: unstable partner gait near the fold", "none found",
+                                   "exists", 1.0, 0.5))
+            continue
+        dist.append(float(np.abs(g2.fixed_point - x1).max()))
+        out.append(CheckResult(f"walkers.fivelink.fold_partner_{off}", MODEL,
+                               f"fivelink at {off} rad inside the fold: stable gait |lambda| = "
+                               f"{g1.spectral_radius:.4f} and a second gait with |lambda| = "
+                               f"{g2.spectral_radius:.4f} (stable < 1 < unstable; error: by "
+                               "how much that fails)", "stable + unstable",
+                               "saddle-node pair",
+                               max(g1.spectral_radius - 1, 1 - g2.spectral_radius, 0.0), 1e-12))
+    if len(dist) == 2:
+        ratio = dist[0] / dist[1]
+        out.append(CheckResult("walkers.fivelink.fold_sqrt_law", MODEL,
+                               "fivelink: separation of the pair at 0.006 over 0.0015 inside "
+                               "the fold vs the saddle-node law sqrt(4) = 2 (abs difference)",
+                               ratio, 2.0, abs(ratio - 2.0), 0.2))
+    return out

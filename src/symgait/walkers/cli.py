@@ -14,13 +14,6 @@ from symgait.errors import InputError
 _MODELS = ("simplest", "compass", "fivelink")
 
 
-def _model(name: str, command: str = "") -> str:
-    if name == "fivelink" and command == "continue":
-        raise InputError("--model", name, "slope continuation is for the passive walkers "
-                         "(simplest, compass); the five-link biped is a controlled gait")
-    return name
-
-
 def _guess(text: str | None) -> list[float] | None:
     if text is None:
         return None
@@ -38,7 +31,7 @@ def _params(args: argparse.Namespace) -> dict[str, float]:
 def cmd_floquet(args: argparse.Namespace) -> int:
     from symgait.walkers.poincare import find_gait
 
-    gait = find_gait(_model(args.model), _params(args), _guess(args.guess))
+    gait = find_gait(args.model, _params(args), _guess(args.guess))
     d = gait.as_dict()
     if args.json:
         print(json.dumps(d, indent=1))
@@ -59,7 +52,7 @@ def cmd_strides(args: argparse.Namespace) -> int:
     from symgait.io import atomic_write_text
     from symgait.walkers.strides import stride_data, strides_csv
 
-    data, gait = stride_data(_model(args.model), args.n, args.noise, args.dist,
+    data, gait = stride_data(args.model, args.n, args.noise, args.dist,
                              params=_params(args), guess=_guess(args.guess), seed=args.seed,
                              progress=not args.quiet)
     atomic_write_text(args.out, strides_csv(data, gait.state))
@@ -75,7 +68,7 @@ def cmd_continue(args: argparse.Namespace) -> int:
     from symgait.walkers.continuation import continue_gait
 
     n = int(require_positive("--steps", args.steps))
-    fam = continue_gait(_model(args.model, "continue"),
+    fam = continue_gait(args.model,
                         np.linspace(args.gamma_min, args.gamma_max, n),
                         _guess(args.guess), progress=not args.quiet and not args.json)
     rows = [{"gamma": g, "fixed_point": x.tolist(), "period": T,
@@ -104,7 +97,7 @@ def cmd_codegen(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError("--out", args.out, "must be a directory (or a path to create)")
-    files = stride_c_sources(_model(args.model))
+    files = stride_c_sources(args.model)
     for name, text in files.items():
         atomic_write_text(out / name, text)
     print(f"wrote {', '.join(sorted(files))} to {out}")

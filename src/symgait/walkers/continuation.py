@@ -4,7 +4,13 @@ A secant predictor and the Newton corrector of
 :func:`~symgait.walkers.poincare.find_gait` follow the gait as ``gamma``
 changes; where the spectral radius crosses 1 the crossing is refined by
 bisection on ``gamma`` and classified (a multiplier through ``-1``: period
-doubling; through ``+1``: fold).
+doubling; through ``+1``: fold).  Where the family stops instead (Newton
+fails or a stride fails), :func:`family_end` bisects between the last slope
+with a gait and the first without: a leading multiplier that tends to ``+1``
+there is a fold (the stable gait meets an unstable one and both vanish);
+otherwise the family ends with the stride map itself (for example the swing
+foot grazing the ground and no longer striking it), with the multipliers
+still inside the unit circle.
 
 Examples
 --------
@@ -71,6 +77,72 @@ def continue_gait(model: str, gammas: Sequence[float], guess: Any = None,
     return fam
 
 
+#: A leading real multiplier within this distance of +1 where the family ends: a fold.
+FOLD_TOL = 0.05
+
+
+@dataclass(frozen=True)
+class FamilyEnd:
+    """Where a family stops: last slope with a gait, first without, and why.
+
+    ``kind`` is ``"fold"`` (the leading multiplier tends to ``+1``) or
+    ``"end of the stride map"`` (the gait stops existing with all
+    multipliers inside the unit circle; ``reason`` says how).
+    """
+
+    gamma: float  # last slope with a gait
+    gamma_fail: float  # first slope (within tol) without
+    multiplier: complex  # leading multiplier at ``gamma``
+    kind: str
+    reason: str
+
+
+def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
+               params: dict[str, float] | None = None, *, tol: float = 1e-6) -> FamilyEnd:
+    """Bisect between a slope with a gait (fixed point ``x_ok``) and one without.
+
+    Each bisection point is corrected by Newton from the nearest fixed point
+    found so far, so the end found is that of the followed family.
+
+    Examples
+    --------
+    >>> end = family_end("fivelink", 0.005, 0.008, None, tol=1e-4)
+    >>> end.kind, round(end.gamma, 3), round(abs(end.multiplier), 2)
+    ('end of the stride map', 0.006, 0.82)
+
+    Raises
+    ------
+    InputError
+        If there is a gait at ``gamma_fail`` too.
+    """
+    from symgait.errors import InputError
+    from symgait.walkers.poincare import GaitFailure, find_gait
+
+    base = dict(params or {})
+    gait = find_gait(model, {**base, "gamma": gamma_ok}, x_ok)
+    lo, hi, reason = gamma_ok, gamma_fail, ""
+    while abs(hi - lo) > tol:
+        mid = 0.5 * (lo + hi)
+        try:
+            g = find_gait(model, {**base, "gamma": mid}, gait.fixed_point)
+        except GaitFailure as exc:
+            hi, reason = mid, exc.allowed.split(" (")[0]
+            continue
+        lo, gait = mid, g
+    if not reason:
+        try:
+            find_gait(model, {**base, "gamma": hi}, gait.fixed_point)
+        except GaitFailure as exc:
+            reason = exc.allowed.split(" (")[0]
+        else:
+            raise InputError("gamma_fail", gamma_fail, "must be a slope where the followed "
+                             "family has no gait (there is one)")
+    lam = complex(gait.multipliers[0])
+    fold = abs(lam.imag) < 1e-9 and 0 < 1 - lam.real < FOLD_TOL
+    kind = "fold" if fold else "end of the stride map"
+    return FamilyEnd(lo, hi, lam, kind, reason)
+
+
 @dataclass(frozen=True)
 class StabilityLoss:
     """Where the gait loses stability: ``gamma``, the critical multiplier, its kind."""
@@ -88,6 +160,10 @@ def stability_boundary(model: str, gamma_lo: float, gamma_hi: float, guess: Any 
     The family is followed on a grid of ``steps`` slopes to bracket the
     crossing, which is then bisected to ``tol``.
 
+    If the family ends inside the interval instead, the end is located by
+    :func:`family_end`; a fold there is returned as the loss of stability
+    (``kind="fold"``, the multiplier at the last gait found, near ``+1``).
+
     Raises
     ------
     InputError
@@ -96,9 +172,17 @@ def stability_boundary(model: str, gamma_lo: float, gamma_hi: float, guess: Any 
     from symgait.errors import InputError
     from symgait.walkers.poincare import find_gait
 
-    fam = continue_gait(model, np.linspace(gamma_lo, gamma_hi, steps), guess, params)
+    grid = np.linspace(gamma_lo, gamma_hi, steps)
+    fam = continue_gait(model, grid, guess, params)
     rho = fam.spectral_radius
     idx = next((i for i in range(1, len(rho)) if rho[i - 1] < 1 <= rho[i]), None)
+    if idx is None and fam.stopped and len(fam.gamma) >= 1 and max(rho) < 1:
+        end = family_end(model, fam.gamma[-1], float(grid[len(fam.gamma)]),
+                         fam.fixed_points[-1], params, tol=tol)
+        if end.kind == "fold":
+            return StabilityLoss(end.gamma, end.multiplier, "fold")
+        fam.stopped += (f"; the family ends at gamma = {end.gamma:.6g} with spectral radius "
+                        f"{abs(end.multiplier):.4f} ({end.reason})")
     if idx is None:
         raise InputError("--gamma", (gamma_lo, gamma_hi),
                          "must bracket a loss of stability of the followed gait "
@@ -120,3 +204,28 @@ def stability_boundary(model: str, gamma_lo: float, gamma_hi: float, guess: Any 
     else:
         kind = "period doubling" if lam.real < 0 else "fold"
     return StabilityLoss(0.5 * (lo + hi), lam, kind)
+
+
+def fold_partner(model: str, gait: Any, params: dict[str, float] | None = None,
+                 steps: Sequence[float] = (-0.2, 0.2, -0.4, 0.4, -0.1, 0.1)) -> Any:
+    """The other period-one gait near a fold, or ``None`` if none is found.
+
+    Near a fold (saddle-node) a stable and an unstable gait coexist, separated
+    along the eigenvector of the multiplier near ``+1``.  Newton's method is
+    started from ``gait.fixed_point + t v`` for each ``t`` in ``steps``
+    (``v`` scaled to unit max-norm) and the first fixed point different from
+    ``gait``'s is returned.
+    """
+    from symgait.walkers.poincare import GaitFailure, find_gait
+
+    w, V = np.linalg.eig(gait.jacobian)
+    v = np.real(V[:, np.argmax(np.abs(w))])
+    v = v / np.abs(v).max()
+    for t in steps:
+        try:
+            g = find_gait(model, {**(params or {}), **gait.params}, gait.fixed_point + t * v)
+        except GaitFailure:
+            continue
+        if np.abs(g.fixed_point - gait.fixed_point).max() > 1e-6:
+            return g
+    return None

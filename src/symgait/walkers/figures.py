@@ -32,18 +32,24 @@ def _plt():  # noqa: ANN202 - matplotlib module
     return plt
 
 
+#: The walkers, in the order of the figures and tables.
+WALKERS = ("simplest", "compass", "fivelink")
+
+
 def gait_figure(path: Path) -> Path:
-    """Angles and angular velocities over one stride of the simplest walker and the compass."""
+    """Angles and angular velocities over one stride of each walker (five-link: angles)."""
     from symgait.walkers.poincare import find_gait, parameter_vector, stride_map
 
     plt = _plt()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
-    for ax, model in zip(axes, ("simplest", "compass"), strict=True):
+    fig, axes = plt.subplots(1, 3, figsize=(14, 3.6))
+    for ax, model in zip(axes, WALKERS, strict=True):
         g = find_gait(model)
         sm = stride_map(model)
         t, xs = sm.trajectory(g.fixed_point, parameter_vector(sm.info, g.params), g.period)
-        for k, name in enumerate(g.state):
-            ax.plot(t, xs[:, k], label=name, ls="-" if k < 2 else "--")
+        nq = len(g.state) // 2
+        shown = range(nq) if model == "fivelink" else range(len(g.state))
+        for k in shown:
+            ax.plot(t, xs[:, k], label=g.state[k], ls="-" if k < nq else "--")
         ax.set_xlabel("time" + (" [sqrt(l/g)]" if model == "simplest" else " [s]"))
         ax.set_title(f"{model}: one stride, gamma = {g.params['gamma']:.4g}, "
                      f"max|lambda| = {g.spectral_radius:.3f}", fontsize=9)
@@ -52,29 +58,47 @@ def gait_figure(path: Path) -> Path:
     return _save(plt, fig, path)
 
 
+#: Slope ranges of the multiplier figure; the five-link family is followed both ways
+#: from its design slope 0 (downhill to the end of the family, uphill to the fold).
+SLOPES = {"simplest": ((0.001, 0.0165),), "compass": ((0.01, 0.09),),
+          "fivelink": ((0.0, 0.01), (0.0, -0.05))}
+
+
 def multipliers_figure(path: Path, n: int = 24) -> Path:
-    """Multiplier moduli of the period-one gait against the slope, both passive walkers."""
-    from symgait.walkers.continuation import continue_gait, stability_boundary
+    """Multiplier moduli of the period-one gait against the slope, each walker.
+
+    A red line marks a loss of stability (period doubling or fold), a grey one
+    where a family ends with the gait still stable.
+    """
+    from symgait.walkers.continuation import continue_gait, family_end, stability_boundary
 
     plt = _plt()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
-    ranges = {"simplest": (0.001, 0.0165), "compass": (0.01, 0.09)}
-    for ax, model in zip(axes, ranges, strict=True):
-        lo, hi = ranges[model]
-        # start from the default slope and follow both ways
-        guess = None if model == "compass" else _simplest_guess(lo)
-        fam = continue_gait(model, np.linspace(lo, hi, n), guess=guess)
-        mods = np.array([sorted(np.abs(m), reverse=True) for m in fam.multipliers])
-        for k in range(min(mods.shape[1], 3)):
-            ax.plot(fam.gamma, mods[:, k], "o-", ms=3, label=f"|lambda_{k + 1}|")
+    fig, axes = plt.subplots(1, 3, figsize=(14, 3.6))
+    for ax, model in zip(axes, WALKERS, strict=True):
+        gam: list[float] = []
+        mods: list[list[float]] = []
+        for lo, hi in SLOPES[model]:
+            guess = _simplest_guess(lo) if model == "simplest" else None
+            grid = np.linspace(lo, hi, n)
+            fam = continue_gait(model, grid, guess=guess)
+            gam += fam.gamma
+            mods += [sorted(np.abs(m), reverse=True) for m in fam.multipliers]
+            try:
+                loss = stability_boundary(model, lo, hi, guess, steps=8, tol=1e-6)
+                ax.axvline(loss.gamma, color="r", ls=":",
+                           label=f"{loss.kind} at {loss.gamma:.5f}")
+            except Exception:  # noqa: BLE001 - no loss of stability in range: no marker
+                if fam.stopped and fam.gamma:
+                    end = family_end(model, fam.gamma[-1], float(grid[len(fam.gamma)]),
+                                     fam.fixed_points[-1], tol=1e-5)
+                    ax.axvline(end.gamma, color="0.5", ls=":",
+                               label=f"family ends at {end.gamma:.5f}")
+        order = np.argsort(gam)
+        arr = np.array(mods)[order]
+        for k in range(min(arr.shape[1], 3)):
+            ax.plot(np.array(gam)[order], arr[:, k], "o-", ms=3, label=f"|lambda_{k + 1}|")
         ax.axhline(1, color="k", lw=0.8)
-        try:
-            loss = stability_boundary(model, fam.gamma[0], fam.gamma[-1], guess, steps=8,
-                                      tol=1e-6)
-            ax.axvline(loss.gamma, color="r", ls=":", label=f"{loss.kind} at {loss.gamma:.5f}")
-        except Exception:  # noqa: BLE001 - no loss of stability in range: no marker
-            pass
-        ax.set_xlabel("slope gamma [rad]")
+        ax.set_xlabel("slope gamma [rad]" + (" (< 0: uphill)" if model == "fivelink" else ""))
         ax.set_title(f"{model}: multipliers of the period-one gait", fontsize=9)
         ax.legend(fontsize=7)
     return _save(plt, fig, path)
@@ -97,7 +121,7 @@ def report_markdown(outdir: Path, full: bool) -> str:
     lines = ["## Walkers: exact Floquet multipliers", "",
              "| model | slope | fixed point (after heel strike) | period | multipliers |",
              "|---|---|---|---|---|"]
-    for model in ("simplest", "compass"):
+    for model in WALKERS:
         g = find_gait(model)
         fp = ", ".join(f"{v:.8f}" for v in g.fixed_point)
         mu = ", ".join(f"{z.real:.6f}{z.imag:+.6f}i" for z in g.multipliers)
@@ -107,19 +131,33 @@ def report_markdown(outdir: Path, full: bool) -> str:
     return "\n".join(lines)
 
 
-def estimator_tables(reps: int = 40, Ms: tuple[int, ...] = (10, 20, 30, 50, 70, 100)) -> list[str]:
+#: Numbers of strides of the estimator tables.  The five-link state is 10-D: a VAR(1)
+#: fit needs more than 11 strides, so its columns start at 20 (seed 000 stops at 100; its
+#: "actual" multipliers came from 300 strides).
+STRIDES = {"simplest": (10, 20, 30, 50, 70, 100), "compass": (10, 20, 30, 50, 70, 100),
+           "fivelink": (20, 30, 50, 70, 100)}
+#: Share of the replications used for the five-link biped (its strides cost ~10 ms each).
+FIVELINK_REPS = 0.25
+
+
+def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None = None
+                     ) -> list[str]:
     """Seed 000 Tables 7-9 on the walkers: estimator bias against the exact multipliers."""
     from symgait.walkers.truth import DEFAULT_NOISE, bias_table, estimator_bias
 
+    strides = STRIDES if strides is None else strides
+    n5 = max(2, int(round(FIVELINK_REPS * reps)))
+    noise = ", ".join(f"{DEFAULT_NOISE[m]:g} {m}" for m in WALKERS)
     lines = ["### Estimators against the exact multipliers (seed 000, Tables 7-9)", "",
-             f"{reps} replications of {max(Ms)} noisy strides per walker and distribution "
-             f"(noise SD {DEFAULT_NOISE['simplest']:g} simplest, {DEFAULT_NOISE['compass']:g} "
-             "compass, injected after every heel strike); bias of the mean and of the maximum "
-             "multiplier modulus.  The mean modulus includes the exactly-zero multipliers, "
-             "whose estimated moduli are biased by O(1/sqrt(M)) (see "
-             "`symgait.walkers.truth`).", ""]
-    for model in ("simplest", "compass"):
+             f"{reps} replications ({n5} for the five-link biped) of {max(STRIDES['compass'])} "
+             f"noisy strides per walker and distribution (noise SD {noise}, injected after "
+             "every heel strike); bias of the mean and of the maximum multiplier modulus.  "
+             "The mean modulus includes the exactly-zero multipliers (and the five-link "
+             "biped's eight near-zero ones), whose estimated moduli are biased by "
+             "O(1/sqrt(M)) (see `symgait.walkers.truth`).", ""]
+    for model in WALKERS:
         for dist in ("normal", "uniform", "lognormal"):
-            rows = estimator_bias(model, Ms, dist=dist, reps=reps, seed=100)
+            rows = estimator_bias(model, strides[model], dist=dist,
+                                  reps=n5 if model == "fivelink" else reps, seed=100)
             lines += [bias_table(rows, dist, f"**{model}**"), ""]
     return lines

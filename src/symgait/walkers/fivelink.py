@@ -14,7 +14,13 @@ Parameters (:data:`PHYSICAL`, sources in :data:`SOURCES`): segment lengths
 length does not enter point-foot dynamics, only its centre of mass does);
 masses, inertias and centres of mass of RABBIT (Chevallereau et al. 2003,
 Westervelt, Grizzle and Koditschek 2003, Table I), the leg centres of mass
-scaled to the seed's lengths by the ratio ``0.345 / 0.4``.
+scaled to the seed's lengths by the ratio ``0.345 / 0.4``.  The paper is not
+available offline; the values were compared with two independent public
+transcriptions of the RABBIT table (a MATLAB parameter file: masses 12 / 6.8 /
+3.2 kg, inertias 1.33 / 0.47 / 0.2 kg m^2, centres of mass 0.24 / 0.11 / 0.24 m
+from the hip, hip and knee; a ``rabbit`` URDF: torso 12.0 kg, 1.33 kg m^2)
+and agree with both.  (A widely copied five-link demo labelled RABBIT, with a
+20 kg torso, does not match Table I and was not used.)
 
 Examples
 --------
@@ -176,13 +182,16 @@ def open_loop() -> dict[str, Any]:
     B = ca.DM([[float(v) for v in row] for row in d["B"].tolist()]).full()
     A = ca.reshape(tr(list(d["A_imp"].T)), 5, 5)
     b = tr(list(d["b_imp"]))
-    qn = ca.vertcat(q[4], q[3], q[2], q[1], q[0])
-    x = ca.vertcat(q, qd)
+    balances = ca.Function("fl_balances", [ca.vertcat(q, qd)], [A, b])
+    # the 5 x 5 momentum balances solved numerically (QR) in an MX graph, as the swing phase
+    X = ca.MX.sym("x", 10)
+    Am, bm = balances(X)
+    qn = ca.vertcat(X[4], X[3], X[2], X[1], X[0])
     return {
         "M": ca.Function("fl_M", [q], [M]),
         "h": ca.Function("fl_h", [q, qd], [h]),
         "B": B,
-        "impact": ca.Function("fl_impact", [x], [ca.vertcat(qn, ca.solve(A, b))]),
+        "impact": ca.Function("fl_impact", [X], [ca.vertcat(qn, ca.solve(Am, bm, "qr"))]),
         "foot": ca.Function("fl_foot", [q], [tr(d["foot"])]),
         "hip": ca.Function("fl_hip", [q], [tr(d["hip"])]),
     }
@@ -258,18 +267,19 @@ def stride_functions() -> tuple[Any, Any, Any]:
     ol, d = open_loop(), design()
     f = closed_loop(ol["M"], ol["h"], ol["B"], np.array(H0, float), np.array(C_PHASE),
                     d["alpha"], d["theta_plus"], d["theta_minus"], EPS)
-    x, p = ca.SX.sym("x", 10), ca.SX.sym("p", 1)
+    x, p = ca.MX.sym("x", 10), ca.MX.sym("p", 1)
     xp = ol["impact"](x)
     # the impact with its row-major Jacobian, the guard single-output, as for the passive walkers
     imp = ca.Function("walkers_fivelink_impact", [x, p],
                       [xp, ca.reshape(ca.jacobian(xp, x).T, -1, 1)], ["x", "p"],
                       ["x_plus", "jac_x_plus_x"])
-    gam = p[0]
+    xg, pg = ca.SX.sym("x", 10), ca.SX.sym("p", 1)
+    gam = pg[0]
 
     def height(r: Any) -> Any:
         return r[1] * ca.cos(gam) + r[0] * ca.sin(gam)
 
-    s = (ca.dot(ca.DM(C_PHASE), x[:5]) - d["theta_plus"]) / (d["theta_minus"] - d["theta_plus"])
-    gv = ca.vertcat(-height(ol["foot"](x[:5])), 0.5 - s, height(ol["hip"](x[:5])))
-    grd = ca.Function("walkers_fivelink_guard", [x, p], [gv], ["x", "p"], ["guard"])
+    s = (ca.dot(ca.DM(C_PHASE), xg[:5]) - d["theta_plus"]) / (d["theta_minus"] - d["theta_plus"])
+    gv = ca.vertcat(-height(ol["foot"](xg[:5])), 0.5 - s, height(ol["hip"](xg[:5])))
+    grd = ca.Function("walkers_fivelink_guard", [xg, pg], [gv], ["x", "p"], ["guard"])
     return f, imp, grd

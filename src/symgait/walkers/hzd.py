@@ -8,10 +8,13 @@ input-output linearising feedback
 ``y'' = -y / eps^2 - 2 y' / eps``,
 
 computed from ``M qdd + h(q, qd) = B u`` and ``H_q qdd = v + h_d''(s) s'^2``
-(``H_q = H0 - h_d'(s) c / (theta_minus - theta_plus)``) as one linear
-solve for ``(qdd, u)``.  :func:`impact_invariant` fixes the first two Bezier
-coefficients from the last two so that the periodic orbit of the zero dynamics
-is invariant under the impact (the zero dynamics surface is mapped onto itself).
+(``H_q = H0 - h_d'(s) c / (theta_minus - theta_plus)``):
+
+``u = (H_q M^-1 B)^-1 (v + h_d'' s'^2 + H_q M^-1 h)``, ``qdd = M^-1 (B u - h)``.
+
+:func:`impact_invariant` fixes the first two Bezier coefficients from the
+last two so that the periodic orbit of the zero dynamics is invariant under
+the impact (the zero dynamics surface is mapped onto itself).
 
 Examples
 --------
@@ -89,10 +92,14 @@ def closed_loop(M: Any, h: Any, B: np.ndarray, H0: np.ndarray, c: np.ndarray, al
     y = ca.mtimes(ca.DM(H0), q) - hd
     yd = ca.mtimes(Hq, qd)
     v = -y / eps ** 2 - 2 * yd / eps
-    K = ca.vertcat(ca.horzcat(M(q), -ca.DM(B)), ca.horzcat(Hq, ca.DM.zeros(k, k)))
-    rhs = ca.vertcat(-h(q, qd), v + hd2 * sd ** 2)
-    sol = ca.solve(K, rhs)
-    return ca.Function("hzd_closed_loop", [x, p], [ca.vertcat(qd, sol[:n]), sol[n:]],
+    # block elimination of [[M, -B], [H_q, 0]] (qdd, u) = (-h, w): two small symbolic
+    # solves (n x n with k + 1 right-hand sides, then k x k) instead of one (n + k) solve,
+    # which is ~10 % fewer operations and a smaller generated stride map
+    Z = ca.solve(M(q), ca.horzcat(ca.DM(B), h(q, qd)))
+    MiB, Mih = Z[:, :k], Z[:, k]
+    u = ca.solve(ca.mtimes(Hq, MiB), v + hd2 * sd ** 2 + ca.mtimes(Hq, Mih))
+    qdd = ca.mtimes(MiB, u) - Mih
+    return ca.Function("hzd_closed_loop", [x, p], [ca.vertcat(qd, qdd), u],
                        ["x", "p"], ["xdot", "u"])
 
 

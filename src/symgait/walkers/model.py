@@ -203,12 +203,18 @@ def published_number_errata() -> list:
 def extra_files(ds: Any) -> dict[str, str]:
     """C of each walker's stride map and its Jacobian, for ``derivations/walkers/c/``.
 
+    The passive walkers' dynamics, impact and guard C come from their function
+    specifications; the five-link biped's (a controlled walker with its own
+    cached derivation) from :func:`~symgait.walkers.poincare.fivelink_c_sources`.
+
     See ``docs/walkers.md`` ("Generated C") for how to call it.
     """
-    from symgait.walkers.poincare import MODELS, stride_c_sources
+    from symgait.walkers.poincare import MODELS, fivelink_c_sources, stride_c_sources
 
-    return {f"c/{name}": text for m in MODELS
-            for name, text in sorted(stride_c_sources(m, ds).items())}
+    files = {f"c/{name}": text for m in MODELS
+             for name, text in sorted(stride_c_sources(m, ds).items())}
+    files.update({f"c/{name}": text for name, text in sorted(fivelink_c_sources().items())})
+    return files
 
 
 def report_section(outdir: Path, full: bool) -> str:

@@ -37,8 +37,9 @@ import numpy as np
 
 from symgait.errors import InputError
 
-#: Models with a stride map.
-MODELS = ("simplest", "compass")
+#: Models with a stride map (the passive walkers from the derivation set, then the
+#: five-link biped from its own cached derivation).
+MODELS = ("simplest", "compass", "fivelink")
 
 
 class GaitFailure(InputError):
@@ -63,6 +64,7 @@ class ModelInfo:
     h_coarse: float  # step of the bracketing pass
     t_max: float  # no heel strike before this: failure
     t_min: float  # ignore guard crossings before this (start of the step)
+    one_direction: bool = False  # stride Jacobian one AD direction at a time (smaller C)
 
 
 def model_info(model: str) -> ModelInfo:
@@ -81,8 +83,9 @@ def model_info(model: str) -> ModelInfo:
         from symgait.walkers import fivelink as g5
 
         return ModelInfo("fivelink", g5.STATE, g5.PARAMS, dict(g5.DEFAULT_PARAMS), g5.GUESS,
-                         n_steps=g5.N_STEPS, h_coarse=0.002, t_max=3.0, t_min=0.05)
-    raise InputError("--model", model, "must be one of " + ", ".join((*MODELS, "fivelink")))
+                         n_steps=g5.N_STEPS, h_coarse=0.002, t_max=3.0, t_min=0.05,
+                         one_direction=True)
+    raise InputError("--model", model, "must be one of " + ", ".join(MODELS))
 
 
 def parameter_vector(info: ModelInfo, params: dict[str, float] | None) -> np.ndarray:
@@ -134,7 +137,9 @@ class StrideMap:
             imp = casadi_function(ds.function(f"walkers_{model}_impact"))
             grd = casadi_function(ds.function(f"walkers_{model}_guard"))
         n, npar, N = len(self.info.state), len(self.info.params), self.info.n_steps
-        x, p, h = ca.SX.sym("x", n), ca.SX.sym("p", npar), ca.SX.sym("h")
+        # an MX dynamics function (numeric linear solves inside) keeps an MX step
+        sym = ca.MX if f.is_a("MXFunction") else ca.SX
+        x, p, h = sym.sym("x", n), sym.sym("p", npar), sym.sym("h")
 
         def fx(z: Any) -> Any:
             return f(z, p)[0]
@@ -143,7 +148,10 @@ class StrideMap:
         k2 = fx(x + h / 2 * k1)
         k3 = fx(x + h / 2 * k2)
         k4 = fx(x + h * k3)
-        step = ca.Function("rk4", [x, h, p], [x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+        # max_num_dir = 1: the stride Jacobian by one forward direction at a time (a loop
+        # in the C) rather than all n at once (n times the code of one step)
+        opts = {"max_num_dir": 1} if self.info.one_direction else {}
+        step = ca.Function("rk4", [x, h, p], [x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)], opts)
         self._step = step
         K = 64
         traj = step.mapaccum("traj", K)
@@ -159,7 +167,13 @@ class StrideMap:
         ge = grd(xe, P)[0]
         event = ca.Function(f"walkers_{model}_event", [X0, T, P],
                             [ge, ca.jacobian(ge, T), xe], ["x0", "T", "p"], ["g", "g_T", "xe"])
-        xn = imp(xe, P)[0]
+        # the impact's first output only: differentiating its Jacobian output too would
+        # put second derivatives of the impact map into the stride's C
+        isym = ca.MX if imp.is_a("MXFunction") else ca.SX
+        xs_, ps_ = isym.sym("x", n), isym.sym("p", npar)
+        imp_x = ca.Function("impact_map", [xs_, ps_],
+                            [imp.call([xs_, ps_], isym is ca.MX, False)[0]])
+        xn = imp_x(xe, P)
         gx, gT = ca.jacobian(ge, X0), ca.jacobian(ge, T)
         Jx, JT = ca.jacobian(xn, X0), ca.jacobian(xn, T)
         jac = Jx - ca.mtimes(JT, gx) / gT
@@ -185,8 +199,7 @@ class StrideMap:
         if backend != "casadi":
             from symgait.codegen.batch import compiler
 
-            # the five-link stride C takes minutes to compile: VM unless asked for "c"
-            if (compiler() is not None and model != "fivelink") or backend == "c":
+            if compiler() is not None or backend == "c":
                 for key in C_FUNCTIONS:
                     self.fn[key] = _compiled(self.casadi[key], _c_files(model, key,
                                                                         self.casadi[key]))
@@ -205,15 +218,19 @@ class StrideMap:
         h = info.h_coarse
         x = np.asarray(x0, dtype=float)
         t = 0.0
-        g_prev = None
+        g_prev = g_pp = None
+        g_peak = -math.inf  # closest approach to a strike (a local maximum of g below 0)
         while t < info.t_max:
             xs, gs = self.fn["coarse"](x, h, p)
             xs, gs = np.asarray(xs), np.asarray(gs)
-            if not np.all(np.isfinite(xs)):
-                raise GaitFailure("--guess", _fmt(x0), "the stride diverged (no finite motion)")
-            for k in range(xs.shape[1]):
+            finite = np.all(np.isfinite(xs), axis=0) & np.all(np.isfinite(gs), axis=0)
+            n_ok = int(np.argmin(finite)) if not finite.all() else xs.shape[1]
+            for k in range(n_ok):
                 tk = t + (k + 1) * h
                 gk, acc, fall = gs[0, k], gs[1, k], gs[2, k]
+                if (g_pp is not None and tk - h >= info.t_min and g_pp < g_prev > gk
+                        and g_prev < 0 and acc < 0):
+                    g_peak = max(g_peak, g_prev)
                 if fall <= 0:
                     raise GaitFailure("--guess", _fmt(x0),
                                       f"the walker falls (hip reaches the ground at t = {tk:.3g})")
@@ -221,7 +238,14 @@ class StrideMap:
                         and acc < 0):
                     t_guess = tk - h + h * g_prev / (g_prev - gk)
                     return self._refine(x0, t_guess, p)
-                g_prev = gk
+                g_pp, g_prev = g_prev, gk
+            if n_ok < xs.shape[1]:
+                why = "the stride diverged (no finite motion)"
+                if np.isfinite(g_peak):
+                    why = (f"no heel strike: the swing foot approached the ground (heel-strike "
+                           f"function peaked at {g_peak:.3g} < 0) and left it again (grazing); "
+                           "the motion then diverged")
+                raise GaitFailure("--guess", _fmt(x0), why)
             x = xs[:, -1]
             t += xs.shape[1] * h
         raise GaitFailure("--guess", _fmt(x0), f"no heel strike within t = {info.t_max}")
@@ -341,6 +365,41 @@ def _compiled(f: Any, files: dict[str, str]) -> Any:
 
     lib = compile_shared(files, f.name())
     return ca.external(f.name(), str(lib))
+
+
+#: The five-link biped's own pieces, generated as C beside its stride map.
+FIVELINK_C = {
+    "dynamics": "five-link biped, closed loop (HZD controller): xdot = f(x), joint torques u, "
+                "jac_xdot_x = df/dx row-major",
+    "impact": "five-link biped heel strike: x_plus = Delta(x-), jac_x_plus_x row-major",
+    "guard": "five-link biped: (-swing-foot height normal to the slope, 1/2 - phase s, "
+             "hip height)",
+}
+
+
+def fivelink_c_sources() -> dict[str, str]:
+    """C of the five-link biped's closed-loop dynamics, impact and guard (see :data:`FIVELINK_C`).
+
+    Examples
+    --------
+    >>> sorted(fivelink_c_sources())[:2]
+    ['walkers_fivelink_dynamics.c', 'walkers_fivelink_dynamics.h']
+    """
+    import casadi as ca
+
+    from symgait.codegen.cgen import function_c
+    from symgait.walkers.fivelink import stride_functions
+
+    f, imp, grd = stride_functions()
+    x, p = ca.SX.sym("x", 10), ca.SX.sym("p", 1)
+    xdot, u = f(x, p)
+    dyn = ca.Function("walkers_fivelink_dynamics", [x, p],
+                      [xdot, u, ca.reshape(ca.jacobian(xdot, x).T, -1, 1)], ["x", "p"],
+                      ["xdot", "u", "jac_xdot_x"])
+    out: dict[str, str] = {}
+    for key, fn in (("dynamics", dyn), ("impact", imp), ("guard", grd)):
+        out.update(function_c(fn, FIVELINK_C[key]))
+    return out
 
 
 def stride_c_sources(model: str, ds: Any = None) -> dict[str, str]:
@@ -480,8 +539,8 @@ def _newton(sm: StrideMap, x: np.ndarray, p: np.ndarray, tol: float, max_iter: i
     info = sm.info
     model = info.name
     n = len(x)
+    xn, J, T = sm(x, p)
     for it in range(1, max_iter + 1):
-        xn, J, T = sm(x, p)
         r = xn - x
         try:
             dx = np.linalg.solve(J - np.eye(n), -r)
@@ -490,9 +549,17 @@ def _newton(sm: StrideMap, x: np.ndarray, p: np.ndarray, tol: float, max_iter: i
         lam = 1.0
         while np.max(np.abs(lam * dx)) > 0.2:
             lam /= 2
-        x = x + lam * dx
+        # damped: an iterate whose stride fails (falls, diverges) is pulled back towards x
+        while True:
+            try:
+                xn_t, J_t, T_t = sm(x + lam * dx, p)
+                break
+            except GaitFailure:
+                lam /= 4
+                if lam < 1e-3:
+                    raise
+        x, xn, J, T = x + lam * dx, xn_t, J_t, T_t
         if np.max(np.abs(dx)) < tol and np.max(np.abs(r)) < 1e3 * tol:
-            xn, J, T = sm(x, p)
             res = float(np.max(np.abs(xn - x)))
             return Gait(model, info.state, dict(zip(info.params, p.tolist(), strict=True)),
                         x, T, J, sorted_eigvals(J), it, res)

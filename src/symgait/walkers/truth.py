@@ -33,8 +33,9 @@ from typing import Any
 
 import numpy as np
 
-#: Default per-stride noise SD (the simplest walker falls at 1e-4 with lognormal noise).
-DEFAULT_NOISE = {"simplest": 3e-5, "compass": 1e-3}
+#: Default per-stride noise SD (the simplest walker falls at 1e-4 with lognormal noise;
+#: the five-link biped's states stay within 0.05 of the gait at 1e-3 over 50 strides).
+DEFAULT_NOISE = {"simplest": 3e-5, "compass": 1e-3, "fivelink": 1e-3}
 #: Estimators compared by default: ``method`` or ``method/correction``.
 DEFAULT_METHODS = ("yw", "burg", "vaah", "vaah/first-order")
 
@@ -86,7 +87,7 @@ def estimator_bias(
     Parameters
     ----------
     model : str
-        ``"simplest"`` or ``"compass"``.
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
     Ms : sequence of int
         Numbers of strides (each replication uses its first ``M`` strides).
     noise, dist : float, str
