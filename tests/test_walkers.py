@@ -179,7 +179,7 @@ def test_cli_strides_csv(tmp_path, capsys):
      "--steps", "0"],
     ["walker", "floquet", "--model", "simplest", "--guess", "0.5,1,-1,0"],
     ["walker", "floquet", "--model", "simplest", "--guess", "1,2"],
-    ["walker", "floquet", "--model", "simplest", "--gamma", "0.03"],
+    ["walker", "floquet", "--model", "simplest", "--gamma", "-0.01"],
     ["walker", "floquet", "--model", "simplest", "--gamma", "nan"],
 ])
 def test_cli_errors_exit_2(argv, capsys):

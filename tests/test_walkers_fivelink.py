@@ -169,3 +169,15 @@ def test_cli_continue_fivelink_reports_the_end(capsys):
     d = json.loads(capsys.readouterr().out)
     assert d["family"] and all(r["stable"] for r in d["family"])
     assert d["stopped"].startswith("gamma = ")
+
+
+def test_cli_floquet_away_from_the_design_slope_follows_the_family(capsys):
+    """No --guess at a slope far from the default: the gait is followed there (uphill, inside
+    the fold), or the error names --gamma and where the followed family ends (downhill)."""
+    assert main(["walker", "floquet", "--model", "fivelink", "--gamma", "-0.04", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["stable"] and d["params"]["gamma"] == -0.04
+    assert main(["walker", "floquet", "--model", "fivelink", "--gamma", "0.02"]) == 2
+    err = capsys.readouterr().err
+    assert "--gamma = 0.02" in err and "ends near gamma" in err and "Traceback" not in err
+

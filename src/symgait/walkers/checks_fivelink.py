@@ -302,3 +302,55 @@ def fivelink_fold() -> list[CheckResult]:
                                "the fold vs the saddle-node law sqrt(4) = 2 (abs difference)",
                                ratio, 2.0, abs(ratio - 2.0), 0.2))
     return out
+
+
+@check(MODEL)
+def fivelink_downhill_grazing() -> list[CheckResult]:
+    """Downhill the five-link family ends at a grazing heel strike: the swing foot's approach
+    speed at the strike falls towards zero along the family; SciPy's event location on the
+    same closed-loop field gives the same speed at the last gait found."""
+    from scipy.integrate import solve_ivp
+
+    from symgait.walkers.continuation import continue_gait, family_end, strike_rate
+    from symgait.walkers.fivelink import stride_functions
+    from symgait.walkers.poincare import find_gait
+
+    fam = continue_gait("fivelink", np.linspace(0.0, 0.006, 7))
+    level = strike_rate("fivelink", find_gait("fivelink"))
+    end = family_end("fivelink", fam.gamma[-1], 0.008, fam.fixed_points[-1], tol=1e-5,
+                     reference_rate=level)
+    out = [CheckResult("walkers.fivelink.downhill_end", MODEL,
+                       f"fivelink: the downhill family ends at gamma = {end.gamma:.5f} by grazing "
+                       f"(strike rate {end.strike_rate:.4f} m/s vs {level:.4f} on level ground; "
+                       f"extrapolated zero at {end.gamma_graze:.5f}; error: rate ratio, passes "
+                       "< 0.5)", end.kind, "grazing",
+                       end.strike_rate / end.strike_rate_start if end.kind == "grazing" else 1.0,
+                       0.5)]
+    gait = end.gait
+    f, _, grd = stride_functions()
+    gam = end.gamma
+
+    def g(y: np.ndarray) -> float:
+        return float(np.asarray(grd(y, gam))[0, 0])
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        return np.asarray(f(y, gam)[0]).ravel()
+
+    def ev(t: float, y: np.ndarray) -> float:
+        return g(y)
+
+    ev.direction = 1  # type: ignore[attr-defined]
+    ev.terminal = True  # type: ignore[attr-defined]
+    opts = dict(method="DOP853", rtol=1e-12, atol=1e-12)
+    s1 = solve_ivp(rhs, (0.0, 0.1), gait.fixed_point, **opts)
+    s = solve_ivp(rhs, (0.1, 1.0), s1.y[:, -1], events=ev, **opts)
+    ye = s.y_events[0][0]
+    h = 1e-6
+    fe = rhs(0.0, ye)
+    rate = (g(ye + h * fe) - g(ye - h * fe)) / (2 * h)
+    out.append(CheckResult("walkers.fivelink.downhill_strike_rate", MODEL,
+                           "fivelink at the downhill end: strike rate dg/dt, RK4 event (AD) vs "
+                           "SciPy DOP853 event + central difference along the flow (abs "
+                           "difference)", end.strike_rate, rate, abs(end.strike_rate - rate),
+                           1e-4))
+    return out

@@ -8,9 +8,9 @@ doubling; through ``+1``: fold).  Where the family stops instead (Newton
 fails or a stride fails), :func:`family_end` bisects between the last slope
 with a gait and the first without: a leading multiplier that tends to ``+1``
 there is a fold (the stable gait meets an unstable one and both vanish);
-otherwise the family ends with the stride map itself (for example the swing
-foot grazing the ground and no longer striking it), with the multipliers
-still inside the unit circle.
+a heel strike whose rate tends to zero is grazing (the strike becomes
+tangential: past it the swing foot no longer reaches the ground where the
+gait needs it to); otherwise the family ends with the stride map itself.
 
 Examples
 --------
@@ -21,6 +21,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -46,7 +47,8 @@ class Family:
 
 
 def continue_gait(model: str, gammas: Sequence[float], guess: Any = None,
-                  params: dict[str, float] | None = None, *, progress: bool = False) -> Family:
+                  params: dict[str, float] | None = None, *, progress: bool = False,
+                  backend: str = "auto") -> Family:
     """Follow the period-one gait through ``gammas`` (in order).
 
     Stops (recording why in ``stopped``) at the first slope where Newton's
@@ -65,7 +67,8 @@ def continue_gait(model: str, gammas: Sequence[float], guess: Any = None,
             s = (g - fam.gamma[-1]) / (fam.gamma[-1] - fam.gamma[-2])
             pred = fam.fixed_points[-1] + s * (fam.fixed_points[-1] - fam.fixed_points[-2])
         try:
-            gait = find_gait(model, {**base, "gamma": float(g)}, pred)
+            gait = find_gait(model, {**base, "gamma": float(g)}, pred, backend=backend,
+                             follow=False)
         except GaitFailure as exc:
             fam.stopped = f"gamma = {g:.6g}: {exc.allowed}"
             break
@@ -79,15 +82,24 @@ def continue_gait(model: str, gammas: Sequence[float], guess: Any = None,
 
 #: A leading real multiplier within this distance of +1 where the family ends: a fold.
 FOLD_TOL = 0.05
+#: A heel strike whose rate ``dg/dt`` fell below this fraction of its value at the start
+#: of the bisection where the family ends: grazing (the strike becomes tangential).
+GRAZE_FRACTION = 0.5
 
 
 @dataclass(frozen=True)
 class FamilyEnd:
     """Where a family stops: last slope with a gait, first without, and why.
 
-    ``kind`` is ``"fold"`` (the leading multiplier tends to ``+1``) or
-    ``"end of the stride map"`` (the gait stops existing with all
-    multipliers inside the unit circle; ``reason`` says how).
+    ``kind`` is ``"fold"`` (the leading multiplier tends to ``+1``),
+    ``"grazing"`` (the heel-strike function's rate ``dg/dt`` at the strike,
+    for the five-link biped the swing foot's approach speed, tends to zero:
+    the strike becomes tangential and, past it, the foot no longer reaches
+    the ground there), or ``"end of the stride map"`` (neither; ``reason``
+    says how the first slope without a gait failed).  ``strike_rate`` is
+    ``dg/dt`` at the strike of the last gait, ``strike_rate_start`` at
+    ``gamma_ok``; ``gamma_graze`` extrapolates the rate linearly to zero from
+    the last two gaits of the bisection (``nan`` unless grazing).
     """
 
     gamma: float  # last slope with a gait
@@ -95,20 +107,38 @@ class FamilyEnd:
     multiplier: complex  # leading multiplier at ``gamma``
     kind: str
     reason: str
+    strike_rate: float = float("nan")
+    strike_rate_start: float = float("nan")
+    gamma_graze: float = float("nan")
+    gait: Any = None  # the last gait found (at ``gamma``)
+
+
+def strike_rate(model: str, gait: Any) -> float:
+    """``dg/dt`` of the heel-strike function at the gait's strike (> 0: a transversal strike)."""
+    from symgait.walkers.poincare import parameter_vector, stride_map
+
+    sm = stride_map(model)
+    p = parameter_vector(sm.info, gait.params)
+    _, g_T, _ = sm.fn["event"](gait.fixed_point, gait.period, p)
+    return float(g_T)
 
 
 def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
-               params: dict[str, float] | None = None, *, tol: float = 1e-6) -> FamilyEnd:
+               params: dict[str, float] | None = None, *, tol: float = 1e-6,
+               reference_rate: float | None = None) -> FamilyEnd:
     """Bisect between a slope with a gait (fixed point ``x_ok``) and one without.
 
     Each bisection point is corrected by Newton from the nearest fixed point
     found so far, so the end found is that of the followed family.
+    ``reference_rate`` is the strike rate the end is compared with for
+    grazing (default: the rate at ``gamma_ok``; pass the rate at the start of
+    the family when ``gamma_ok`` is already close to the end).
 
     Examples
     --------
-    >>> end = family_end("fivelink", 0.005, 0.008, None, tol=1e-4)
+    >>> end = family_end("fivelink", 0.004, 0.008, None, tol=1e-4)
     >>> end.kind, round(end.gamma, 3), round(abs(end.multiplier), 2)
-    ('end of the stride map', 0.006, 0.82)
+    ('grazing', 0.006, 0.83)
 
     Raises
     ------
@@ -120,6 +150,8 @@ def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
 
     base = dict(params or {})
     gait = find_gait(model, {**base, "gamma": gamma_ok}, x_ok)
+    seen = [(gamma_ok, strike_rate(model, gait))]
+    rate0 = seen[0][1] if reference_rate is None else float(reference_rate)
     lo, hi, reason = gamma_ok, gamma_fail, ""
     while abs(hi - lo) > tol:
         mid = 0.5 * (lo + hi)
@@ -129,6 +161,7 @@ def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
             hi, reason = mid, exc.allowed.split(" (")[0]
             continue
         lo, gait = mid, g
+        seen.append((mid, strike_rate(model, g)))
     if not reason:
         try:
             find_gait(model, {**base, "gamma": hi}, gait.fixed_point)
@@ -138,9 +171,17 @@ def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
             raise InputError("gamma_fail", gamma_fail, "must be a slope where the followed "
                              "family has no gait (there is one)")
     lam = complex(gait.multipliers[0])
-    fold = abs(lam.imag) < 1e-9 and 0 < 1 - lam.real < FOLD_TOL
-    kind = "fold" if fold else "end of the stride map"
-    return FamilyEnd(lo, hi, lam, kind, reason)
+    rate = seen[-1][1]
+    graze = math.nan
+    if abs(lam.imag) < 1e-9 and 0 < 1 - lam.real < FOLD_TOL:
+        kind = "fold"
+    elif rate < GRAZE_FRACTION * rate0:
+        kind = "grazing"
+        (g1, r1), (g2, r2) = seen[-2], seen[-1]
+        graze = g2 - r2 * (g2 - g1) / (r2 - r1) if r2 != r1 else g2
+    else:
+        kind = "end of the stride map"
+    return FamilyEnd(lo, hi, lam, kind, reason, rate, rate0, graze, gait)
 
 
 @dataclass(frozen=True)

@@ -89,10 +89,15 @@ def multipliers_figure(path: Path, n: int = 24) -> Path:
                            label=f"{loss.kind} at {loss.gamma:.5f}")
             except Exception:  # noqa: BLE001 - no loss of stability in range: no marker
                 if fam.stopped and fam.gamma:
+                    from symgait.walkers.continuation import strike_rate
+                    from symgait.walkers.poincare import find_gait
+
                     end = family_end(model, fam.gamma[-1], float(grid[len(fam.gamma)]),
-                                     fam.fixed_points[-1], tol=1e-5)
+                                     fam.fixed_points[-1], tol=1e-5,
+                                     reference_rate=strike_rate(model, find_gait(
+                                         model, {"gamma": lo}, guess)))
                     ax.axvline(end.gamma, color="0.5", ls=":",
-                               label=f"family ends at {end.gamma:.5f}")
+                               label=f"family ends ({end.kind}) at {end.gamma:.5f}")
         order = np.argsort(gam)
         arr = np.array(mods)[order]
         for k in range(min(arr.shape[1], 3)):

@@ -137,9 +137,7 @@ class StrideMap:
             imp = casadi_function(ds.function(f"walkers_{model}_impact"))
             grd = casadi_function(ds.function(f"walkers_{model}_guard"))
         n, npar, N = len(self.info.state), len(self.info.params), self.info.n_steps
-        # an MX dynamics function (numeric linear solves inside) keeps an MX step
-        sym = ca.MX if f.is_a("MXFunction") else ca.SX
-        x, p, h = sym.sym("x", n), sym.sym("p", npar), sym.sym("h")
+        x, p, h = ca.SX.sym("x", n), ca.SX.sym("p", npar), ca.SX.sym("h")
 
         def fx(z: Any) -> Any:
             return f(z, p)[0]
@@ -495,28 +493,42 @@ def find_gait(
     tol: float = 1e-11,
     max_iter: int = 40,
     backend: str = "auto",
+    follow: bool = True,
 ) -> Gait:
     """Newton's method for the period-one gait from ``guess``.
 
     Parameters
     ----------
     model : str
-        ``"simplest"`` or ``"compass"``.
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
     params : dict, optional
         Parameters overriding the model's defaults (e.g. ``{"gamma": 0.01}``).
     guess : sequence of float, optional
-        State just after heel strike (default: the model's published guess).
+        State just after heel strike (default: the model's published guess,
+        which belongs to the default slope).
     tol : float
         Convergence tolerance on the Newton step and the residual.
     max_iter : int
         Iteration limit.
     backend : str
         See :class:`StrideMap`.
+    follow : bool
+        With no ``guess``, a slope other than the default and Newton failing
+        from the default guess: follow the gait from the default slope to the
+        requested one (:func:`~symgait.walkers.continuation.continue_gait`,
+        steps of at most 0.0025 rad) before giving up.  That is what a user
+        would do by hand; the error then says where the followed family ends.
 
     Raises
     ------
     GaitFailure
         If a stride fails or Newton's method does not converge.
+
+    Examples
+    --------
+    >>> g = find_gait("fivelink", {"gamma": -0.045})  # followed from the level-ground gait
+    >>> round(float(g.period), 4), round(g.spectral_radius, 4)
+    (0.2088, 0.9452)
     """
     sm = stride_map(model, backend)
     info = sm.info
@@ -529,9 +541,28 @@ def find_gait(
     try:
         return _newton(sm, x, p, tol, max_iter, guess)
     except GaitFailure as exc:
-        raise GaitFailure(exc.argument, exc.value,
-                          f"{exc.allowed} ({model} walker at {where}; try another --guess, or "
-                          "follow the gait there with `symgait walker continue`)") from None
+        failure = exc
+    hint = "try another --guess, or follow the gait there with `symgait walker continue`"
+    default = parameter_vector(info, None)
+    k = info.params.index("gamma") if "gamma" in info.params else -1
+    others_default = all(p[i] == default[i] for i in range(len(p)) if i != k)
+    if follow and guess is None and k >= 0 and p[k] != default[k] and others_default:
+        from symgait.walkers.continuation import continue_gait
+
+        n = max(2, math.ceil(abs(p[k] - default[k]) / 0.0025) + 1)
+        fam = continue_gait(model, np.linspace(default[k], p[k], n), backend=backend)
+        if fam.gamma and fam.gamma[-1] == p[k]:
+            return _newton(sm, fam.fixed_points[-1], p, tol, max_iter, guess)
+        if fam.gamma:
+            why = fam.stopped.split(": ", 1)[-1].split(" (")[0]
+            raise GaitFailure("--gamma", float(p[k]),
+                              f"has no {model} gait reached from the default one: Newton from "
+                              f"the default guess: {failure.allowed}; the gait followed from "
+                              f"the default slope {default[k]:.6g} ends near gamma = "
+                              f"{fam.gamma[-1]:.6g} ({why}); give a --guess to look for "
+                              "another gait there")
+    raise GaitFailure(failure.argument, failure.value,
+                      f"{failure.allowed} ({model} walker at {where}; {hint})")
 
 
 def _newton(sm: StrideMap, x: np.ndarray, p: np.ndarray, tol: float, max_iter: int,
