@@ -181,3 +181,44 @@ def test_cli_floquet_away_from_the_design_slope_follows_the_family(capsys):
     err = capsys.readouterr().err
     assert "--gamma = 0.02" in err and "ends near gamma" in err and "Traceback" not in err
 
+
+
+def test_ipopt_design_is_realised_by_the_full_order_gait():
+    """Referee: the full 10-state closed loop under the IPOPT design, simulated and solved by
+    Newton, has the torques, clearance, speed and multiplier the optimiser computed on the
+    zero dynamics, and it satisfies the design limits."""
+    from symgait.walkers.gaitopt import LIMITS, full_order_gait, optimise
+
+    r = optimise()
+    assert r["status"] == "Solve_Succeeded"
+    assert r["optimal"]["cost"] < r["hand"]["cost"] and r["optimal"]["margin_min"] > -1e-6
+    gait, cmp = full_order_gait(r["mid"])
+    full, pred = cmp["full"], cmp["predicted"]
+    assert gait.stable
+    assert full["multiplier"] == pytest.approx(pred["multiplier"], abs=1e-7)
+    assert full["cost"] == pytest.approx(pred["cost"], rel=1e-3)
+    assert full["period"] == pytest.approx(r["hand"]["period"], abs=1e-6)
+    assert full["u_max"] <= LIMITS["u_max"] + 1e-6
+    assert full["clearance"] >= LIMITS["clearance"] - 1e-4  # the envelope's peak
+
+
+@settings(max_examples=4, deadline=None)
+@given(st.lists(st.floats(-0.25, 0.25), min_size=4, max_size=4))
+def test_zero_dynamics_multiplier_does_not_depend_on_the_mid_stride_shape(delta):
+    """HZD law: the restricted Poincare map is zeta -> delta_zero^2 zeta - V, so its slope
+    depends only on the impact posture and velocity (Westervelt et al. 2003), not on the
+    mid-stride Bezier column; and it equals the full-order dominant multiplier."""
+    from symgait.walkers.gaitopt import _evaluate, optimise
+
+    hand = optimise(max_iter=0)
+    mid = hand["mid_hand"] + np.array(delta)
+    val = _evaluate(mid)
+    assert val["multiplier"] == pytest.approx(hand["hand"]["multiplier"], abs=1e-7)
+
+
+def test_cli_design_json(capsys):
+    assert main(["walker", "design", "--max-iter", "0", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert {"status", "hand", "optimal", "full_order", "gait"} <= set(d)
+    assert d["full_order"]["multiplier"] == pytest.approx(d["hand"]["multiplier"], abs=1e-7)
+    assert main(["walker", "design", "--max-iter", "-2"]) == 2

@@ -354,3 +354,45 @@ def fivelink_downhill_grazing() -> list[CheckResult]:
                            "difference)", end.strike_rate, rate, abs(end.strike_rate - rate),
                            1e-4))
     return out
+
+
+@check(MODEL)
+def fivelink_ipopt_design() -> list[CheckResult]:
+    """IPOPT design of the mid-stride virtual constraint (same step and speed): it converges,
+    lowers the torque cost, and the full 10-state closed loop under the optimised design
+    has the gait, torques and multiplier that the zero dynamics predicted."""
+    from symgait.walkers.gaitopt import LIMITS, full_order_gait, optimise
+
+    r = optimise()
+    hand, opt = r["hand"], r["optimal"]
+    gait, cmp = full_order_gait(r["mid"])
+    full, pred = cmp["full"], cmp["predicted"]
+    ratio = opt["cost"] / hand["cost"]
+    return [
+        CheckResult("walkers.fivelink.ipopt_converged", MODEL,
+                    f"fivelink design by IPOPT: return status (cost {opt['cost']:.1f} vs hand "
+                    f"{hand['cost']:.1f} (N m)^2 s / m, max |u| {opt['u_max']:.1f} vs "
+                    f"{hand['u_max']:.1f} N m; error: cost ratio, passes < 1)", r["status"],
+                    "Solve_Succeeded", ratio if r["status"] == "Solve_Succeeded" else 9.9, 1.0),
+        CheckResult("walkers.fivelink.ipopt_full_multiplier", MODEL,
+                    "fivelink, optimised design: dominant multiplier of the full 10-state stride "
+                    "map (AD) vs the zero dynamics' delta^2 Phi optimised on", full["multiplier"],
+                    pred["multiplier"], abs(full["multiplier"] - pred["multiplier"]), 1e-7),
+        CheckResult("walkers.fivelink.ipopt_full_cost", MODEL,
+                    "fivelink, optimised design: torque cost of the simulated full-order stride vs "
+                    "IPOPT's objective on the zero dynamics (relative difference)", full["cost"],
+                    pred["cost"], abs(full["cost"] / pred["cost"] - 1), 1e-3),
+        CheckResult("walkers.fivelink.ipopt_full_period", MODEL,
+                    "fivelink, optimised design: stride time of the full-order gait vs the "
+                    "hand design's (the speed constraint)", full["period"], hand["period"],
+                    abs(full["period"] - hand["period"]), 1e-6),
+        CheckResult("walkers.fivelink.ipopt_full_torque", MODEL,
+                    f"fivelink, optimised design: max |u| of the full-order stride vs the "
+                    f"prediction (limit {LIMITS['u_max']:g} N m)", full["u_max"], pred["u_max"],
+                    abs(full["u_max"] - pred["u_max"]), 1e-3),
+        CheckResult("walkers.fivelink.hzd_multiplier_invariance", MODEL,
+                    "fivelink: zero-dynamics multiplier of the optimised vs the hand design "
+                    "(HZD: delta_zero^2 depends only on the impact posture and velocity, not "
+                    "on the mid-stride shape)", opt["multiplier"], hand["multiplier"],
+                    abs(opt["multiplier"] - hand["multiplier"]), 1e-7),
+    ]

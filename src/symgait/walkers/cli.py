@@ -88,6 +88,31 @@ def cmd_continue(args: argparse.Namespace) -> int:
     return 0 if rows else 2
 
 
+def cmd_design(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from symgait.walkers.gaitopt import full_order_gait, optimise
+
+    if args.max_iter < 0:
+        raise InputError("--max-iter", args.max_iter, "must be an integer >= 0")
+    r = optimise(args.max_iter, period=0.0 if args.free_speed else None)
+    gait, cmp = full_order_gait(r["mid"])
+    out = {"status": r["status"], "mid_stride_column_hand": r["mid_hand"].tolist(),
+           "mid_stride_column": r["mid"].tolist(), "hand": r["hand"], "optimal": r["optimal"],
+           "full_order": cmp["full"], "gait": gait.as_dict()}
+    if args.json:
+        print(json.dumps(out, indent=1, default=float))
+        return 0
+    print(f"IPOPT: {r['status']}  (mid-stride Bezier column of th2..th5)")
+    print(f"  hand     {np.round(r['mid_hand'], 6).tolist()}")
+    print(f"  optimal  {np.round(r['mid'], 6).tolist()}")
+    for key, unit in (("cost", "(N m)^2 s/m"), ("u_max", "N m"), ("period", "s"),
+                      ("clearance", "m"), ("multiplier", "")):
+        print(f"  {key:<10s} hand {r['hand'][key]:12.6g}   optimal {r['optimal'][key]:12.6g}"
+              f"   full-order {cmp['full'].get(key, float('nan')):12.6g} {unit}")
+    return 0
+
+
 def cmd_codegen(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -105,7 +130,7 @@ def cmd_codegen(args: argparse.Namespace) -> int:
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait walker {floquet,strides,continue,codegen}``."""
+    """Register ``symgait walker {floquet,strides,continue,design,codegen}``."""
     w = subparsers.add_parser("walker", help="walking models with exact Floquet multipliers")
     ws = w.add_subparsers(dest="walker_command", metavar="SUBCOMMAND")
     w.set_defaults(func=lambda a: (w.print_help(), 0)[1])
@@ -139,6 +164,14 @@ def add_cli(subparsers: Any) -> None:
     c.add_argument("--json", action="store_true")
     c.add_argument("--quiet", action="store_true")
     c.set_defaults(func=cmd_continue)
+
+    d = ws.add_parser("design", help="five-link biped: optimise the virtual constraints with "
+                      "IPOPT (minimum torque per distance) and check the full-order gait")
+    d.add_argument("--free-speed", action="store_true",
+                   help="let the stride time change (default: the hand design's speed)")
+    d.add_argument("--max-iter", type=int, default=200, help="IPOPT iteration limit")
+    d.add_argument("--json", action="store_true")
+    d.set_defaults(func=cmd_design)
 
     g = ws.add_parser("codegen", help="write the C source of the stride map and its Jacobian")
     g.add_argument("--model", required=True, choices=_MODELS)

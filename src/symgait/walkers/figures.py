@@ -132,8 +132,31 @@ def report_markdown(outdir: Path, full: bool) -> str:
         mu = ", ".join(f"{z.real:.6f}{z.imag:+.6f}i" for z in g.multipliers)
         lines.append(f"| {model} | {g.params['gamma']:.6g} | {fp} | {g.period:.6f} | {mu} |")
     lines += ["", "![gait](walkers_gait.png)", "", "![multipliers](walkers_multipliers.png)", ""]
+    lines += design_table()
     lines += estimator_tables(reps=200 if full else 40)
     return "\n".join(lines)
+
+
+def design_table() -> list[str]:
+    """The five-link biped's hand design beside the IPOPT designs (same and free speed)."""
+    from symgait.walkers.gaitopt import full_order_gait, optimise
+
+    lines = ["### Five-link gait design by IPOPT (`symgait walker design`)", "",
+             "| design | mid-stride column | IPOPT | cost (N m)^2 s/m | max abs u (N m) | "
+             "stride (s) | multiplier (zero dynamics / full order) |",
+             "|---|---|---|---|---|---|---|"]
+    same = optimise()
+    rows = [("hand", same["mid_hand"], "-", same["hand"]), ("same speed", same["mid"],
+                                                             same["status"], same["optimal"])]
+    free = optimise(period=0.0)
+    rows.append(("free speed", free["mid"], free["status"], free["optimal"]))
+    for name, mid, status, val in rows:
+        _, cmp = full_order_gait(mid)
+        col = ", ".join(f"{v:.4f}" for v in mid)
+        lines.append(f"| {name} | {col} | {status} | {val['cost']:.1f} | {val['u_max']:.1f} | "
+                     f"{val['period']:.4f} | {val['multiplier']:.7f} / "
+                     f"{cmp['full']['multiplier']:.7f} |")
+    return lines + [""]
 
 
 #: Numbers of strides of the estimator tables.  The five-link state is 10-D: a VAR(1)

@@ -249,9 +249,13 @@ def design() -> dict[str, Any]:
     return {"alpha": alpha, "theta_plus": float(c @ R @ qm), "theta_minus": float(c @ qm)}
 
 
-@functools.lru_cache(maxsize=1)
-def stride_functions() -> tuple[Any, Any, Any]:
+@functools.lru_cache(maxsize=4)
+def stride_functions(alpha: tuple[tuple[float, ...], ...] | None = None) -> tuple[Any, Any, Any]:
     """``(f, impact, guard)`` CasADi functions of ``(x, p)`` for the stride map.
+
+    ``alpha`` (rows of Bezier coefficients, as a tuple of tuples) replaces the
+    hand design's (:func:`design`; same phase range), e.g. an optimised
+    design of :mod:`symgait.walkers.gaitopt`.
 
     ``p = (gamma,)``: the ground slope (descending in ``+x``); gravity is
     vertical, only the guard depends on ``gamma``.  The guard outputs are
@@ -265,8 +269,9 @@ def stride_functions() -> tuple[Any, Any, Any]:
     from symgait.walkers.hzd import closed_loop
 
     ol, d = open_loop(), design()
+    a = d["alpha"] if alpha is None else np.array(alpha, dtype=float)
     f = closed_loop(ol["M"], ol["h"], ol["B"], np.array(H0, float), np.array(C_PHASE),
-                    d["alpha"], d["theta_plus"], d["theta_minus"], EPS)
+                    a, d["theta_plus"], d["theta_minus"], EPS)
     x, p = ca.MX.sym("x", 10), ca.MX.sym("p", 1)
     xp = ol["impact"](x)
     # the impact with its row-major Jacobian, the guard single-output, as for the passive walkers

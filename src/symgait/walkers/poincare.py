@@ -118,16 +118,23 @@ class StrideMap:
         exists); ``"casadi"``: CasADi's virtual machine.
     ds : DerivationSet, optional
         The walkers' derivation (default: the cached one).
+    functions : tuple, optional
+        ``(f, impact, guard)`` replacing the model's (the five-link biped
+        under another controller design); CasADi's virtual machine is used.
     """
 
-    def __init__(self, model: str, backend: str = "auto", ds: Any = None) -> None:
+    def __init__(self, model: str, backend: str = "auto", ds: Any = None,
+                 functions: tuple[Any, Any, Any] | None = None) -> None:
         import casadi as ca
 
         from symgait.codegen.casadi_bridge import casadi_function
         from symgait.models import derivation
 
         self.info = model_info(model)
-        if model == "fivelink":  # a controlled walker, from its own cached derivation
+        if functions is not None:
+            f, imp, grd = functions
+            backend = "casadi"
+        elif model == "fivelink":  # a controlled walker, from its own cached derivation
             from symgait.walkers.fivelink import stride_functions
 
             f, imp, grd = stride_functions()
