@@ -65,7 +65,7 @@ def _cc() -> str:
     return cc
 
 
-@pytest.mark.parametrize("model", ["simplest", "compass"])
+@pytest.mark.parametrize("model", ["simplest", "compass", "fivelink"])
 def test_generated_stride_c_matches_find_gait(model, tmp_path):
     from symgait.walkers.poincare import find_gait, stride_map
 
@@ -98,7 +98,8 @@ def test_generated_stride_c_matches_find_gait(model, tmp_path):
 
 def test_generated_stride_c_is_warning_free(tmp_path):
     cc = _cc()
-    for name in ("walkers_simplest_coarse.c", "walkers_compass_event.c"):
+    for name in ("walkers_simplest_coarse.c", "walkers_compass_event.c",
+                 "walkers_fivelink_impact.c", "walkers_fivelink_dynamics.c"):
         subprocess.run([cc, "-O2", "-Wall", "-Wextra", "-Werror", "-c", str(C_DIR / name),
                         "-o", str(tmp_path / (name + ".o"))], check=True)
 
@@ -107,8 +108,10 @@ def test_derive_writes_stride_c_through_extra_files():
     from symgait.derive import derive_files
 
     files = derive_files(["walkers"], progress=False)
-    for m in ("simplest", "compass"):
-        for key in ("coarse", "event", "stride"):
+    keys = {m: ("coarse", "event", "stride") for m in ("simplest", "compass")}
+    keys["fivelink"] = ("coarse", "event", "stride", "dynamics", "impact", "guard")
+    for m, ks in keys.items():
+        for key in ks:
             for ext in ("c", "h"):
                 rel = f"derivations/walkers/c/walkers_{m}_{key}.{ext}"
                 assert files[rel] == Path(project_root(), rel).read_text()

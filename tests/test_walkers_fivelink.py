@@ -208,11 +208,11 @@ def test_zero_dynamics_multiplier_does_not_depend_on_the_mid_stride_shape(delta)
     """HZD law: the restricted Poincare map is zeta -> delta_zero^2 zeta - V, so its slope
     depends only on the impact posture and velocity (Westervelt et al. 2003), not on the
     mid-stride Bezier column; and it equals the full-order dominant multiplier."""
-    from symgait.walkers.gaitopt import _evaluate, optimise
+    from symgait.walkers.gaitopt import evaluate, optimise
 
     hand = optimise(max_iter=0)
     mid = hand["mid_hand"] + np.array(delta)
-    val = _evaluate(mid)
+    val = evaluate(mid)
     assert val["multiplier"] == pytest.approx(hand["hand"]["multiplier"], abs=1e-7)
 
 

@@ -171,7 +171,19 @@ def orbit(mid: Any) -> dict[str, Any]:
             "period": period, "speed_plus": ca.sqrt(w0)}
 
 
-def _evaluate(mid: np.ndarray) -> dict[str, float]:
+def evaluate(mid: np.ndarray) -> dict[str, float]:
+    """Zero-dynamics orbit values of the design with mid-stride column ``mid`` (numbers).
+
+    Keys as :func:`orbit` (``u_max`` in N m instead of ``u_max2``) plus
+    ``w_min`` (smallest ``s'^2``) and ``margin_min`` (smallest height above the
+    clearance envelope; < 0: the foot dips below it).
+
+    Examples
+    --------
+    >>> v = evaluate([0.05, -0.1, 0.7, -0.7])  # the hand design
+    >>> round(v["period"], 4), round(v["u_max"], 1)
+    (0.3554, 114.9)
+    """
     import casadi as ca
 
     m = ca.MX.sym("mid", 4)
@@ -211,7 +223,7 @@ def optimise(max_iter: int = 200, limits: dict[str, float] | None = None,
 
     lim = {**LIMITS, **(limits or {})}
     mid0 = np.asarray(_model()["design"]["alpha"][:, 2], float)
-    hand = _evaluate(mid0)
+    hand = evaluate(mid0)
     if max_iter == 0:
         return {"hand": hand, "optimal": hand, "mid_hand": mid0, "mid": mid0, "status": "none"}
     m = ca.MX.sym("mid", 4)
@@ -228,7 +240,7 @@ def optimise(max_iter: int = 200, limits: dict[str, float] | None = None,
                         "ipopt.max_iter": int(max_iter), "ipopt.tol": 1e-10})
     sol = solver(x0=mid0, lbx=mid0 - 1.5, ubx=mid0 + 1.5, lbg=lbg, ubg=ubg)
     mid = np.asarray(sol["x"]).ravel()
-    return {"hand": hand, "optimal": _evaluate(mid), "mid_hand": mid0, "mid": mid,
+    return {"hand": hand, "optimal": evaluate(mid), "mid_hand": mid0, "mid": mid,
             "status": solver.stats()["return_status"]}
 
 
@@ -250,7 +262,7 @@ def full_order_gait(mid: np.ndarray) -> tuple[Any, dict[str, float]]:
 
     mdl = _model()
     alpha = np.asarray(ca.DM(_alpha(ca.DM(np.asarray(mid, float)))))
-    pred = _evaluate(mid)
+    pred = evaluate(mid)
     _, h1, _ = _bernstein(alpha, 0.0)
     q1 = mdl["A_inv"] @ np.concatenate([np.ravel(h1), [mdl["dth"]]])
     q_plus = np.array(fl.RELABEL, float) @ fl.q_minus()
