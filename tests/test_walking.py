@@ -10,7 +10,7 @@ import sys
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import assume, given
+from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
 from symgait.models import derivation
@@ -73,16 +73,42 @@ def test_closed_form_basin_matches_simulation(p, seed):
     rng = np.random.default_rng(seed)
     fp = np.array(b["fixed_point"])
     X = fp + rng.normal(size=(4000, 3)) * [0.05, 0.3, 0.3]
-    sim = viable_mask(step_map("positional", p), X, [0.0], [p.w_max], 80)
+    # an empty basin with D* near 1 empties only after b["steps"] steps (e.g. 89 for
+    # _params(2.0, 0.5, 0.9765625, 0.015625, 0.984375)): simulate at least that long
+    sim = viable_mask(step_map("positional", p), X, [0.0], [p.w_max], max(80, b["steps"]))
     assert np.array_equal(recoverable("positional", p, X), sim)
 
 
+def _step2_cut_margin(p, b):
+    """Distance (in width, relative to w_max) of the step-2 width bounds from cutting the
+    set of steps 0 and 1 (non-empty basin): over that set w_1 covers (0, w_max), and
+    w_2 - w* = D* (w_1 - w*), so step 2 cuts iff an end of w_2's range leaves (0, w_max)."""
+    w_star, d_star = b["steady_width"], b["eigenvalues"][-1]
+    ends = [w_star + d_star * (w1 - w_star) for w1 in (0.0, p.w_max)]
+    return min(abs(e - bound) for e in ends for bound in (0.0, p.w_max)) / p.w_max
+
+
+# HiGHS "Solve error": rows C A^t nearly parallel, with the unobservable direction kept
+@example(_params(7.0, 0.75, 0.375, 0.015625, 1.0625))
+# w_max = w* (1 - D*) (D* = -1/4): the step-2 lower bound is the step-1 one
+@example(_params(2.0, 0.75, 0.375, 0.015625, 1.25))
 @given(params_st)
 def test_gilbert_tan_steps_match_closed_form(p):
     b = basin("positional", p)
+    # w_max = w* exactly: as in test_closed_form_basin_matches_simulation, a rounding of w*
+    # decides emptiness (the closed form in double precision, the LP within its tolerance)
+    assume(abs(p.w_max - b["steady_width"]) > 1e-9 * b["steady_width"])
     ad = positional_admissible(p)
     assert ad.empty == b["empty"]
-    assert ad.steps == b["steps"]
+    if not b["empty"] and _step2_cut_margin(p, b) < 1e-6:
+        # A step-2 bound ties a step-1 bound (hypothesis likes w_max = w* (1 - D*)): it cuts
+        # by less than rounding or the LP tolerance, so steps 2 and 3 describe the same set.
+        # The closed form's strict (3.45) is then decided by rounding (in the example above
+        # its exact margin is 7e-16 of w_max, false, yet true in double precision) and the
+        # LP calls a cut below its tolerance redundant.
+        assert ad.steps in (2, 3) and b["steps"] in (2, 3)
+    else:
+        assert ad.steps == b["steps"]
 
 
 @given(st.floats(-0.95, 0.95), st.floats(-0.95, 0.95), st.floats(-2, 2), st.floats(-2, 2),
@@ -94,6 +120,10 @@ def test_gilbert_tan_general_map_against_brute_force(l1, l2, c1, c2, ub, seed):
     A = Q @ np.diag([l1, l2]) @ Q.T
     c = np.array([c1, c2]) * 0.1
     C = np.array([[1.0, 0.5]])
+    # a steady output on a bound (e.g. A = I/2, c = (0.05, 0), ub = 0.1): outputs approach it
+    # geometrically and the simulation rounds them onto the strict bound (as for w_max = w*)
+    y_star = float(C[0] @ np.linalg.solve(np.eye(2) - A, c))
+    assume(abs(abs(y_star) - ub) > 1e-9 * ub)
     res = maximal_admissible_set(A, c, C, np.zeros(1), np.array([-ub]), np.array([ub]))
     X = rng.uniform(-3, 3, size=(3000, 2))
     from symgait.walking.maps import AffineMap

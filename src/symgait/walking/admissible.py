@@ -7,7 +7,12 @@ With ``O_t`` the states meeting the constraints of steps ``0..t``,
 Gilbert and Tan's test is: if every constraint of step ``t + 1`` is
 redundant on ``O_t`` then ``O_t = O_inf`` (the set is finitely determined).
 Redundancy of ``a.x < u`` is one LP (``max a.x`` over the closure of
-``O_t``, scipy's HiGHS); emptiness is a Chebyshev-ball LP.  The result is
+``O_t``, scipy's HiGHS); emptiness is a Chebyshev-ball LP.  The LPs are
+solved in coordinates of the observable subspace of ``(C, A)``: ``O_inf``
+is a cylinder along the unobservable one (the walking maps have one, the
+converging mode of the pendulum), and there the rows ``C A^t``, nearly
+parallel, pick up rounding that grows with ``t`` and lets HiGHS fail or
+find points of the rounded rows far out along the cylinder.  The result is
 the list of non-redundant inequalities (parallel rows merged, leading
 coefficient 1) and ``steps``: the number of steps whose constraints shape
 the set (``O_inf = R^steps`` in the thesis's notation), or, when the set is
@@ -29,6 +34,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -87,40 +93,81 @@ def _normalise(a: np.ndarray, lo: float, hi: float, tol: float) -> tuple[np.ndar
     return a2, lo2, hi2
 
 
+#: HiGHS attempts, in order, when an LP ends with neither an answer nor a certificate.
+_LP_ATTEMPTS: tuple[tuple[str, dict], ...] = (
+    ("highs", {}),
+    ("highs", {"presolve": False}),
+    ("highs-ds", {"presolve": False}),
+    ("highs-ipm", {"presolve": False}),
+)
+
+
+def _linprog(cost: np.ndarray, A_ub: np.ndarray, b_ub: np.ndarray,  # noqa: N803
+             bounds: list, accept: tuple[int, ...], what: str) -> Any:
+    """``scipy.optimize.linprog`` over :data:`_LP_ATTEMPTS` until the status is in ``accept``.
+
+    On a badly conditioned LP HiGHS's presolve can end in "Solve error"
+    (status 4) where the LP without presolve, or another HiGHS solver,
+    succeeds.  Raises ``RuntimeError`` naming ``what`` and every attempt's
+    message if none does.
+    """
+    from scipy.optimize import linprog
+
+    tried = []
+    for method, options in _LP_ATTEMPTS:
+        res = linprog(cost, A_ub=A_ub, b_ub=b_ub, bounds=bounds, method=method,
+                      options=options)
+        if res.status in accept:
+            return res
+        tried.append(f"{method}{' (no presolve)' if options else ''}: {res.message}")
+    raise RuntimeError(f"LP failed ({what}: {A_ub.shape[0]} constraints, {A_ub.shape[1]} "
+                       "variables) with every HiGHS method: " + "; ".join(tried))
+
+
 class _Rows:
-    """Half-spaces ``G x <= h`` (closure of the open set) with LP helpers."""
+    """Half-spaces ``G x <= h`` (closure of the open set) with LP helpers.
+
+    Rows are stored scaled to ``|g| = 1`` (the same half-spaces, better
+    conditioned LPs: the rows ``C A^t`` grow or shrink geometrically with
+    ``t``); ``scale`` keeps each row's original norm.  Objectives of
+    :meth:`sup` are scaled the same way.
+    """
 
     def __init__(self, dim: int, tol: float) -> None:
         self.G = np.zeros((0, dim))
         self.h = np.zeros(0)
+        self.scale = np.zeros(0)
         self.tol = tol
         self.lps = 0
 
     def add(self, g: np.ndarray, h: float) -> None:
-        self.G = np.vstack([self.G, g])
-        self.h = np.append(self.h, h)
+        s = float(np.linalg.norm(g))
+        self.G = np.vstack([self.G, g / s])
+        self.h = np.append(self.h, h / s)
+        self.scale = np.append(self.scale, s)
+
+    def delete(self, i: int) -> None:
+        """Drop row ``i``."""
+        self.G = np.delete(self.G, i, axis=0)
+        self.h = np.delete(self.h, i)
+        self.scale = np.delete(self.scale, i)
 
     def sup(self, a: np.ndarray, skip: int | None = None) -> float:
         """sup a.x over {G x <= h} (inf if unbounded); ``skip`` omits one row."""
-        from scipy.optimize import linprog
-
         G, h = self.G, self.h
         if skip is not None:
             G, h = np.delete(G, skip, axis=0), np.delete(h, skip)
         self.lps += 1
-        if G.shape[0] == 0:
-            return math.inf if np.any(a != 0) else 0.0
-        res = linprog(-a, A_ub=G, b_ub=h, bounds=[(None, None)] * len(a), method="highs")
+        s = float(np.linalg.norm(a))
+        if G.shape[0] == 0 or s == 0.0:
+            return math.inf if s > 0.0 else 0.0
+        res = _linprog(-a / s, G, h, [(None, None)] * len(a), (0, 3), "sup of a.x")
         if res.status == 3:
             return math.inf
-        if res.status != 0:
-            raise RuntimeError(f"LP failed: {res.message}")
-        return float(-res.fun)
+        return float(-res.fun) * s
 
     def interior_radius(self) -> float:
         """Largest r <= 1 such that a ball of radius r fits (0 means empty or flat)."""
-        from scipy.optimize import linprog
-
         if self.G.shape[0] == 0:
             return 1.0
         norms = np.linalg.norm(self.G, axis=1)
@@ -129,13 +176,28 @@ class _Rows:
         cost = np.zeros(dim + 1)
         cost[-1] = -1.0
         self.lps += 1
-        res = linprog(cost, A_ub=A_ub, b_ub=self.h, bounds=[(None, None)] * dim + [(None, 1.0)],
-                      method="highs")
+        res = _linprog(cost, A_ub, self.h, [(None, None)] * dim + [(None, 1.0)], (0, 2),
+                       "Chebyshev ball")
         if res.status == 2:
             return 0.0
-        if res.status != 0:
-            raise RuntimeError(f"LP failed: {res.message}")
         return float(res.x[-1])
+
+
+def _observable_basis(A: np.ndarray, C: np.ndarray, tol: float) -> np.ndarray:  # noqa: N803
+    """Orthonormal basis (columns) of the observable subspace of ``(C, A)``.
+
+    The row space of ``[C; C A; ...; C A^{n-1}]``: right singular vectors
+    whose singular value exceeds ``tol`` times the largest.
+    """
+    n = A.shape[0]
+    blocks, M = [], C
+    for _ in range(n):
+        blocks.append(M)
+        M = M @ A
+    _, sv, vt = np.linalg.svd(np.vstack(blocks))
+    if sv.size == 0 or sv[0] == 0.0:
+        return np.zeros((n, 0))
+    return vt[: int(np.sum(sv > tol * sv[0]))].T
 
 
 def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.ndarray,  # noqa: N803
@@ -154,7 +216,8 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
     max_steps : int
         Give up (``finitely_determined = False``) after this many steps.
     tol : float
-        LP tolerance, relative to the size of the bounds.
+        LP tolerance, relative to the size of the bounds; also the relative
+        rank tolerance of the observability matrix.
 
     Returns
     -------
@@ -171,12 +234,13 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
     n = A.shape[0]
     fin = np.concatenate([np.abs(lo[np.isfinite(lo)]), np.abs(hi[np.isfinite(hi)]), [1.0]])
     atol = tol * float(np.max(fin))
-    rows = _Rows(n, atol)
-    P = np.eye(n)  # A^t
+    V = _observable_basis(A, C, tol)  # x = V y + (unobservable part, seen by no output)
+    A_obs = V.T @ A @ V
+    rows = _Rows(V.shape[1], atol)
+    M = C @ V  # C A^t on the observable coordinates y
     q = np.zeros(n)  # sum_{i<t} A^i c
     history: list[int] = []
     for t in range(max_steps + 1):
-        M = C @ P
         off = C @ q + d
         new = []
         for j in range(C.shape[0]):
@@ -196,28 +260,31 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
             kept = [(g, h) for g, h in new if rows.sup(g) > h + atol]
         history.append(len(kept))
         if t > 0 and not kept:
-            ineq = _prune(rows, atol)
+            ineq = _prune(rows, atol, V)
             return AdmissibleSet(ineq, t, False, True, rows.lps, history)
         for g, h in kept:
             rows.add(g, h)
         if rows.interior_radius() <= atol:
             return AdmissibleSet([], t + 1, True, True, rows.lps, history)
-        P = A @ P
+        M = M @ A_obs
         q = A @ q + c
-    return AdmissibleSet(_prune(rows, atol), None, False, False, rows.lps, history)
+    return AdmissibleSet(_prune(rows, atol, V), None, False, False, rows.lps, history)
 
 
-def _prune(rows: _Rows, atol: float) -> list[Inequality]:
-    """Drop redundant half-spaces, then merge parallel ones into two-sided inequalities."""
+def _prune(rows: _Rows, atol: float, V: np.ndarray) -> list[Inequality]:  # noqa: N803
+    """Drop redundant half-spaces, then merge parallel ones into two-sided inequalities.
+
+    ``V`` maps the rows back from observable coordinates (``a = g V^T``).
+    """
     i = 0
-    while i < rows.G.shape[0]:
-        if rows.G.shape[0] > 1 and rows.sup(rows.G[i], skip=i) <= rows.h[i] + atol:
-            rows.G = np.delete(rows.G, i, axis=0)
-            rows.h = np.delete(rows.h, i)
+    while i < rows.G.shape[0]:  # rows have |g| = 1: atol (output units) becomes atol / scale
+        if rows.G.shape[0] > 1 and (rows.sup(rows.G[i], skip=i)
+                                    <= rows.h[i] + atol / rows.scale[i]):
+            rows.delete(i)
         else:
             i += 1
     merged: list[list] = []
-    for g, h in zip(rows.G, rows.h, strict=True):
+    for g, h in zip(rows.G @ V.T, rows.h, strict=True):
         nrm = _normalise(g, -math.inf, h, 1e-12)
         assert nrm is not None
         a, lo_, hi_ = nrm
