@@ -16,63 +16,13 @@ from symgait.bench import median_time, row
 
 
 def _scipy_stride_and_jac(model: str, x: np.ndarray, params: dict) -> np.ndarray:
-    from scipy.integrate import solve_ivp
+    """The baseline: one SciPy stride (tolerance 1e-10) and n more for forward differences."""
+    from symgait.walkers.checks import scipy_stride
 
-    from symgait.walkers import checks as c
-
-    if model == "fivelink":
-        from symgait.walkers.fivelink import stride_functions
-
-        f, imp_f, grd = stride_functions()
-        gam = params["gamma"]
-
-        def rhs(t, y):
-            return np.asarray(f(y, gam)[0]).ravel()
-
-        def imp(y):
-            return np.asarray(imp_f(y, gam)[0]).ravel()
-
-        def ev(t, y):
-            return float(np.asarray(grd(y, gam))[0, 0])
-
-        t_min, t_max = 0.05, 1.0
-    elif model == "simplest":
-        gam = params["gamma"]
-
-        def rhs(t, y):
-            return c.simplest_referee_rhs(y, gam)
-
-        def imp(y):
-            return c.simplest_referee_impact(y, gam)
-
-        def ev(t, y):
-            return y[1] - 2 * y[0]
-
-        t_min, t_max = 1.0, 12.0
-    else:
-        gam = params["gamma"]
-
-        def rhs(t, y):
-            return c.compass_referee_rhs(y, params)
-
-        def imp(y):
-            return c.compass_referee_impact(y, params)
-
-        def ev(t, y):
-            return -(y[0] + y[1] + 2 * gam)
-
-        t_min, t_max = 0.05, 3.0
-    ev.direction, ev.terminal = 1, True
-
-    def P(z):
-        s1 = solve_ivp(rhs, (0, t_min), z, method="DOP853", rtol=1e-10, atol=1e-10)
-        s = solve_ivp(rhs, (t_min, t_max), s1.y[:, -1], method="DOP853", rtol=1e-10,
-                      atol=1e-10, events=ev)
-        return imp(s.y_events[0][0])
-
-    p0 = P(x)
+    P = scipy_stride(model, params, 1e-10)
+    p0 = P(x)[0]
     h = 1e-7
-    return np.column_stack([(P(x + h * e) - p0) / h for e in np.eye(len(x))])
+    return np.column_stack([(P(x + h * e)[0] - p0) / h for e in np.eye(len(x))])
 
 
 def run(quick: bool) -> list[dict]:

@@ -29,6 +29,7 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -105,13 +106,34 @@ def compass_referee_impact(x: np.ndarray, p: dict) -> np.ndarray:
     return np.array([x[1], x[0], sol[1], sol[0]])
 
 
-def referee_gait(model: str, params: dict, guess: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Fixed point and multipliers by SciPy (DOP853 + events, fsolve, central differences)."""
-    from scipy.integrate import solve_ivp
-    from scipy.optimize import fsolve
+def scipy_stride(model: str, params: dict, tol: float = 1e-13) -> Any:
+    """One stride by SciPy: ``P(x) -> (x_next, T, x_minus)`` (DOP853 + event location).
 
-    if model == "simplest":
-        gam = params["gamma"]
+    The passive walkers run on the hand-typed equations and impacts above; the
+    five-link biped on its compiled closed-loop field (the controller is a
+    design, not a law of physics to be re-derived) with its guard and impact.
+    The heel strike is the first upward zero of the guard after ``t_min``.
+    The one SciPy stride of the checks and of the benchmark baseline.
+    """
+    from scipy.integrate import solve_ivp
+
+    gam = params["gamma"]
+    if model == "fivelink":
+        from symgait.walkers.fivelink import stride_functions
+
+        f, imp_f, grd = stride_functions()
+
+        def rhs(t: float, y: np.ndarray) -> np.ndarray:
+            return np.asarray(f(y, gam)[0]).ravel()
+
+        def impact(y: np.ndarray) -> np.ndarray:
+            return np.asarray(imp_f(y, gam)[0]).ravel()
+
+        def ev(t: float, y: np.ndarray) -> float:
+            return float(np.asarray(grd(y, gam))[0, 0])
+
+        t_min, t_max = 0.1, 1.0
+    elif model == "simplest":
 
         def rhs(t: float, y: np.ndarray) -> np.ndarray:
             return simplest_referee_rhs(y, gam)
@@ -124,7 +146,6 @@ def referee_gait(model: str, params: dict, guess: np.ndarray) -> tuple[np.ndarra
 
         t_min, t_max = 1.0, 12.0
     else:
-        gam = params["gamma"]
 
         def rhs(t: float, y: np.ndarray) -> np.ndarray:
             return compass_referee_rhs(y, params)
@@ -138,19 +159,32 @@ def referee_gait(model: str, params: dict, guess: np.ndarray) -> tuple[np.ndarra
         t_min, t_max = 0.05, 3.0
     ev.direction = 1  # type: ignore[attr-defined]
     ev.terminal = True  # type: ignore[attr-defined]
-    opts = dict(method="DOP853", rtol=1e-13, atol=1e-13)
+    opts = dict(method="DOP853", rtol=tol, atol=tol)
 
-    def P(x: np.ndarray) -> np.ndarray:
+    def P(x: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
         s1 = solve_ivp(rhs, (0.0, t_min), x, **opts)
         s = solve_ivp(rhs, (t_min, t_max), s1.y[:, -1], events=ev, **opts)
-        return impact(s.y_events[0][0])
+        xm = s.y_events[0][0]
+        return impact(xm), float(s.t_events[0][0]), xm
 
-    xs = fsolve(lambda z: P(z) - z, guess, xtol=1e-13)
-    h = 1e-6
-    J = np.column_stack([(P(xs + h * e) - P(xs - h * e)) / (2 * h) for e in np.eye(len(xs))])
+    P.rhs, P.guard = rhs, ev  # type: ignore[attr-defined]
+    return P
+
+
+def referee_gait(model: str, params: dict, guess: np.ndarray, tol: float = 1e-13
+                 ) -> tuple[np.ndarray, np.ndarray, float]:
+    """Fixed point, multipliers and period by SciPy (:func:`scipy_stride`, fsolve, central
+    differences)."""
+    from scipy.optimize import fsolve
+
     from symgait.walkers.poincare import sorted_eigvals
 
-    return xs, sorted_eigvals(J)
+    P = scipy_stride(model, params, tol)
+    xs = fsolve(lambda z: P(z)[0] - z, guess, xtol=tol)
+    h = 1e-6
+    J = np.column_stack([(P(xs + h * e)[0] - P(xs - h * e)[0]) / (2 * h)
+                         for e in np.eye(len(xs))])
+    return xs, sorted_eigvals(J), P(xs)[1]
 
 
 # ----------------------------------------------------------------- checks
@@ -178,7 +212,7 @@ def simplest_published_gait() -> list[CheckResult]:
                            "short-period gait (theta*, thetadot*) at gamma=0.009 vs Garcia et al.",
                            f"{sg.fixed_point[0]:.12f}", f"{s.PUBLISHED_SHORT_THETA:.12f}",
                            err, 1e-8))
-    xs, ev = referee_gait("simplest", sg.params, sg.fixed_point + 1e-5)
+    xs, ev, _ = referee_gait("simplest", sg.params, sg.fixed_point + 1e-5)
     out.append(CheckResult("walkers.simplest.scipy_short_multipliers", MODEL,
                            "short-period gait multipliers, AD vs SciPy DOP853 + central "
                            "differences (max abs difference)", str(np.round(sg.multipliers[:2], 6)),
@@ -191,7 +225,7 @@ def _referee_check(model: str, params: dict | None) -> list[CheckResult]:
     from symgait.walkers.poincare import find_gait
 
     g = find_gait(model, params)
-    xs, ev = referee_gait(model, g.params, g.fixed_point + 1e-4)
+    xs, ev, _ = referee_gait(model, g.params, g.fixed_point + 1e-4)
     out = [CheckResult(f"walkers.{model}.scipy_fixed_point", MODEL,
                        f"{model}: fixed point, compiled RK4 + AD vs SciPy DOP853 on hand-typed "
                        "equations (max abs difference)", str(np.round(g.fixed_point, 8)),

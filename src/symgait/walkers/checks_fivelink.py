@@ -103,50 +103,14 @@ def fivelink_impact() -> CheckResult:
                        err, 1e-10)
 
 
-def referee_gait(guess: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
-    """Fixed point, multipliers and period by SciPy (DOP853 + events, fsolve, differences).
-
-    The closed-loop vector field is the compiled one (the controller is
-    a design, not a law of physics to be re-derived); integration, event
-    location, Newton and the Jacobian are SciPy's.
-    """
-    from scipy.integrate import solve_ivp
-    from scipy.optimize import fsolve
-
-    from symgait.walkers.fivelink import stride_functions
-    from symgait.walkers.poincare import sorted_eigvals
-
-    f, imp, grd = stride_functions()
-
-    def rhs(t: float, y: np.ndarray) -> np.ndarray:
-        return np.asarray(f(y, 0.0)[0]).ravel()
-
-    def ev(t: float, y: np.ndarray) -> float:
-        return float(np.asarray(grd(y, 0.0))[0, 0])
-
-    ev.direction = 1  # type: ignore[attr-defined]
-    ev.terminal = True  # type: ignore[attr-defined]
-    opts = dict(method="DOP853", rtol=1e-12, atol=1e-12)
-
-    def P(x: np.ndarray) -> tuple[np.ndarray, float]:
-        s1 = solve_ivp(rhs, (0.0, 0.1), x, **opts)
-        s = solve_ivp(rhs, (0.1, 1.0), s1.y[:, -1], events=ev, **opts)
-        return np.asarray(imp(s.y_events[0][0], 0.0)[0]).ravel(), float(s.t_events[0][0])
-
-    xs = fsolve(lambda z: P(z)[0] - z, guess, xtol=1e-12)
-    h = 1e-6
-    J = np.column_stack([(P(xs + h * e)[0] - P(xs - h * e)[0]) / (2 * h)
-                         for e in np.eye(len(xs))])
-    return xs, sorted_eigvals(J), P(xs)[1]
-
-
 @check(MODEL)
 def fivelink_scipy_referee() -> list[CheckResult]:
     """Gait of the five-link biped: compiled RK4 + AD vs SciPy DOP853 + differences."""
+    from symgait.walkers.checks import referee_gait
     from symgait.walkers.poincare import find_gait
 
     g = find_gait("fivelink")
-    xs, ev, T = referee_gait(g.fixed_point + 1e-4)
+    xs, ev, T = referee_gait("fivelink", g.params, g.fixed_point + 1e-4, tol=1e-12)
     return [
         CheckResult("walkers.fivelink.scipy_fixed_point", MODEL,
                     "fivelink: fixed point, compiled RK4 + AD Newton vs SciPy DOP853 + fsolve "
@@ -309,10 +273,8 @@ def fivelink_downhill_grazing() -> list[CheckResult]:
     """Downhill the five-link family ends at a grazing heel strike: the swing foot's approach
     speed at the strike falls towards zero along the family; SciPy's event location on the
     same closed-loop field gives the same speed at the last gait found."""
-    from scipy.integrate import solve_ivp
-
+    from symgait.walkers.checks import scipy_stride
     from symgait.walkers.continuation import continue_gait, family_end, strike_rate
-    from symgait.walkers.fivelink import stride_functions
     from symgait.walkers.poincare import find_gait
 
     fam = continue_gait("fivelink", np.linspace(0.0, 0.006, 7))
@@ -326,28 +288,11 @@ def fivelink_downhill_grazing() -> list[CheckResult]:
                        "< 0.5)", end.kind, "grazing",
                        end.strike_rate / end.strike_rate_start if end.kind == "grazing" else 1.0,
                        0.5)]
-    gait = end.gait
-    f, _, grd = stride_functions()
-    gam = end.gamma
-
-    def g(y: np.ndarray) -> float:
-        return float(np.asarray(grd(y, gam))[0, 0])
-
-    def rhs(t: float, y: np.ndarray) -> np.ndarray:
-        return np.asarray(f(y, gam)[0]).ravel()
-
-    def ev(t: float, y: np.ndarray) -> float:
-        return g(y)
-
-    ev.direction = 1  # type: ignore[attr-defined]
-    ev.terminal = True  # type: ignore[attr-defined]
-    opts = dict(method="DOP853", rtol=1e-12, atol=1e-12)
-    s1 = solve_ivp(rhs, (0.0, 0.1), gait.fixed_point, **opts)
-    s = solve_ivp(rhs, (0.1, 1.0), s1.y[:, -1], events=ev, **opts)
-    ye = s.y_events[0][0]
+    P = scipy_stride("fivelink", end.gait.params, 1e-12)
+    _, _, ye = P(end.gait.fixed_point)
     h = 1e-6
-    fe = rhs(0.0, ye)
-    rate = (g(ye + h * fe) - g(ye - h * fe)) / (2 * h)
+    fe = P.rhs(0.0, ye)
+    rate = (P.guard(0.0, ye + h * fe) - P.guard(0.0, ye - h * fe)) / (2 * h)
     out.append(CheckResult("walkers.fivelink.downhill_strike_rate", MODEL,
                            "fivelink at the downhill end: strike rate dg/dt, RK4 event (AD) vs "
                            "SciPy DOP853 event + central difference along the flow (abs "
