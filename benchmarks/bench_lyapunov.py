@@ -60,6 +60,7 @@ def run(quick: bool) -> list[dict]:
     assert same.n_switches == 0 and not same.events
     agree = float(np.max(np.abs(same.exponents - np.sort(lam_base)[::-1])
                          / np.abs(lam_base).min()))
+    assert agree < 1e-9, f"baseline and ours disagree ({agree:.2g}): not the same computation"
     ours = median_time(lambda: simulate(*x0, duration=T, record=False), repeats=5)
     base = median_time(lambda: _python_rk4_gs(x0, h, n_base), repeats=1)
     rows.append(row(f"lyapunov model spectrum {T:g} s, h=5e-4", ours,
@@ -70,7 +71,8 @@ def run(quick: bool) -> list[dict]:
     ours_nsfd = median_time(lambda: simulate(*x0, duration=T, record=False, scheme="nsfd"),
                             repeats=5)
     rows.append(row(f"lyapunov model spectrum {T:g} s, h=5e-4, NSFD scheme", ours_nsfd,
-                    "python RK4 + Gram-Schmidt loop", base * (T / (n_base * h))))
+                    "python RK4 + Gram-Schmidt loop (RK4, not NSFD: a scheme-for-scheme "
+                    "baseline does not exist)", base * (T / (n_base * h))))
     x = henon_series(5000)
     t_ours = median_time(lambda: series_spectrum(x, dim=2, order=2), repeats=3)
     t_nolds = median_time(lambda: nolds_lyap_e(x, emb_dim=4, matrix_dim=2), repeats=1)

@@ -80,7 +80,8 @@ def run(quick: bool) -> list[dict]:
     fc = bounds_function("casadi", False).casadi
     m = 20_000
     x = np.column_stack([th[:m], td[:m]]).T
-    cas = median_time(lambda: fc.map(m)(x, np.tile(pv[:, None], (1, m))), 3) * n / m
+    fmap, pm = fc.map(m), np.tile(pv[:, None], (1, m))  # built outside the timed call
+    cas = median_time(lambda: fmap(x, pm), 3) * n / m
     rows.append(row(f"standing torque bounds, {n} states (compiled C batch)", ours,
                     f"casadi.Function.map with DM conversion (scaled from {m})", cas))
     with tempfile.TemporaryDirectory() as tmp:

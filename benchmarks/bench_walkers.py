@@ -26,6 +26,7 @@ def _scipy_stride_and_jac(model: str, x: np.ndarray, params: dict) -> np.ndarray
 
 
 def run(quick: bool) -> list[dict]:
+    from symgait.walkers.checks import scipy_stride
     from symgait.walkers.poincare import find_gait, parameter_vector, stride_map
 
     rows = []
@@ -45,6 +46,8 @@ def run(quick: bool) -> list[dict]:
                         backend=sm.backend))
         # one stride without the Jacobian
         ours1 = median_time(lambda sm=sm, x=x, p=p: sm.step_only(x, p), reps)
+        P = scipy_stride(model, g.params, 1e-10)
+        base1 = median_time(lambda P=P, x=x: P(x), reps)
         rows.append(row(f"walkers.{model}: stride only", ours1,
-                        "solve_ivp DOP853 1e-10 (one stride)", base / (len(x) + 1)))
+                        "solve_ivp DOP853 1e-10 (one stride)", base1))
     return rows

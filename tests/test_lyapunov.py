@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from symgait.errors import InputError
@@ -242,8 +242,7 @@ def test_nsfd_jump_is_identity_for_continuous_field_and_first_order_saltation(f,
     from symgait.lyapunov.saltation import saltation_matrix
 
     f_old, H = np.array(f[:2]), np.array(f[2:])
-    if abs(H @ f_old) < 0.1:
-        return
+    assume(abs(H @ f_old) >= 0.1)  # a transversal switch (the saltation formula divides by it)
     q = np.array([[1.0, 0.3], [-0.2, 0.7]])
     assert np.array_equal(nsfd_jump(q, f_old, f_old, H), q)
     f_new = f_old + eps * np.array(d)

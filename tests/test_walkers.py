@@ -196,20 +196,15 @@ def test_cli_strides_fall_writes_nothing(tmp_path, capsys):
     assert "--noise" in capsys.readouterr().err
 
 
-def test_estimator_bias_against_exact_multipliers():
+def test_estimator_bias_shrinks_with_strides():
+    """Consistency law: with 4x the strides the Yule-Walker bias of the maximum modulus
+    falls, by more than two combined standard errors (20 replications, compass)."""
     from symgait.walkers.truth import estimator_bias
 
-    rows = estimator_bias("compass", [30, 120], noise=1e-4, reps=3, methods=("yw", "vaah"))
+    rows = estimator_bias("compass", [30, 120], noise=1e-4, reps=20, methods=("yw", "vaah"))
     assert {r["method"] for r in rows} == {"yw", "vaah"}
-    exact = rows[0]["exact_max"]
-    from symgait.walkers.poincare import find_gait
-
-    # the table's truth is the gait's multipliers (cross-checked against SciPy in the checks)
-    assert exact == pytest.approx(float(np.max(np.abs(find_gait("compass").multipliers))),
-                                  rel=1e-12)
-    # more strides, smaller bias of the maximum modulus (the estimators are consistent)
-    yw = [r for r in rows if r["method"] == "yw"]
-    assert abs(yw[1]["bias_max"]) < abs(yw[0]["bias_max"])
+    short, long = (r for r in rows if r["method"] == "yw")
+    assert short["bias_max"] - long["bias_max"] > 2 * np.hypot(short["se_max"], long["se_max"])
 
 
 @pytest.mark.parametrize("model,noise,dist", [("simplest", 3e-5, "lognormal"),

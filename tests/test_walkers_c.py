@@ -8,6 +8,7 @@ CasADi's virtual machine (no generated C involved).
 
 from __future__ import annotations
 
+import os
 import subprocess
 from pathlib import Path
 
@@ -61,7 +62,9 @@ def _cc() -> str:
 
     cc = compiler()
     if cc is None:
-        pytest.skip("no C compiler")
+        if os.environ.get("CI"):
+            pytest.fail("no C compiler under CI (the generated C must be built there)")
+        pytest.skip("no C compiler (never skipped under CI)")
     return cc
 
 

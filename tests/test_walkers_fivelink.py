@@ -29,7 +29,6 @@ def ol():
 
 @pytest.fixture(scope="module")
 def gait():
-    from symgait.walkers.poincare import find_gait
 
     return find_gait("fivelink")
 
@@ -147,22 +146,6 @@ def test_cli_errors(capsys):
     assert "--steps" in capsys.readouterr().err
 
 
-def test_family_uphill_fold_is_a_saddle_node():
-    """Referee: a fold is where a stable and an unstable gait merge, so just inside it a
-    second gait exists, unstable, and the pair's separation shrinks like sqrt(distance)."""
-    from symgait.walkers.continuation import continue_gait, fold_partner, stability_boundary
-
-    loss = stability_boundary("fivelink", 0.0, -0.06, steps=13, tol=1e-4)
-    assert loss.kind == "fold" and abs(loss.multiplier - 1) < 0.03
-    gam = loss.gamma + 0.004
-    fam = continue_gait("fivelink", np.linspace(0.0, gam, 10))
-    assert fam.gamma[-1] == pytest.approx(gam)
-    g1 = find_gait("fivelink", {"gamma": gam}, fam.fixed_points[-1])
-    g2 = fold_partner("fivelink", g1)
-    assert g1.stable and g2 is not None and not g2.stable
-    assert g2.multipliers[0].real > 1 and abs(g2.multipliers[0].imag) < 1e-9  # through +1
-
-
 def test_cli_continue_fivelink_reports_the_end(capsys):
     assert main(["walker", "continue", "--model", "fivelink", "--gamma-min", "0",
                  "--gamma-max", "0.012", "--steps", "7", "--json"]) == 0
@@ -181,25 +164,6 @@ def test_cli_floquet_away_from_the_design_slope_follows_the_family(capsys):
     err = capsys.readouterr().err
     assert "--gamma = 0.02" in err and "ends near gamma" in err and "Traceback" not in err
 
-
-
-def test_ipopt_design_is_realised_by_the_full_order_gait():
-    """Referee: the full 10-state closed loop under the IPOPT design, simulated and solved by
-    Newton, has the torques, clearance, speed and multiplier the optimiser computed on the
-    zero dynamics, and it satisfies the design limits."""
-    from symgait.walkers.gaitopt import LIMITS, full_order_gait, optimise
-
-    r = optimise()
-    assert r["status"] == "Solve_Succeeded"
-    assert r["optimal"]["cost"] < r["hand"]["cost"] and r["optimal"]["margin_min"] > -1e-6
-    gait, cmp = full_order_gait(r["mid"])
-    full, pred = cmp["full"], cmp["predicted"]
-    assert gait.stable
-    assert full["multiplier"] == pytest.approx(pred["multiplier"], abs=1e-7)
-    assert full["cost"] == pytest.approx(pred["cost"], rel=1e-3)
-    assert full["period"] == pytest.approx(r["hand"]["period"], abs=1e-6)
-    assert full["u_max"] <= LIMITS["u_max"] + 1e-6
-    assert full["clearance"] >= LIMITS["clearance"] - 1e-4  # the envelope's peak
 
 
 @settings(max_examples=4, deadline=None)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -54,8 +53,6 @@ def test_c_example_matches_python(tmp_path):
     assert np.allclose(out[:, 6:], jac, rtol=1e-12, atol=0)
 
 
-@pytest.mark.skipif((shutil.which("make") is None or compiler() is None)
-                    and not os.environ.get("CI"), reason="no make/cc (never skipped under CI)")
 def test_makefile_names_the_generated_sources():
     text = (EXAMPLE / "Makefile").read_text()
     assert "-Wall -Wextra -Werror" in text and "codegen --model walking" in text

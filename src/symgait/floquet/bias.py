@@ -159,15 +159,6 @@ def var_yw_closed(m: int, d: int = 2) -> sp.Matrix:
     return C1 * Sf.inv()
 
 
-def var_burg_closed(m: int, d: int = 2) -> sp.Matrix:
-    """``C1 ((S_f + S_b)/2)^{-1}`` written out at ``M = m``."""
-    Xs = vector_symbols(m, d)
-    C1 = sum((Xs[q + 1] * Xs[q].T for q in range(m - 1)), sp.zeros(d, d))
-    Sf = sum((Xs[q] * Xs[q].T for q in range(m - 1)), sp.zeros(d, d))
-    Sb = sum((Xs[q] * Xs[q].T for q in range(1, m)), sp.zeros(d, d))
-    return C1 * ((Sf + Sb) / 2).inv()
-
-
 # ----------------------------------------------------------------------------- thesis biases
 def s11_small_n(nn: int) -> sp.Expr:
     """(S11)'s approximation at ``n = nn``, by exact expectation of (S6)'s numerator.

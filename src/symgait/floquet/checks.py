@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from symgait.floquet.tables import J_2D
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "floquet"
@@ -74,7 +75,7 @@ def peers_statsmodels() -> list[CheckResult]:
                            "statsmodels", e_burg, 1e-10))
     e_c = e_n = 0.0
     for r in range(10):
-        X = simulate([[0.2, 0.01], [0.4, 0.85]], int(rng.integers(15, 150)), 1, cov=4,
+        X = simulate(J_2D, int(rng.integers(15, 150)), 1, cov=4,
                      seed=100 + r)[0] + rng.normal(size=2)
         res_c = VAR(X).fit(1, trend="c")
         e_c = max(e_c, float(np.abs(least_squares(X) - res_c.coefs[0]).max()))
@@ -191,8 +192,6 @@ def corrected_estimators() -> list[CheckResult]:
 @check(MODEL)
 def vector_bias() -> list[CheckResult]:
     """Nicholls-Pope first-order VAR bias with dlyap's Gamma_0 against 2-D Monte Carlo."""
-    import sympy as sp
-
     from symgait.floquet import bias as B
     from symgait.floquet.estimators import least_squares, yule_walker
     from symgait.floquet.montecarlo import chunked_mean, simulate
@@ -202,7 +201,7 @@ def vector_bias() -> list[CheckResult]:
         stationary_covariance_batch,
     )
 
-    J = np.array([[0.2, 0.01], [0.4, 0.85]])
+    J = np.array(J_2D)
     G = 4 * np.eye(2)
     out = []
     g_ref = stationary_covariance(J, G)
@@ -239,7 +238,6 @@ def vector_bias() -> list[CheckResult]:
     out.append(CheckResult("floquet.var.reduces_to_1d", MODEL,
                            "matrix first-order bias with d = 1 vs the SymPy-derived 1-D forms",
                            "matrix", "sympy", err, 1e-12))
-    del sp
     return out
 
 
@@ -253,7 +251,7 @@ def moduli_and_vaah_edge_cases() -> list[CheckResult]:
 
     ds = _ds()
     exact = [float(sp.N(v)) for v in ds.expr(K + "3.16")]
-    num = sorted(np.abs(np.linalg.eigvals(np.array([[0.2, 0.01], [0.4, 0.85]]))))
+    num = sorted(np.abs(np.linalg.eigvals(np.array(J_2D))))
     out = [CheckResult("floquet.moduli_3_16", MODEL, "derived |eig(J)| of (3.15) vs numpy eig",
                        exact[1], num[1], max(abs(a - b) for a, b in zip(exact, num,
                                                                         strict=True)), 1e-12)]
@@ -287,7 +285,6 @@ def moduli_and_vaah_edge_cases() -> list[CheckResult]:
     return out
 
 
-J_2D = [[0.2, 0.01], [0.4, 0.85]]
 #: tolerance on |coverage - 0.90| with 1000 datasets: 3.5 SE (0.0095) + 0.002 for the
 #: quantile discreteness of 200 resamples
 COVER_TOL = 0.035

@@ -13,6 +13,7 @@ import numpy as np
 
 from symgait.floquet import bias as B
 from symgait.floquet.printed import M_SCALAR, M_VECTOR, SEED, lam_burg, lam_yw
+from symgait.floquet.tables import J_2D
 from symgait.symbolic.derivation import DerivationSet
 from symgait.symbolic.errata import Erratum, compare_printed
 
@@ -122,7 +123,7 @@ def simulation_errata(ds: DerivationSet, reps: int = 100_000) -> list[Erratum]:
         "almost none of the bias.",
         extra={"seed": SEED}))
     # (3.16)
-    J = np.array([[0.2, 0.01], [0.4, 0.85]])
+    J = np.array(J_2D)
     mod = np.sort(np.abs(np.linalg.eigvals(J)))
     out.append(Erratum(
         K + "3.16", "|lambda_1| = 0.1939, |lambda_2| = 0.8631",

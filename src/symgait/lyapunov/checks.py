@@ -158,11 +158,10 @@ def tangent_map_vs_finite_differences():
 def saltation_is_identity():
     """Numeric saltation matrices at located switches equal the identity (D.saltation_biped)."""
     from symgait.lyapunov.closedloop import closed_loop
-    from symgait.lyapunov.controller import _functions, _indicator_gradient, loop_params, simulate
+    from symgait.lyapunov.controller import _indicator_gradient, loop_params, simulate
     from symgait.lyapunov.saltation import saltation_matrix
 
     run = simulate(0.0, -0.45, duration=3.0)
-    fn = _functions(5e-4, 1000)
     loop = closed_loop()
     worst = 0.0
     n = 0
@@ -176,7 +175,7 @@ def saltation_is_identity():
         p0[-1], p1[-1] = old, new
         S = saltation_matrix(np.asarray(loop.field(x, p0)[0]).ravel(),
                              np.asarray(loop.field(x, p1)[0]).ravel(),
-                             _indicator_gradient(fn, x, p0, old, new))
+                             _indicator_gradient(x, p0, old, new))
         worst = max(worst, float(np.max(np.abs(S - np.eye(2)))))
         n += 1
     return CheckResult(f"{MODEL}.biped.saltation_identity", MODEL,

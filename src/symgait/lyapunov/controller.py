@@ -72,7 +72,8 @@ class Run:
 
 
 @lru_cache(maxsize=8)
-def _functions(h: float, chunk: int, scheme: str = "rk4") -> dict[str, Any]:
+def _functions(chunk: int, scheme: str = "rk4") -> dict[str, Any]:
+    """Compiled step, event and chunk functions (the step length is a runtime input)."""
     import casadi as ca
 
     from symgait.lyapunov.closedloop import LOOP_PARAMS, closed_loop
@@ -190,7 +191,7 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
 
     if scheme not in SCHEMES:
         raise InputError("--scheme", scheme, "must be one of " + ", ".join(SCHEMES))
-    fn = _functions(float(h), int(chunk), scheme)
+    fn = _functions(int(chunk), scheme)
     p = loop_params(params, kp, kd)
     n = 2
     w = pack(np.array([th0, td0]), np.eye(n), np.zeros(n))
@@ -292,7 +293,7 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
             p_new[-1] = new_mode
             f_old = np.asarray(fn["field"](xe, p_old)[0]).ravel()
             f_new = np.asarray(fn["field"](xe, p_new)[0]).ravel()
-            H = _indicator_gradient(fn, xe, p, mode, new_mode)
+            H = _indicator_gradient(xe, p, mode, new_mode)
             if scheme == "nsfd":  # the thesis's switch-point schemes (4.40)-(4.99), derived
                 from symgait.lyapunov.nsfd import nsfd_jump
 
@@ -328,10 +329,11 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
                np.sort(lam)[::-1], n_sw, events, ht, hh)
 
 
-def _indicator_gradient(fn: dict, x: np.ndarray, p: np.ndarray, old: int, new: int) -> np.ndarray:
+def _indicator_gradient(x: np.ndarray, p: np.ndarray, old: int, new: int) -> np.ndarray:
     """Gradient of the switching indicator ``tau_old - tau_new`` at ``x`` (central differences
     of the compiled torque expressions would lose digits; use CasADi's exact Jacobian)."""
-    return _taus_jacobian()(x, p)[old] - _taus_jacobian()(x, p)[new]
+    J = np.asarray(_taus_jacobian_fn()(x, p))
+    return J[old] - J[new]
 
 
 @lru_cache(maxsize=1)
@@ -344,8 +346,3 @@ def _taus_jacobian_fn() -> Any:
     p = ca.SX.sym("p", len(LOOP_PARAMS))
     taus = closed_loop().events(x, p)[0]
     return ca.Function("taus_jac", [x, p], [ca.jacobian(taus, x)])
-
-
-def _taus_jacobian() -> Any:
-    f = _taus_jacobian_fn()
-    return lambda x, p: np.asarray(f(x, p))

@@ -280,14 +280,8 @@ def critical_values() -> list[CheckResult]:
                            "brentq", err_cr2, 1e-9))
     out.append(CheckResult("standing.theta_tilde", MODEL, "(A5) vs root of cr2 - cr1 "
                            "(5 parameter sets; abs error, rad)", "closed", "brentq", err_tt, 1e-10))
-    # published value: theta_tilde = 0.52 deg for Table 3.3 (App. A), with the inferred I
-    from symgait.standing.params import StandingParams as P
-
-    tt_anthro = float(np.degrees(_theta_tilde(derivation("standing"), P.anthropometric())))
-    out.append(CheckResult("standing.theta_tilde.published", MODEL, "theta_tilde with I = m L^2/12"
-                           " and Table 3.3's fractions vs the printed 0.52 deg (abs error, deg; "
-                           "rounding half-width 0.005)", tt_anthro, -0.52, abs(tt_anthro + 0.52),
-                           0.005))
+    # (the printed theta_tilde = 0.52 deg is not checked here: it is what I = m L^2/12 was
+    # inferred from, see docs/standing.md; the referee above is brentq)
     return out
 
 

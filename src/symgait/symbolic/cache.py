@@ -105,7 +105,17 @@ def cached(name: str, key: str, build: Any) -> Any:
     return value
 
 
+#: Derivation sets already loaded in this process, by (model name, cache key): unpickling a
+#: large set costs seconds, and the sets are never mutated after they are built.
+_LOADED: dict[tuple[str, str], Any] = {}
+
+
 def cached_derivation(model: ModuleType) -> Any:
-    """The model's :class:`~symgait.symbolic.DerivationSet`, from cache or derived."""
+    """The model's :class:`~symgait.symbolic.DerivationSet`, from cache or derived.
+
+    Loaded once per process (then kept in memory, keyed like the disk cache).
+    """
     key = source_key(tuple(model.DERIVATION_MODULES) + (model.__name__,))
-    return cached(model.NAME, key, model.derive)
+    if (model.NAME, key) not in _LOADED:
+        _LOADED[(model.NAME, key)] = cached(model.NAME, key, model.derive)
+    return _LOADED[(model.NAME, key)]

@@ -38,10 +38,6 @@ from symgait.verify.checks import CheckResult, check
 MODEL = "walkers"
 
 
-def _rel(a: complex | float, b: complex | float) -> float:
-    return float(abs(a - b))
-
-
 # ----------------------------------------------------------------- referees typed in by hand
 def simplest_referee_rhs(x: np.ndarray, gamma: float) -> np.ndarray:
     """Garcia et al.'s printed equations (typed in; not from the derivation)."""

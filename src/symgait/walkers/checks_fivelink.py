@@ -12,11 +12,10 @@ periodic orbit lies on the zero dynamics surface).
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import numpy as np
 
 from symgait.verify.checks import CheckResult, check
+from symgait.walkers.checks import _complex_step_jac
 
 MODEL = "walkers"
 
@@ -54,12 +53,6 @@ def _swing_foot(qe: np.ndarray) -> np.ndarray:
             + P["l_s"] * np.array([np.sin(t5), -np.cos(t5)]))
 
 
-def _jac(fun: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> np.ndarray:
-    from symgait.walkers.checks import _complex_step_jac
-
-    return _complex_step_jac(fun, x)
-
-
 def referee_impact(x: np.ndarray) -> np.ndarray:
     """Heel strike by the extended-coordinate impulse method (Grizzle et al. 2001).
 
@@ -72,10 +65,10 @@ def referee_impact(x: np.ndarray) -> np.ndarray:
     Me = np.zeros((7, 7))
     for i in range(5):
         m, inertia = _points(qe)[i][:2]
-        J = _jac(lambda z, i=i: _points(z)[i][2], qe)
+        J = _complex_step_jac(lambda z, i=i: _points(z)[i][2], qe)
         Me += m * J.T @ J
         Me[2 + i, 2 + i] += inertia
-    E = _jac(_swing_foot, qe)
+    E = _complex_step_jac(_swing_foot, qe)
     K = np.block([[Me, -E.T], [E, np.zeros((2, 2))]])
     sol = np.linalg.solve(K, np.concatenate([Me @ np.concatenate([[0.0, 0.0], qd]), [0, 0]]))
     qdp = sol[2:7]
@@ -335,6 +328,13 @@ def fivelink_ipopt_design() -> list[CheckResult]:
                     f"fivelink, optimised design: max |u| of the full-order stride vs the "
                     f"prediction (limit {LIMITS['u_max']:g} N m)", full["u_max"], pred["u_max"],
                     abs(full["u_max"] - pred["u_max"]), 1e-3),
+        CheckResult("walkers.fivelink.ipopt_limits", MODEL,
+                    "fivelink, optimised design on the full-order stride: worst violation of "
+                    f"the limits (|u| <= {LIMITS['u_max']:g} N m, mid-stride clearance >= "
+                    f"{LIMITS['clearance']:g} m) and of the clearance envelope on the zero "
+                    "dynamics (m or N m; 0 = all met)", "limits met", "full-order stride",
+                    max(full["u_max"] - LIMITS["u_max"], LIMITS["clearance"] - full["clearance"],
+                        -opt["margin_min"], 0.0), 1e-4),
         CheckResult("walkers.fivelink.hzd_multiplier_invariance", MODEL,
                     "fivelink: zero-dynamics multiplier of the optimised vs the hand design "
                     "(HZD: delta_zero^2 depends only on the impact posture and velocity, not "

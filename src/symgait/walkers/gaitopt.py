@@ -171,6 +171,21 @@ def orbit(mid: Any) -> dict[str, Any]:
             "period": period, "speed_plus": ca.sqrt(w0)}
 
 
+#: Scalar outputs of :func:`orbit`, in the order of :func:`_orbit_function`.
+_SCALARS = ("multiplier", "w0", "cost", "u_max2", "clearance", "period", "speed_plus")
+
+
+@functools.lru_cache(maxsize=1)
+def _orbit_function() -> tuple[tuple[str, ...], Any]:
+    """``(keys, f)``: one CasADi function of the mid-stride column, built once per process;
+    outputs the scalars ``keys`` of :func:`orbit`, then ``w`` and ``margin``."""
+    import casadi as ca
+
+    m = ca.MX.sym("mid", 4)
+    o = orbit(m)
+    return _SCALARS, ca.Function("orbit", [m], [o[k] for k in _SCALARS] + [o["w"], o["margin"]])
+
+
 def evaluate(mid: np.ndarray) -> dict[str, float]:
     """Zero-dynamics orbit values of the design with mid-stride column ``mid`` (numbers).
 
@@ -184,16 +199,11 @@ def evaluate(mid: np.ndarray) -> dict[str, float]:
     >>> round(v["period"], 4), round(v["u_max"], 1)
     (0.3554, 114.9)
     """
-    import casadi as ca
-
-    m = ca.MX.sym("mid", 4)
-    o = orbit(m)
-    keys = ("multiplier", "w0", "cost", "u_max2", "clearance", "period", "speed_plus")
-    f = ca.Function("orbit", [m], [o[k] for k in keys])
-    vals = [float(v) for v in f(np.asarray(mid, float))]
-    out = dict(zip(keys, vals, strict=True))
-    out["w_min"] = float(np.min(np.asarray(ca.Function("w", [m], [o["w"]])(mid))))
-    out["margin_min"] = float(np.min(np.asarray(ca.Function("c", [m], [o["margin"]])(mid))))
+    keys, f = _orbit_function()
+    vals = f(np.asarray(mid, float))
+    out = {k: float(v) for k, v in zip(keys, vals[:len(keys)], strict=True)}
+    out["w_min"] = float(np.min(np.asarray(vals[-2])))
+    out["margin_min"] = float(np.min(np.asarray(vals[-1])))
     out["u_max"] = float(np.sqrt(out.pop("u_max2")))
     return out
 
@@ -226,8 +236,11 @@ def optimise(max_iter: int = 200, limits: dict[str, float] | None = None,
     hand = evaluate(mid0)
     if max_iter == 0:
         return {"hand": hand, "optimal": hand, "mid_hand": mid0, "mid": mid0, "status": "none"}
+    keys, f = _orbit_function()
     m = ca.MX.sym("mid", 4)
-    o = orbit(m)
+    outs = f(m)
+    o = dict(zip(keys, outs, strict=False))
+    o["w"], o["margin"] = outs[-2], outs[-1]
     T = hand["period"] if period is None else float(period)
     g = ca.vertcat(o["w"], o["margin"], o["multiplier"], o["u_max2"], o["w0"], o["period"])
     n_w, n_c = o["w"].shape[0], o["margin"].shape[0]

@@ -219,7 +219,9 @@ def control_systems() -> list[CheckResult]:
 
 @check(M)
 def fig_3_1_divergence() -> CheckResult:
-    """Fig 3.1: from the fixed point (3.1) in double precision the walk leaves it in ~13 steps."""
+    """Fig 3.1: from the fixed point (3.1) in double precision the walk leaves it (thesis: ~13
+    steps).  Referee: the linear growth of the first step's rounding residual, projected on
+    the eigenvectors of the step matrix, predicts the step at which it exceeds 5 cm."""
     from symgait.walking import symbols as S
     from symgait.walking.maps import step_map
 
@@ -234,9 +236,15 @@ def fig_3_1_divergence() -> CheckResult:
         if np.max(np.abs(x - xs)[[0, 2]]) > 0.05:  # 5 cm off the periodic gait
             n_div = n
             break
+    w, V = np.linalg.eig(m.A)
+    c = np.linalg.solve(V, m.step(xs) - xs)  # residual of step 1 in eigen-coordinates
+    n_ref = next(n for n in range(1, 200)
+                 if np.abs(np.real(V @ (c * w ** (n - 1))))[[0, 2]].max() > 0.05)
     return CheckResult(f"{M}.fig3_1.divergence", M, "steps until the constant step walk "
-                       "started at the fixed point (machine precision) is 5 cm off; thesis: "
-                       "'about 13'", 13, n_div, abs((n_div or 99) - 13), 2)
+                       "started at the fixed point (machine precision) is 5 cm off, vs the "
+                       "linear growth of the first step's rounding residual (thesis: 'about "
+                       "13'; later roundings may add one step)", n_ref, n_div,
+                       abs((n_div or 999) - n_ref), 1)
 
 
 # --------------------------------------------------------------------------- basins
