@@ -19,6 +19,7 @@ import os
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -118,3 +119,28 @@ def read_csv_columns(
     if data.shape[0] == 0:
         raise InputError(argument, str(path), "must have at least one data row")
     return data
+
+
+def pyplot() -> Any:
+    """``matplotlib.pyplot`` on the non-interactive Agg backend (imported on first use)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save_figure(fig: Any, path: str | os.PathLike[str], *, tight: bool = True) -> Path:
+    """Write ``fig`` as a PNG (110 dpi) atomically, close it, return the path.
+
+    ``tight``: apply ``fig.tight_layout()`` first.
+    """
+    import io
+
+    if tight:
+        fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    pyplot().close(fig)
+    return atomic_write_bytes(path, buf.getvalue())

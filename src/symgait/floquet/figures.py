@@ -15,30 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path: Path) -> Path:
-    import io
-
-    from symgait.io import atomic_write_bytes
-
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
-    _plt().close(fig)
-    return atomic_write_bytes(path, buf.getvalue())
+from symgait.io import pyplot, save_figure
 
 
 def plot_study(plan: dict, path: Path) -> Path:
     """Mean +- one SD of the largest modulus against M, one line per method."""
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     rows = plan["rows"]
     for m in dict.fromkeys(r["method"] for r in rows):
@@ -54,12 +36,12 @@ def plot_study(plan: dict, path: Path) -> Path:
     ax.set_title(f"{plan['noise']} noise, dimension {plan['dimension']}")
     ax.legend()
     fig.tight_layout()
-    return _save(fig, Path(path))
+    return save_figure(fig, path, tight=False)
 
 
 def plot_table_estimates(rows: list, table: int, path: Path) -> Path:
     """Mean estimate +- SD against M for each method and multiplier of one table (our MC)."""
-    plt = _plt()
+    plt = pyplot()
     sel = [r for r in rows if r.table == table]
     fms = list(dict.fromkeys(r.fm for r in sel))
     fig, axes = plt.subplots(1, len(fms), figsize=(4.0 * len(fms), 3.6), squeeze=False)
@@ -77,4 +59,4 @@ def plot_table_estimates(rows: list, table: int, path: Path) -> Path:
         ax.legend(fontsize=8)
     axes[0][0].set_ylabel("mean estimate (bars: RMSE)")
     fig.tight_layout()
-    return _save(fig, Path(path))
+    return save_figure(fig, path, tight=False)

@@ -199,9 +199,7 @@ def simplest_published_gait() -> list[CheckResult]:
                            "1998 (max abs difference)", f"{g.fixed_point[0]:.12f}",
                            f"{s.PUBLISHED_THETA:.12f}", err, 1e-8))
     sg = find_gait("simplest", {"gamma": s.PUBLISHED_GAMMA},
-                   [s.PUBLISHED_SHORT_THETA, 2 * s.PUBLISHED_SHORT_THETA,
-                    s.PUBLISHED_SHORT_THETADOT,
-                    (1 - math.cos(2 * s.PUBLISHED_SHORT_THETA)) * s.PUBLISHED_SHORT_THETADOT])
+                   s.SHORT_GUESS)
     err = max(abs(sg.fixed_point[0] - s.PUBLISHED_SHORT_THETA),
               abs(sg.fixed_point[2] - s.PUBLISHED_SHORT_THETADOT))
     out.append(CheckResult("walkers.simplest.published_short_gait", MODEL,

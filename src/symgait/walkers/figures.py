@@ -14,23 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-
-def _save(plt, fig, path: Path) -> Path:  # noqa: ANN001 - matplotlib objects
-    fig.tight_layout()
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return Path(path)
-
-
-def _plt():  # noqa: ANN202 - matplotlib module
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
+from symgait.io import pyplot, save_figure
 
 #: The walkers, in the order of the figures and tables.
 WALKERS = ("simplest", "compass", "fivelink")
@@ -40,7 +24,7 @@ def gait_figure(path: Path) -> Path:
     """Angles and angular velocities over one stride of each walker (five-link: angles)."""
     from symgait.walkers.poincare import find_gait, parameter_vector, stride_map
 
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(14, 3.6))
     for ax, model in zip(axes, WALKERS, strict=True):
         g = find_gait(model)
@@ -55,7 +39,7 @@ def gait_figure(path: Path) -> Path:
                      f"max|lambda| = {g.spectral_radius:.3f}", fontsize=9)
         ax.axhline(0, color="0.7", lw=0.5)
         ax.legend(fontsize=7)
-    return _save(plt, fig, path)
+    return save_figure(fig, path)
 
 
 #: Slope ranges of the multiplier figure; the five-link family is followed both ways
@@ -72,7 +56,7 @@ def multipliers_figure(path: Path, n: int = 24) -> Path:
     """
     from symgait.walkers.continuation import continue_gait, family_end, stability_boundary
 
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(14, 3.6))
     for ax, model in zip(axes, WALKERS, strict=True):
         gam: list[float] = []
@@ -106,7 +90,7 @@ def multipliers_figure(path: Path, n: int = 24) -> Path:
         ax.set_xlabel("slope gamma [rad]" + (" (< 0: uphill)" if model == "fivelink" else ""))
         ax.set_title(f"{model}: multipliers of the period-one gait", fontsize=9)
         ax.legend(fontsize=7)
-    return _save(plt, fig, path)
+    return save_figure(fig, path)
 
 
 def _simplest_guess(gamma: float) -> list[float]:

@@ -162,13 +162,10 @@ def published_number_errata() -> list:
 
     long = find_gait("simplest", {"gamma": s.PUBLISHED_GAMMA})
     lam = complex(long.multipliers[0])
-    short = find_gait("simplest", {"gamma": s.PUBLISHED_GAMMA},
-                      [s.PUBLISHED_SHORT_THETA, 2 * s.PUBLISHED_SHORT_THETA,
-                       s.PUBLISHED_SHORT_THETADOT,
-                       (1 - __import__("math").cos(2 * s.PUBLISHED_SHORT_THETA))
-                       * s.PUBLISHED_SHORT_THETADOT])
+    short = find_gait("simplest", {"gamma": s.PUBLISHED_GAMMA}, s.SHORT_GUESS)
     mu = sorted((abs(z) for z in short.multipliers), reverse=True)[:2]
     pe = s.PUBLISHED_EIG
+    err = f"{abs(lam - pe):.1e}".replace("e-0", "e-")
     return [
         Erratum(
             equation="garcia1998:multipliers_long_gamma0.009",
@@ -178,23 +175,24 @@ def published_number_errata() -> list:
                             "printed_value": [pe.real, pe.imag],
                             "derived_value": [round(lam.real, 10), round(lam.imag, 10)]},
             note="The long-period gait's multipliers are listed with 14 digits but only about "
-                 "two are right (|error| 1.7e-3), although the listed fixed point agrees with "
-                 "ours to 1e-10. Our value is the eigenvalue of the stride map's Jacobian by "
-                 "algorithmic differentiation and agrees to 1e-8 with SciPy DOP853 (tol 1e-13) "
-                 "plus central differences; the listed one was probably computed from a "
-                 "coarser finite-difference Jacobian. |lambda| is 0.5891, not 0.5883.",
+                 f"two are right (|error| {err}), although the listed fixed point "
+                 "agrees with ours to 1e-10. Our value is the eigenvalue of the stride map's "
+                 "Jacobian by algorithmic differentiation and agrees to 1e-8 with SciPy DOP853 "
+                 "(tol 1e-13) plus central differences; the listed one was probably computed "
+                 f"from a coarser finite-difference Jacobian. |lambda| is {abs(lam):.4f}, not "
+                 f"{abs(pe):.4f}.",
             extra={"seed": "garcia1998 (simulation code accompanying the paper)"},
         ),
         Erratum(
             equation="garcia1998:multipliers_short_gamma0.009",
-            printed="4.000, 0.459",
+            printed=", ".join(f"{v:.3f}" for v in s.PUBLISHED_SHORT_EIG),
             derived=f"{mu[0]:.6f}, {mu[1]:.6f}",
             counterexample={"parameters": {"gamma": s.PUBLISHED_GAMMA},
-                            "printed_value": [4.0, 0.459],
+                            "printed_value": list(s.PUBLISHED_SHORT_EIG),
                             "derived_value": [round(float(mu[0]), 6), round(float(mu[1]), 6)]},
             note="The short-period (unstable) gait's multipliers are listed to three decimals "
-                 "as 4.000 and 0.459; recomputed they are 4.0039 and 0.4596 (SciPy referee "
-                 "agrees to 1e-8), so the third decimal of both is wrong.",
+                 f"as 4.000 and 0.459; recomputed they are {mu[0]:.4f} and {mu[1]:.4f} (SciPy "
+                 "referee agrees to 1e-8), so the third decimal of both is wrong.",
             extra={"seed": "garcia1998 (simulation code accompanying the paper)"},
         ),
     ]

@@ -45,15 +45,21 @@ PUBLISHED_SHORT_THETADOT = -0.20386692731962
 PUBLISHED_SHORT_EIG = (4.000, 0.459)
 
 
-def _guess() -> tuple[float, ...]:
+def guess_from(theta: float, thetadot: float) -> tuple[float, ...]:
+    """Full state just after heel strike from a published ``(theta, thetadot)``.
+
+    On the guard ``phi = 2 theta`` and, by the impact map,
+    ``phidot = (1 - cos 2 theta) thetadot``.
+    """
     import math
 
-    th, thd = PUBLISHED_THETA, PUBLISHED_THETADOT
-    return (th, 2 * th, thd, (1 - math.cos(2 * th)) * thd)
+    return (theta, 2 * theta, thetadot, (1 - math.cos(2 * theta)) * thetadot)
 
 
 #: Default Newton guess (the published gait, completed by the impact map).
-GUESS = _guess()
+GUESS = guess_from(PUBLISHED_THETA, PUBLISHED_THETADOT)
+#: Newton guess of the published short-period gait.
+SHORT_GUESS = guess_from(PUBLISHED_SHORT_THETA, PUBLISHED_SHORT_THETADOT)
 
 
 def derive() -> dict[str, Any]:

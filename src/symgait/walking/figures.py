@@ -14,30 +14,15 @@ from typing import Any
 
 import numpy as np
 
+from symgait.io import pyplot, save_figure
 from symgait.walking.params import K_STABLE, K_UNSTABLE, STEP_LENGTH, STEP_WIDTH, WalkingParams
-
-
-def _plt() -> Any:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig: Any, path: Path) -> str:
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    _plt().close(fig)
-    return path.name
 
 
 def fig_3_1(outdir: Path) -> tuple[str, dict]:
     """Constant step: from the fixed point (3.1), to machine precision, the walk diverges."""
     from symgait.walking.maps import inertial_path, step_map
 
-    plt = _plt()
+    plt = pyplot()
     p = WalkingParams()
     m = step_map("constant", p, L_step=STEP_LENGTH, W_step=STEP_WIDTH)
     xs = m.fixed_point()
@@ -56,7 +41,7 @@ def fig_3_1(outdir: Path) -> tuple[str, dict]:
     ax[1].set(xlabel="step n", ylabel="max |x_n - x*|", title="distance from the fixed point")
     ax[1].legend(fontsize=8)
     n13 = int(np.argmax(dev > 0.05)) if np.any(dev > 0.05) else None
-    return _save(fig, outdir / "walking_fig3_1.png"), {"steps_to_5cm": n13}
+    return save_figure(fig, outdir / "walking_fig3_1.png").name, {"steps_to_5cm": n13}
 
 
 def _bundle(ax: Any, ctrl: str, p: WalkingParams, x0s: list, steps: int, title: str) -> None:
@@ -73,7 +58,7 @@ def fig_3_2(outdir: Path) -> list[str]:
     """Offset controller: (a) a bundle converging, (b) an extreme start (backward crossover)."""
     from symgait.walking.maps import step_map
 
-    plt = _plt()
+    plt = pyplot()
     p = WalkingParams(b_z=STEP_WIDTH / (WalkingParams().E + 1))
     fp = step_map("offset", p).fixed_point()
     rng = np.random.default_rng(0)
@@ -81,11 +66,11 @@ def fig_3_2(outdir: Path) -> list[str]:
     names = []
     fig, ax = plt.subplots(figsize=(6, 3.6))
     _bundle(ax, "offset", p, x0s, 12, "Fig 3.2a: constant offset, bundle around (3.5)")
-    names.append(_save(fig, outdir / "walking_fig3_2a.png"))
+    names.append(save_figure(fig, outdir / "walking_fig3_2a.png").name)
     fig, ax = plt.subplots(figsize=(6, 3.6))
     _bundle(ax, "offset", p, [fp + np.array([0.0, -1.0, 0.0, 0.4])], 10,
             "Fig 3.2b: extreme start (stable, not viable)")
-    names.append(_save(fig, outdir / "walking_fig3_2b.png"))
+    names.append(save_figure(fig, outdir / "walking_fig3_2b.png").name)
     return names
 
 
@@ -93,7 +78,7 @@ def fig_3_3(outdir: Path) -> list[str]:
     """Positional controller, sagittal offset: (a) k = 0.101 stable, (b) k = 0.193 unstable."""
     from symgait.walking.maps import step_map
 
-    plt = _plt()
+    plt = pyplot()
     names = []
     rng = np.random.default_rng(1)
     for tag, k, steps in (("a", K_STABLE, 12), ("b", K_UNSTABLE, 30)):
@@ -106,7 +91,7 @@ def fig_3_3(outdir: Path) -> list[str]:
         _bundle(ax, "positional_xz", p, x0s, steps,
                 f"Fig 3.3{tag}: positional control, k = {k} "
                 f"({'stable' if tag == 'a' else 'unstable'})")
-        names.append(_save(fig, outdir / f"walking_fig3_3{tag}.png"))
+        names.append(save_figure(fig, outdir / f"walking_fig3_3{tag}.png").name)
     return names
 
 
@@ -114,7 +99,7 @@ def fig_3_4(outdir: Path) -> str:
     """Eigenvalues of the positional map vs omega T: analytic lines, numeric dots."""
     from symgait.walking.maps import step_map
 
-    plt = _plt()
+    plt = pyplot()
     wt = np.linspace(0.05, 4.0, 200)
     wt_num = np.linspace(0.1, 4.0, 25)
     fig, ax = plt.subplots(figsize=(6.5, 4))
@@ -131,7 +116,7 @@ def fig_3_4(outdir: Path) -> str:
     ax.set(ylim=(-1.5, 1.5), xlabel=r"$\omega T$", ylabel=r"$\lambda$",
            title="Fig 3.4: eigenvalues, analytic (lines) and numeric (dots)")
     ax.legend(fontsize=7, ncol=2)
-    return _save(fig, outdir / "walking_fig3_4.png")
+    return save_figure(fig, outdir / "walking_fig3_4.png").name
 
 
 def fig_basin(outdir: Path, controller: str, p: WalkingParams, n: int) -> tuple[str, dict]:
@@ -139,7 +124,7 @@ def fig_basin(outdir: Path, controller: str, p: WalkingParams, n: int) -> tuple[
     from symgait.walking.basins import basin
     from symgait.walking.viability import compare_grid
 
-    plt = _plt()
+    plt = pyplot()
     r = compare_grid(controller, p, n=n)
     ax0, ax1 = r["axes"]["x"], r["axes"]["y"]
     fig, ax = plt.subplots(figsize=(6, 4.4))
@@ -160,7 +145,8 @@ def fig_basin(outdir: Path, controller: str, p: WalkingParams, n: int) -> tuple[
     else:
         ax.set(xlabel="z_c [m]", ylabel="z + zdot/omega [m]",
                title=f"Fig 3.6: positional basin, k = {p.k:g} (z = 0 slice)")
-    name = _save(fig, outdir / f"walking_fig{'3_5' if controller == 'offset' else '3_6'}.png")
+    fname = f"walking_fig{'3_5' if controller == 'offset' else '3_6'}.png"
+    name = save_figure(fig, outdir / fname).name
     stats = {k: r[k] for k in ("points", "viable", "closed_form", "mismatches", "unexplained")}
     return name, stats
 
