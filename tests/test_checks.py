@@ -9,14 +9,14 @@ from __future__ import annotations
 
 import pytest
 
-from symgait.verify.checks import registered_checks, run_one
+from symgait.verify.checks import registered_checks, results_of
 
 REGS = registered_checks()
 
 
 @pytest.mark.parametrize("reg", REGS, ids=[r.name for r in REGS])
 def test_registered_check(reg):
-    results = run_one(reg)
+    results = results_of(reg)  # kept for the process: CLI tests reuse them, not rerun
     assert results, f"{reg.name} produced no result"
     failed = [r for r in results if r.status != "pass"]
     assert not failed, "\n".join(

@@ -8,7 +8,7 @@ Examples
 --------
 >>> import symgait
 >>> symgait.__version__
-'0.1.0'
+'0.2.0'
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 _SUBPACKAGES = (
     "symbolic",

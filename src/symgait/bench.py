@@ -1,7 +1,7 @@
 """``symgait bench``: our code against the baseline a user would reach for.
 
-Benchmarks live in ``benchmarks/bench_*.py`` of the source checkout.  Each
-module defines ``run(quick: bool) -> list[dict]`` returning rows with
+Benchmarks live in :mod:`symgait.benchmarks` (``bench_<area>.py``, shipped
+with the package).  Each module defines ``run(quick: bool) -> list[dict]`` returning rows with
 ``name``, ``ours_s``, ``baseline``, ``baseline_s`` and ``ratio``
 (``baseline_s / ours_s``; > 1 means we are faster), timed side by side in the
 same run as medians of repeats.
@@ -15,14 +15,11 @@ True
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 import statistics
 import time
 from collections.abc import Callable
-from pathlib import Path
 from typing import Any
-
-from symgait.errors import InputError
 
 
 def median_time(fn: Callable[[], Any], repeats: int = 5) -> float:
@@ -43,27 +40,61 @@ def row(name: str, ours_s: float, baseline: str, baseline_s: float, **extra: Any
     return out
 
 
-def bench_dir() -> Path:
-    """The ``benchmarks/`` folder of the source checkout."""
-    from symgait.cli import project_root
+def bench_modules() -> list[str]:
+    """Names of the benchmark modules shipped in :mod:`symgait.benchmarks`.
 
-    d = project_root() / "benchmarks"
-    if not d.is_dir():
-        raise InputError("bench", str(d), "needs the source checkout's benchmarks/ folder")
-    return d
+    Returns
+    -------
+    list of str
+        Module names (``"bench_standing"``, ...), sorted.
+
+    Examples
+    --------
+    >>> "bench_standing" in bench_modules()
+    True
+    """
+    import pkgutil
+
+    import symgait.benchmarks as pkg
+
+    return sorted(m.name for m in pkgutil.iter_modules(pkg.__path__) if m.name.startswith("bench_"))
 
 
 def run_benchmarks(*, quick: bool = False, only: str | None = None) -> list[dict]:
-    """Run every ``benchmarks/bench_*.py`` (optionally filtered by ``only``)."""
+    """Run every benchmark module (optionally only those whose name contains ``only``).
+
+    Parameters
+    ----------
+    quick : bool
+        Smaller sizes (a smoke run).
+    only : str, optional
+        Run the modules whose name contains this text (``"standing"``).
+
+    Returns
+    -------
+    list of dict
+        The rows of every module run; a module whose baseline library is
+        missing gives one row with ``"skipped"`` saying what to install.
+
+    Examples
+    --------
+    >>> run_benchmarks(only="no-such-area")
+    []
+    """
     rows: list[dict] = []
-    for path in sorted(bench_dir().glob("bench_*.py")):
-        if only and only not in path.stem:
+    for name in bench_modules():
+        if only and only not in name:
             continue
-        spec = importlib.util.spec_from_file_location(f"symgait_bench_{path.stem}", path)
-        assert spec and spec.loader
-        mod = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(mod)
-        rows.extend(mod.run(quick))
+        try:
+            mod = importlib.import_module(f"symgait.benchmarks.{name}")
+            rows.extend(mod.run(quick))
+        except ModuleNotFoundError as exc:
+            if exc.name and exc.name.split(".")[0] == "symgait":
+                raise
+            rows.append({"name": f"{name.removeprefix('bench_')}: skipped", "ours_s": None,
+                         "baseline": exc.name, "baseline_s": None, "ratio": None,
+                         "skipped": f"baseline library {exc.name!r} is not installed "
+                                    '(pip install "symgait[bench]")'})
     return rows
 
 
@@ -72,6 +103,9 @@ def format_bench(rows: list[dict]) -> str:
     head = f"{'name':44s} {'ours [s]':>10s} {'baseline':34s} {'base [s]':>10s} {'ratio':>8s}"
     lines = [head]
     for r in rows:
+        if r.get("skipped"):
+            lines.append(f"{r['name'][:44]:44s} {r['skipped']}")
+            continue
         lines.append(f"{r['name'][:44]:44s} {r['ours_s']:10.4g} {r['baseline'][:34]:34s} "
                      f"{r['baseline_s']:10.4g} {r['ratio']:8.3g}")
     return "\n".join(lines)

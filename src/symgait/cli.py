@@ -1,6 +1,6 @@
 """The ``symgait`` command line: one entry point, one subcommand per job.
 
-Core subcommands: ``derive``, ``check``, ``errata``, ``codegen``,
+Core subcommands: ``derive``, ``check``, ``errata``, ``codegen``, ``coverage``,
 ``reproduce``, ``bench``; each model adds its own (``standing``, ``walking``,
 ...).  A user mistake (:class:`~symgait.errors.InputError`) prints one line
 naming the argument and exits with status 2.
@@ -10,20 +10,28 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
+import traceback
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from symgait import __version__
 from symgait.errors import InputError
 
 
-def project_root() -> Path:
-    """The source checkout holding ``derivations/`` (else the working directory)."""
+def source_checkout() -> Path | None:
+    """The source checkout this copy of symgait runs from, or ``None`` (an installed wheel)."""
     here = Path(__file__).resolve().parents[2]
     if (here / "pyproject.toml").exists() and (here / "src" / "symgait").exists():
         return here
-    return Path.cwd()
+    return None
+
+
+def project_root() -> Path:
+    """The source checkout holding ``derivations/`` (else the working directory)."""
+    return source_checkout() or Path.cwd()
 
 
 def _models_arg(value: str | None) -> list[str] | None:
@@ -42,7 +50,7 @@ def _models_arg(value: str | None) -> list[str] | None:
 def cmd_derive(args: argparse.Namespace) -> int:
     from symgait.derive import derive_files, write_or_check
 
-    root = Path(args.dir) if args.dir else project_root()
+    root = _derive_root(args)
     files = derive_files(_models_arg(args.model), progress=not args.quiet)
     changed = write_or_check(root, files, check=args.check, models=_models_arg(args.model))
     if args.check:
@@ -56,6 +64,25 @@ def cmd_derive(args: argparse.Namespace) -> int:
         return 0
     print(f"wrote {len(files)} files under {root} ({len(changed)} changed)")
     return 0
+
+
+def _derive_root(args: argparse.Namespace) -> Path:
+    """The folder ``derive`` writes or compares: ``--dir``, else the source checkout."""
+    if args.dir:
+        root = Path(args.dir)
+        if not root.is_dir():
+            raise InputError("dir", args.dir, "must be an existing directory")
+        if args.check and not (root / "derivations").is_dir():
+            raise InputError("dir", args.dir, "must hold a derivations/ folder to compare with "
+                             "(a symgait source checkout)")
+        return root
+    root = source_checkout()
+    if root is None:
+        what = "compare with" if args.check else "write to"
+        raise InputError("dir", None, f"symgait runs from an installed package, so there is no "
+                         f"source checkout to {what}; give --dir pointing at one (a folder "
+                         "holding derivations/)")
+    return root
 
 
 # --------------------------------------------------------------------------- check
@@ -110,11 +137,34 @@ def cmd_codegen(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- coverage
+def cmd_coverage(args: argparse.Namespace) -> int:
+    from symgait.results import dumps
+    from symgait.verify.contents import CONTENTS, SEEDS
+    from symgait.verify.coverage import coverage
+
+    seeds = None
+    if args.seed:
+        seed = SEEDS.get(args.seed, args.seed)
+        if seed not in CONTENTS:
+            raise InputError("seed", args.seed, "must be one of " + ", ".join(
+                [*CONTENTS, *SEEDS]))
+        seeds = [seed]
+    items = coverage(seeds, models=_models_arg(args.model))
+    if args.json:
+        print(dumps([i.as_dict() for i in items]))
+        return 0
+    from symgait.verify.report import coverage_table
+
+    print("\n".join(coverage_table(items)))
+    return 0
+
+
 # --------------------------------------------------------------------------- reproduce
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from symgait.verify.report import reproduce
 
-    out = reproduce(Path(args.out), full=args.full, models=_models_arg(args.model))
+    out = reproduce(args.out, full=args.full, models=_models_arg(args.model))
     print(f"report written to {out / 'report.md'}")
     return 0
 
@@ -141,12 +191,15 @@ def build_parser() -> argparse.ArgumentParser:
         "errata, generated code.",
     )
     p.add_argument("--version", action="version", version=f"symgait {__version__}")
+    p.add_argument("--traceback", action="store_true",
+                   help="show the traceback of an unexpected error (accepted anywhere)")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     d = sub.add_parser("derive", help="regenerate derivations/ (or --check it)")
     d.add_argument("--check", action="store_true", help="exit 1 if derivations/ is out of date")
     d.add_argument("--model", help="comma-separated models (default: all)")
-    d.add_argument("--dir", help="project root holding derivations/ (default: the checkout)")
+    d.add_argument("--dir", help="folder holding derivations/ to write or compare (default: "
+                   "the source checkout symgait runs from)")
     d.add_argument("--quiet", action="store_true", help="no progress bar")
     d.set_defaults(func=cmd_derive)
 
@@ -165,6 +218,14 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--out", required=True, help="output directory")
     g.add_argument("--model", help="comma-separated models (default: all)")
     g.set_defaults(func=cmd_codegen)
+
+    v = sub.add_parser("coverage", help="every table, figure and claim of the theses, "
+                       "with its verdict")
+    v.add_argument("--seed", help="one seed: its file name (001_3a8d4396c689bdcf.txt) or key "
+                   "(yang2007)")
+    v.add_argument("--model", help="comma-separated models to ask (default: all)")
+    v.add_argument("--json", action="store_true", help="JSON list of items")
+    v.set_defaults(func=cmd_coverage)
 
     r = sub.add_parser("reproduce", help="run the reproduction and write a report folder")
     r.add_argument("--out", default="symgait-report", help="report folder (default: %(default)s)")
@@ -185,21 +246,103 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _flag_namer(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Any:
+    """Map a Python parameter name to the option string of the matching argparse action."""
+    explicit = dict(getattr(args, "flag_map", None) or {})
+    sub = getattr(args, "_parser", None) or parser
+    by_dest: dict[str, str] = {}
+    for action in sub._actions:
+        if action.dest in (argparse.SUPPRESS, "help"):
+            continue
+        if action.option_strings:
+            longs = [o for o in action.option_strings if o.startswith("--")]
+            by_dest[action.dest] = (longs or action.option_strings)[0]
+        else:
+            meta = action.metavar if isinstance(action.metavar, str) else None
+            by_dest[action.dest] = meta or action.dest.upper()
+
+    def name(argument: str) -> str:
+        return explicit.get(argument) or by_dest.get(argument) or argument
+
+    return name
+
+
+def _tag_parsers(parser: argparse.ArgumentParser) -> None:
+    """Record on every subparser's defaults which parser it is (for flag names in errors)."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                sub.set_defaults(_parser=sub)
+                _tag_parsers(sub)
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe: point stdout at /dev/null so the interpreter's flush is silent."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``symgait`` command."""
+    """Entry point of the ``symgait`` command.
+
+    A user mistake prints one line naming the flag and returns 2; an
+    interrupt returns 130 and writes nothing new; a closed output pipe ends
+    quietly (141, as Unix tools killed by SIGPIPE); an unexpected error
+    prints one line and returns 1 (``--traceback``, anywhere on the line,
+    shows the traceback).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status.
+
+    Examples
+    --------
+    >>> main(["--version"])  # doctest: +SKIP
+    symgait 0.2.0
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    show_traceback = "--traceback" in argv
+    argv = [a for a in argv if a != "--traceback"]
     parser = build_parser()
+    _tag_parsers(parser)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
+    sub = getattr(args, "_parser", None)
+    command = sub.prog.split(" ", 1)[-1] if sub is not None else "symgait"
     try:
-        return int(args.func(args) or 0)
+        status = int(args.func(args) or 0)
+        sys.stdout.flush()
+        return status
     except InputError as exc:
-        print(f"symgait {args.command}: error: {exc}", file=sys.stderr)
+        err = exc.renamed(_flag_namer(parser, args))
+        print(f"symgait {command}: error: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
+        print(f"symgait {command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 141
+    except Exception as exc:  # noqa: BLE001 - the last line of defence: one line, exit 1
+        if show_traceback:
+            traceback.print_exc()
+        else:
+            msg = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+            print(f"symgait {command}: internal error: {type(exc).__name__}"
+                  f"{': ' + msg if msg else ''} (a bug: rerun with --traceback and report it)",
+                  file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -3,7 +3,7 @@
 Evaluation hands NumPy buffers straight to the compiled batch loop: no
 per-element Python work and no ``casadi.DM`` conversion.  ctypes releases the
 GIL during the call, so large batches are split over threads.  Compiled
-libraries are cached by the hash of their C source.  When no C compiler is
+libraries are built and cached by :mod:`symgait.codegen.build`.  When no C compiler is
 found the same function is evaluated through CasADi (slower, same values).
 """
 
@@ -12,70 +12,19 @@ from __future__ import annotations
 import ctypes
 import hashlib
 import os
-import shutil
-import subprocess
-import tempfile
 import threading
 from concurrent.futures import ThreadPoolExecutor
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from symgait.codegen.build import compile_shared, compiler, load_ctypes
 from symgait.symbolic.derivation import FunctionSpec
+
+__all__ = ["CompiledFunction", "compile_function", "compile_shared", "compiler"]
 
 _LOCK = threading.Lock()
 _LOADED: dict[str, Any] = {}
-
-
-def compiler() -> str | None:
-    """The C compiler used (``$CC``, else ``cc``/``gcc``/``clang`` on PATH)."""
-    cc = os.environ.get("CC")
-    if cc and shutil.which(cc):
-        return cc
-    for cand in ("cc", "gcc", "clang"):
-        if shutil.which(cand):
-            return cand
-    return None
-
-
-def compile_shared(c_files: dict[str, str], tag: str) -> Path:
-    """Compile C sources into a shared library, cached by their hash.
-
-    Parameters
-    ----------
-    c_files : dict
-        ``{filename: text}``; ``.c`` files are compiled, ``.h`` files included.
-    tag : str
-        Readable part of the library's file name.
-    """
-    from symgait.symbolic.cache import cache_dir
-
-    cc = compiler()
-    if cc is None:
-        raise RuntimeError("no C compiler found (set CC)")
-    h = hashlib.sha256()
-    for name in sorted(c_files):
-        h.update(name.encode() + b"\0" + c_files[name].encode() + b"\0")
-    digest = h.hexdigest()[:20]
-    out_dir = cache_dir() / "codegen"
-    lib = out_dir / f"lib{tag}-{digest}.so"
-    if lib.exists():
-        return lib
-    out_dir.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory() as tmp:
-        for name, text in c_files.items():
-            Path(tmp, name).write_text(text)
-        sources = [str(Path(tmp, n)) for n in sorted(c_files) if n.endswith(".c")]
-        tmp_lib = Path(tmp, lib.name)
-        cmd = [cc, "-O2", "-fPIC", "-shared", "-o", str(tmp_lib), *sources, "-lm"]
-        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
-        if proc.returncode != 0:
-            raise RuntimeError(f"C compilation failed: {' '.join(cmd)}\n{proc.stderr}")
-        staged = out_dir / f".{lib.name}.{os.getpid()}.tmp"
-        shutil.copyfile(tmp_lib, staged)
-        os.replace(staged, lib)
-    return lib
 
 
 class CompiledFunction:
@@ -95,6 +44,16 @@ class CompiledFunction:
     an array of shape ``(n, size)`` (one row per evaluation) or ``(size,)``
     (shared by all rows).  The result maps every output name to an array of
     shape ``(n, size)``, Jacobians to ``(n, rows, cols)``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symgait.symbolic import FunctionSpec
+    >>> x, p = sp.symbols("x p")
+    >>> f = CompiledFunction(FunctionSpec("scale_cf", (("x", (x,)), ("p", (p,))),
+    ...                                   (("y", (p * x,)),)))
+    >>> f(x=[[1.0], [2.0]], p=[10.0])["y"].ravel().tolist()
+    [10.0, 20.0]
     """
 
     def __init__(self, spec: FunctionSpec, backend: str = "auto") -> None:
@@ -126,7 +85,7 @@ class CompiledFunction:
         key = hashlib.sha256("".join(src[k] for k in sorted(src)).encode()).hexdigest()
         with _LOCK:
             if key not in _LOADED:
-                lib = ctypes.CDLL(str(compile_shared(src, self.spec.name)))
+                lib = load_ctypes(src, self.spec.name)
                 fn = getattr(lib, f"{self.spec.name}_batch")
                 fn.restype = ctypes.c_int
                 fn.argtypes = [
@@ -206,5 +165,27 @@ class CompiledFunction:
 
 
 def compile_function(spec: FunctionSpec, backend: str = "auto") -> CompiledFunction:
-    """Build (and cache) the compiled function for ``spec``."""
+    """Build (and cache) the compiled function for ``spec``.
+
+    Parameters
+    ----------
+    spec : FunctionSpec
+        The function to build.
+    backend : {"auto", "c", "casadi"}
+        See :class:`CompiledFunction`.
+
+    Returns
+    -------
+    CompiledFunction
+        Callable on NumPy batches.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symgait.symbolic import FunctionSpec
+    >>> x = sp.Symbol("x")
+    >>> f = compile_function(FunctionSpec("half_cf", (("x", (x,)),), (("y", (x / 2,)),)))
+    >>> f(x=[[1.0], [4.0]])["y"].ravel().tolist()
+    [0.5, 2.0]
+    """
     return CompiledFunction(spec, backend)

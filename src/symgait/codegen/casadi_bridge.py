@@ -57,6 +57,16 @@ def sympy_to_casadi(
     Returns
     -------
     list of casadi.SX
+        One SX expression per input expression.
+
+    Examples
+    --------
+    >>> import casadi as ca, sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> X = ca.SX.sym("X")
+    >>> out = sympy_to_casadi([sp.sin(x) ** 2], {x: X})
+    >>> float(ca.Function("f", [X], out)(0.5))  # doctest: +ELLIPSIS
+    0.2298488...
     """
     memo: dict[sp.Basic, ca.SX] = {}
 
@@ -160,6 +170,28 @@ def casadi_function(spec: FunctionSpec) -> ca.Function:
     vector; a Jacobian output ``jac_<out>_<in>`` holds the matrix
     d out / d in flattened row-major (``shape (len(out), len(in))``).
     Common sub-expressions are eliminated with ``casadi.cse``.
+
+    Parameters
+    ----------
+    spec : FunctionSpec
+        Named inputs (SymPy symbols), outputs (SymPy expressions), Jacobians.
+
+    Returns
+    -------
+    casadi.Function
+        The function, named ``spec.name``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symgait.symbolic import FunctionSpec
+    >>> x = sp.Symbol("x")
+    >>> f = casadi_function(FunctionSpec("sq_cf", (("x", (x,)),), (("y", (x**2,)),),
+    ...                                  jacobians=(("y", "x"),)))
+    >>> f.name_out()
+    ['y', 'jac_y_x']
+    >>> float(f(3.0)[1])
+    6.0
     """
     sx_in: list[ca.SX] = []
     symmap: dict[sp.Symbol, ca.SX] = {}

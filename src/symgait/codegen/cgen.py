@@ -51,6 +51,19 @@ def generate_c(spec: FunctionSpec, f: ca.Function | None = None) -> dict[str, st
         What to generate.
     f : casadi.Function, optional
         The already-built function (default: built from ``spec``).
+
+    Returns
+    -------
+    dict
+        ``{"<name>.c": source, "<name>.h": header}``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symgait.symbolic import FunctionSpec
+    >>> x = sp.Symbol("x")
+    >>> sorted(generate_c(FunctionSpec("cube_gc", (("x", (x,)),), (("y", (x**3,)),))))
+    ['cube_gc.c', 'cube_gc.h']
     """
     f = f if f is not None else casadi_function(spec)
     return function_c(f, spec.description or spec.name)

@@ -134,20 +134,83 @@ def registered_checks(
     return [r for r in _REGISTRY if r.model in names and (full or not r.heavy)]
 
 
+def all_registered() -> list[_Registered]:
+    """Every registered check of every model, heavy ones included (imports the check modules).
+
+    Returns
+    -------
+    list
+        The registrations (``name``, ``model``, ``func``, ``heavy``).
+
+    Examples
+    --------
+    >>> any(r.model == "standing" for r in all_registered())
+    True
+    """
+    return registered_checks(None, full=True)
+
+
+_RESULTS: dict[str, list[CheckResult]] = {}
+
+
+def results_of(reg: _Registered) -> list[CheckResult]:
+    """The results of one registered check, computed once per process (see :func:`run_one`).
+
+    Parameters
+    ----------
+    reg : registration
+        An entry of :func:`registered_checks`.
+
+    Returns
+    -------
+    list of CheckResult
+        Its results.
+
+    Examples
+    --------
+    >>> reg = [r for r in all_registered() if r.model == "standing"][0]
+    >>> results_of(reg) is results_of(reg)
+    True
+    """
+    if reg.name not in _RESULTS:
+        _RESULTS[reg.name] = run_one(reg)
+    return _RESULTS[reg.name]
+
+
 def run_checks(
     models: Iterable[str] | None = None, *, progress: bool = False, full: bool = False
 ) -> list[CheckResult]:
     """Run the registered checks of ``models`` and return all results.
 
     A check function that raises is reported as one failing result, so one
-    broken check never hides the others.
+    broken check never hides the others.  Results are kept for the rest of
+    the process (:func:`results_of`), so the report and the coverage table
+    do not run a check twice.
+
+    Parameters
+    ----------
+    models : iterable of str, optional
+        Model keys (default: all).
+    progress : bool
+        Show a progress bar.
+    full : bool
+        Include the heavy checks.
+
+    Returns
+    -------
+    list of CheckResult
+        Every result, in registration order.
+
+    Examples
+    --------
+    >>> rs = run_checks(["standing"])  # doctest: +SKIP
     """
     from tqdm.auto import tqdm
 
     regs = registered_checks(models, full=full)
     results: list[CheckResult] = []
     for reg in tqdm(regs, desc="checks", disable=not progress, unit="check"):
-        results.extend(run_one(reg))
+        results.extend(results_of(reg))
     return results
 
 

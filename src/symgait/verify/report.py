@@ -1,27 +1,63 @@
-"""``symgait reproduce``: checks, errata, figures and tables in one report folder.
+"""``symgait reproduce``: checks, errata, coverage, figures and tables in one report folder.
 
 The folder is built in a temporary sibling directory and moved into place
-only when complete, so an interrupted run leaves the previous report intact.
+only when complete (:func:`symgait.io.output_directory`), so an interrupted
+run leaves the previous report intact, and a file or a foreign directory at
+the destination is refused before any work starts.
 """
 
 from __future__ import annotations
 
 import json
-import shutil
-import tempfile
+import os
 import time
+from collections import Counter
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
-from symgait.io import atomic_write_text
+from symgait.io import output_directory, write_text
+
+__all__ = ["coverage_table", "reproduce"]
 
 
-def reproduce(out: Path, *, full: bool = False, models: list[str] | None = None) -> Path:
-    """Write ``report.md``, ``checks.json``, ``errata.json`` and figures to ``out``.
+def coverage_table(items: Sequence[Any]) -> list[str]:
+    """Markdown lines of the coverage table: counts per verdict, then one row per item.
 
     Parameters
     ----------
-    out : Path
-        Report folder (replaced when the run completes).
+    items : sequence of CoverageItem
+        From :func:`symgait.verify.coverage.coverage`.
+
+    Returns
+    -------
+    list of str
+        The lines.
+
+    Examples
+    --------
+    >>> from symgait.verify.coverage import CoverageItem
+    >>> coverage_table([CoverageItem("yang2007", "Table 3.3", "agrees", "60 kg", "x")])[0]
+    'Verdicts: agrees 1.'
+    """
+    counts = Counter(i.verdict for i in items)
+    lines = ["Verdicts: " + ", ".join(f"{v} {n}" for v, n in sorted(counts.items())) + ".", "",
+             "| seed | item | verdict | detail | where |", "|---|---|---|---|---|"]
+    for i in items:
+        detail = str(i.detail).replace("|", "/").replace("\n", " ")
+        lines.append(f"| {i.seed} | {i.item} | {i.verdict} | {detail} | {i.where} |")
+    return lines
+
+
+def reproduce(out: str | os.PathLike[str], *, full: bool = False,
+              models: list[str] | None = None) -> Path:
+    """Write ``report.md``, ``checks.json``, ``errata.json``, ``coverage.json`` and figures.
+
+    Parameters
+    ----------
+    out : path-like
+        Report folder: new, empty, or a folder an earlier run wrote (replaced
+        when the run completes).
     full : bool
         Also run heavy checks and full-size studies.
     models : list of str, optional
@@ -29,8 +65,13 @@ def reproduce(out: Path, *, full: bool = False, models: list[str] | None = None)
 
     Returns
     -------
-    Path
+    pathlib.Path
         ``out``.
+
+    Examples
+    --------
+    >>> reproduce("symgait-report", models=["standing"])  # doctest: +SKIP
+    PosixPath('symgait-report')
     """
     import matplotlib
 
@@ -41,12 +82,10 @@ def reproduce(out: Path, *, full: bool = False, models: list[str] | None = None)
     from symgait.derive import all_errata
     from symgait.models import available_models, derivable_models, model_module
     from symgait.verify.checks import run_checks
+    from symgait.verify.coverage import coverage
 
     names = models or available_models()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
-    try:
+    with output_directory(out, argument="out") as tmp:
         t0 = time.perf_counter()
         errata = all_errata([n for n in names if n in derivable_models()])
         results = run_checks(names, progress=True, full=full)
@@ -55,6 +94,7 @@ def reproduce(out: Path, *, full: bool = False, models: list[str] | None = None)
             mod = model_module(name)
             if hasattr(mod, "report_section"):
                 sections.append(mod.report_section(tmp, full))
+        items = coverage(models=names)
         npass = sum(r.status == "pass" for r in results)
         lines = [
             "# symgait reproduction report",
@@ -64,6 +104,11 @@ def reproduce(out: Path, *, full: bool = False, models: list[str] | None = None)
             "",
             f"- checks: {npass} passed, {len(results) - npass} failed (`checks.json`)",
             f"- errata: {len(errata)} (`errata.json`, explained in `docs/errata.md`)",
+            f"- coverage: {len(items)} tables, figures and claims of the theses (`coverage.json`)",
+            "",
+            "## Coverage of the theses",
+            "",
+            *coverage_table(items),
             "",
             "## Checks",
             "",
@@ -78,21 +123,11 @@ def reproduce(out: Path, *, full: bool = False, models: list[str] | None = None)
             lines.append(f"- `{e.equation}`: {e.note}")
         lines.append("")
         lines += sections
-        atomic_write_text(tmp / "report.md", "\n".join(lines) + "\n")
-        atomic_write_text(tmp / "checks.json", json.dumps([r.as_dict() for r in results],
-                                                           indent=1) + "\n")
-        atomic_write_text(tmp / "errata.json", json.dumps([e.as_dict() for e in errata],
-                                                           indent=1) + "\n")
-        if out.exists():
-            old = out.with_name(f".{out.name}.old")
-            if old.exists():
-                shutil.rmtree(old)
-            out.rename(old)
-            tmp.rename(out)
-            shutil.rmtree(old)
-        else:
-            tmp.rename(out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out
+        write_text(tmp / "report.md", "\n".join(lines) + "\n")
+        write_text(tmp / "checks.json", json.dumps([r.as_dict() for r in results], indent=1)
+                   + "\n")
+        write_text(tmp / "errata.json", json.dumps([e.as_dict() for e in errata], indent=1)
+                   + "\n")
+        write_text(tmp / "coverage.json", json.dumps([i.as_dict() for i in items], indent=1)
+                   + "\n")
+    return Path(out)

@@ -364,12 +364,9 @@ def _c_files(model: str, key: str, f: Any) -> dict[str, str]:
 
 def _compiled(f: Any, files: dict[str, str]) -> Any:
     """Compile the generated C of a CasADi function (cached) and load it back."""
-    import casadi as ca
+    from symgait.codegen.build import load_external
 
-    from symgait.codegen.batch import compile_shared
-
-    lib = compile_shared(files, f.name())
-    return ca.external(f.name(), str(lib))
+    return load_external(f, files)
 
 
 #: The five-link biped's own pieces, generated as C beside its stride map.
