@@ -40,10 +40,22 @@ def _models_arg(value: str | None) -> list[str] | None:
     if value is None:
         return None
     names = [v.strip() for v in value.split(",") if v.strip()]
+    if not names:
+        raise InputError("model", value, "must name at least one model: "
+                         + ", ".join(available_models()))
     for n in names:
         if n not in available_models():
-            raise InputError("--model", value, "must be one of " + ", ".join(available_models()))
+            raise InputError("model", value, "must be one of " + ", ".join(available_models()))
     return names
+
+
+def _jobs(value: int | None) -> int:
+    from symgait.errors import require_int
+    from symgait.verify.parallel import default_jobs
+
+    if value is None:
+        return default_jobs()
+    return require_int("jobs", value, 1, 64)
 
 
 # --------------------------------------------------------------------------- derive
@@ -90,7 +102,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     from symgait.verify.checks import format_table, run_checks
 
     results = run_checks(_models_arg(args.model), full=args.full,
-                         progress=not args.json and sys.stderr.isatty())
+                         progress=not args.json and sys.stderr.isatty(), jobs=_jobs(args.jobs))
     if args.json:
         print(json.dumps([r.as_dict() for r in results], indent=1))
     else:
@@ -121,20 +133,41 @@ def cmd_errata(args: argparse.Namespace) -> int:
 # --------------------------------------------------------------------------- codegen
 def cmd_codegen(args: argparse.Namespace) -> int:
     from symgait.derive import derive_files
-    from symgait.io import atomic_write_text
+    from symgait.io import write_text
 
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise InputError("--out", args.out, "must be a directory (or a path to create)")
+    out = _output_folder(args.out)
     files = derive_files(_models_arg(args.model), progress=False)
-    n = 0
-    for rel, text in files.items():
-        parts = Path(rel).parts
-        if len(parts) >= 3 and parts[-2] == "c":
-            atomic_write_text(out / parts[-1], text)
-            n += 1
-    print(f"wrote {n} C files to {out}")
+    c_files = {Path(rel).parts[-1]: text for rel, text in files.items()
+               if len(Path(rel).parts) >= 3 and Path(rel).parts[-2] == "c"}
+    for name in c_files:  # refuse before writing anything
+        target = out / name
+        if target.exists() and not target.is_file():
+            raise InputError("out", str(target), "is not a regular file; symgait writes "
+                             "only regular files")
+    out.mkdir(exist_ok=True)
+    for name, text in c_files.items():
+        write_text(out / name, text, argument="out")
+    print(f"wrote {len(c_files)} C files to {out}")
     return 0
+
+
+def _output_folder(value: str) -> Path:
+    """A folder files are written into: existing, or new in an existing writable directory."""
+    out = Path(value)
+    if str(value) == "":
+        raise InputError("out", value, "must be a directory path")
+    if out.exists():
+        if not out.is_dir():
+            raise InputError("out", value, "is a file; it must be a directory (or a path to "
+                             "create)")
+        if not os.access(out, os.W_OK | os.X_OK):
+            raise InputError("out", value, "cannot be written (permission denied)")
+        return out
+    if not out.parent.is_dir():
+        raise InputError("out", value, f"is in a directory that does not exist ({out.parent})")
+    if not os.access(out.parent, os.W_OK | os.X_OK):
+        raise InputError("out", value, f"cannot be created (permission denied: {out.parent})")
+    return out
 
 
 # --------------------------------------------------------------------------- coverage
@@ -164,7 +197,8 @@ def cmd_coverage(args: argparse.Namespace) -> int:
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from symgait.verify.report import reproduce
 
-    out = reproduce(args.out, full=args.full, models=_models_arg(args.model))
+    out = reproduce(args.out, full=args.full, models=_models_arg(args.model),
+                    jobs=_jobs(args.jobs))
     print(f"report written to {out / 'report.md'}")
     return 0
 
@@ -207,6 +241,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--json", action="store_true", help="JSON list of results")
     c.add_argument("--model", help="comma-separated models (default: all)")
     c.add_argument("--full", action="store_true", help="include the heavy checks")
+    c.add_argument("--jobs", type=int, help="worker processes (default: CPUs, at most 4)")
     c.set_defaults(func=cmd_check)
 
     e = sub.add_parser("errata", help="list printed formulas that disagree with the derivation")
@@ -231,6 +266,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="symgait-report", help="report folder (default: %(default)s)")
     r.add_argument("--full", action="store_true", help="also run the heavy full studies")
     r.add_argument("--model", help="comma-separated models (default: all)")
+    r.add_argument("--jobs", type=int, help="worker processes (default: CPUs, at most 4)")
     r.set_defaults(func=cmd_reproduce)
 
     b = sub.add_parser("bench", help="benchmarks: our code against the usual baseline")

@@ -62,7 +62,7 @@ def model_module(name: str) -> ModuleType:
     if name not in MODEL_MODULES:
         from symgait.errors import InputError
 
-        raise InputError("--model", name, "must be one of " + ", ".join(available_models()))
+        raise InputError("model", name, "must be one of " + ", ".join(available_models()))
     return importlib.import_module(MODEL_MODULES[name])
 
 

@@ -178,7 +178,8 @@ def results_of(reg: _Registered) -> list[CheckResult]:
 
 
 def run_checks(
-    models: Iterable[str] | None = None, *, progress: bool = False, full: bool = False
+    models: Iterable[str] | None = None, *, progress: bool = False, full: bool = False,
+    jobs: int = 1,
 ) -> list[CheckResult]:
     """Run the registered checks of ``models`` and return all results.
 
@@ -195,6 +196,9 @@ def run_checks(
         Show a progress bar.
     full : bool
         Include the heavy checks.
+    jobs : int
+        Worker processes (:func:`symgait.verify.parallel.run_parallel`); the
+        results do not depend on it (every check is seeded).
 
     Returns
     -------
@@ -207,11 +211,48 @@ def run_checks(
     """
     from tqdm.auto import tqdm
 
+    from symgait.verify.parallel import run_parallel
+
     regs = registered_checks(models, full=full)
+    todo = [r for r in regs if r.name not in _RESULTS]
+    with tqdm(total=len(regs), initial=len(regs) - len(todo), desc="checks",
+              disable=not progress, unit="check") as bar:
+        def done(i: int, out: list[CheckResult]) -> None:
+            _RESULTS[todo[i].name] = out
+            bar.update()
+
+        run_parallel([("symgait.verify.checks.run_named", (r.name,)) for r in todo],
+                     jobs=jobs, done=done)
     results: list[CheckResult] = []
-    for reg in tqdm(regs, desc="checks", disable=not progress, unit="check"):
-        results.extend(results_of(reg))
+    for reg in regs:
+        results.extend(_RESULTS[reg.name])
     return results
+
+
+def run_named(name: str) -> list[CheckResult]:
+    """Run the registered check function called ``name`` (for worker processes).
+
+    Parameters
+    ----------
+    name : str
+        ``module.function`` of the check.
+
+    Returns
+    -------
+    list of CheckResult
+        Its results (a failing result if it raised).
+
+    Examples
+    --------
+    >>> run_named("no.such")
+    Traceback (most recent call last):
+    ...
+    KeyError: 'no.such'
+    """
+    regs = {r.name: r for r in all_registered()}
+    if name not in regs:
+        raise KeyError(name)
+    return run_one(regs[name])
 
 
 def run_one(reg: _Registered) -> list[CheckResult]:

@@ -49,8 +49,43 @@ def coverage_table(items: Sequence[Any]) -> list[str]:
     return lines
 
 
+def report_section(name: str, outdir: str, full: bool) -> str:
+    """The report section of model ``name``, figures written to ``outdir`` (for workers).
+
+    Parameters
+    ----------
+    name : str
+        Model key.
+    outdir : str
+        Folder for the figures.
+    full : bool
+        Full-size studies.
+
+    Returns
+    -------
+    str
+        Markdown (empty when the model has no section).
+
+    Examples
+    --------
+    >>> report_section("no-such-model", ".", False)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: model = 'no-such-model' is not allowed: must be one of ...
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from symgait.models import model_module
+
+    mod = model_module(name)
+    if not hasattr(mod, "report_section"):
+        return ""
+    return mod.report_section(Path(outdir), full)
+
+
 def reproduce(out: str | os.PathLike[str], *, full: bool = False,
-              models: list[str] | None = None) -> Path:
+              models: list[str] | None = None, jobs: int = 1) -> Path:
     """Write ``report.md``, ``checks.json``, ``errata.json``, ``coverage.json`` and figures.
 
     Parameters
@@ -62,6 +97,9 @@ def reproduce(out: str | os.PathLike[str], *, full: bool = False,
         Also run heavy checks and full-size studies.
     models : list of str, optional
         Models to include (default: all).
+    jobs : int
+        Worker processes for the checks and the report sections (the report
+        does not depend on it).
 
     Returns
     -------
@@ -80,20 +118,21 @@ def reproduce(out: str | os.PathLike[str], *, full: bool = False,
 
     from symgait import __version__
     from symgait.derive import all_errata
-    from symgait.models import available_models, derivable_models, model_module
+    from symgait.models import available_models, derivable_models
     from symgait.verify.checks import run_checks
     from symgait.verify.coverage import coverage
+    from symgait.verify.parallel import run_parallel
 
     names = models or available_models()
     with output_directory(out, argument="out") as tmp:
         t0 = time.perf_counter()
+        with tqdm(total=len(names), desc="report sections", unit="model") as bar:
+            sections = run_parallel(
+                [("symgait.verify.report.report_section", (n, str(tmp), full)) for n in names],
+                jobs=jobs, done=lambda i, out: bar.update())
+        results = run_checks(names, progress=True, full=full, jobs=jobs)
         errata = all_errata([n for n in names if n in derivable_models()])
-        results = run_checks(names, progress=True, full=full)
-        sections = []
-        for name in tqdm(names, desc="report", unit="model"):
-            mod = model_module(name)
-            if hasattr(mod, "report_section"):
-                sections.append(mod.report_section(tmp, full))
+        sections = [s for s in sections if s]
         items = coverage(models=names)
         npass = sum(r.status == "pass" for r in results)
         lines = [
