@@ -238,3 +238,29 @@ def test_import_is_light(pkg):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip()
     assert out == "", f"import {pkg} imports {out}"
+
+
+#: Functions over 80 lines today (issue 12 splits them); emptied as they are. A function may stay
+#: long with a reason: a comment ``# long: <why>`` on its ``def`` line.
+KNOWN_LONG = {
+    "symgait.floquet.derivation.derive", "symgait.lyapunov.controller.simulate",
+    "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
+    "symgait.lyapunov.timeseries.local_jacobians", "symgait.lyapunov.timeseries.series_spectrum",
+    "symgait.standing.derive.derive", "symgait.standing.printed.printed_forms",
+    "symgait.walkers.poincare.__init__", "symgait.walking.derive.derive",
+    "symgait.walking.errata.text_errata", "symgait.walking.printed.printed",
+}
+
+
+def test_no_function_over_80_lines_without_a_reason():
+    long = []
+    for name, path in _all_modules().items():
+        text = path.read_text()
+        lines = text.splitlines()
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                size = node.end_lineno - node.lineno + 1
+                head = " ".join(lines[node.lineno - 1: node.body[0].lineno])
+                if size > 80 and "# long:" not in head and f"{name}.{node.name}" not in KNOWN_LONG:
+                    long.append(f"{name}.{node.name}: {size} lines")
+    assert not long, "\n".join(long)

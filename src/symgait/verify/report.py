@@ -134,34 +134,9 @@ def reproduce(out: str | os.PathLike[str], *, full: bool = False,
         errata = all_errata([n for n in names if n in derivable_models()])
         sections = [s for s in sections if s]
         items = coverage(models=names)
-        npass = sum(r.status == "pass" for r in results)
-        lines = [
-            "# symgait reproduction report",
-            "",
-            f"symgait {__version__}; mode: {'full' if full else 'quick'}; "
-            f"models: {', '.join(names)}; wall time {time.perf_counter() - t0:.1f} s.",
-            "",
-            f"- checks: {npass} passed, {len(results) - npass} failed (`checks.json`)",
-            f"- errata: {len(errata)} (`errata.json`, explained in `docs/errata.md`)",
-            f"- coverage: {len(items)} tables, figures and claims of the theses (`coverage.json`)",
-            "",
-            "## Coverage of the theses",
-            "",
-            *coverage_table(items),
-            "",
-            "## Checks",
-            "",
-            "| id | what is compared | error | tolerance | status |",
-            "|---|---|---|---|---|",
-        ]
-        for r in results:
-            lines.append(f"| `{r.id}` | {r.description} | {r.error:.3g} | {r.tolerance:.3g} | "
-                         f"{r.status} |")
-        lines += ["", "## Errata", ""]
-        for e in errata:
-            lines.append(f"- `{e.equation}`: {e.note}")
-        lines.append("")
-        lines += sections
+        header = (f"symgait {__version__}; mode: {'full' if full else 'quick'}; models: "
+                  f"{', '.join(names)}; wall time {time.perf_counter() - t0:.1f} s.")
+        lines = _report_lines(header, results, errata, items, sections)
         write_text(tmp / "report.md", "\n".join(lines) + "\n")
         write_text(tmp / "checks.json", json.dumps([r.as_dict() for r in results], indent=1)
                    + "\n")
@@ -170,3 +145,22 @@ def reproduce(out: str | os.PathLike[str], *, full: bool = False,
         write_text(tmp / "coverage.json", json.dumps([i.as_dict() for i in items], indent=1)
                    + "\n")
     return Path(out)
+
+
+def _report_lines(header: str, results: list[Any], errata: list[Any], items: list[Any],
+                  sections: list[str]) -> list[str]:
+    npass = sum(r.status == "pass" for r in results)
+    lines = [
+        "# symgait reproduction report", "", header, "",
+        f"- checks: {npass} passed, {len(results) - npass} failed (`checks.json`)",
+        f"- errata: {len(errata)} (`errata.json`, explained in `docs/errata.md`)",
+        f"- coverage: {len(items)} tables, figures and claims of the theses (`coverage.json`)",
+        "", "## Coverage of the theses", "", *coverage_table(items), "",
+        "## Checks", "", "| id | what is compared | error | tolerance | status |", "|---|---|---|---|---|",
+    ]
+    for r in results:
+        lines.append(f"| `{r.id}` | {r.description} | {r.error:.3g} | {r.tolerance:.3g} | "
+                     f"{r.status} |")
+    lines += ["", "## Errata", ""]
+    lines += [f"- `{e.equation}`: {e.note}" for e in errata]
+    return [*lines, "", *sections]
