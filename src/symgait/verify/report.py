@@ -156,7 +156,8 @@ def _report_lines(header: str, results: list[Any], errata: list[Any], items: lis
         f"- errata: {len(errata)} (`errata.json`, explained in `docs/errata.md`)",
         f"- coverage: {len(items)} tables, figures and claims of the theses (`coverage.json`)",
         "", "## Coverage of the theses", "", *coverage_table(items), "",
-        "## Checks", "", "| id | what is compared | error | tolerance | status |", "|---|---|---|---|---|",
+        "## Checks", "", "| id | what is compared | error | tolerance | status |",
+        "|---|---|---|---|---|",
     ]
     for r in results:
         lines.append(f"| `{r.id}` | {r.description} | {r.error:.3g} | {r.tolerance:.3g} | "
