@@ -41,6 +41,7 @@ MODEL_MODULES: dict[str, str] = {
     "floquet": "symgait.floquet.model",
     "lyapunov": "symgait.lyapunov.model",
     "walkers": "symgait.walkers.model",
+    "gait": "symgait.gait.model",
 }
 
 

@@ -131,8 +131,67 @@ def cmd_codegen(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_record(args: argparse.Namespace) -> int:
+    """``symgait walker record``: a continuous synthetic recording with known truth."""
+    import numpy as np
+
+    from symgait.gait.compat import csv_text, dumps, output_directory
+
+    if args.model == "hof":
+        from symgait.walking.tracks import hof_tracks
+
+        rec = hof_tracks(args.duration, args.rate, args.noise, controller=args.controller,
+                         b_z=args.b_z, k=args.k, process_noise=args.process_noise,
+                         seed=args.seed)
+        events = csv_text(("time", "foot"), np.column_stack([rec.events, rec.feet]))
+        truth = rec.truth()
+    else:
+        from symgait.walkers.record import record
+
+        rec = record(args.model, args.duration, args.rate, args.noise,
+                     process_noise=args.process_noise, params=_params(args), seed=args.seed,
+                     engine=args.engine, progress=not args.quiet)
+        events = csv_text(("time",), rec.events[:, None])
+        truth = rec.truth()
+    files = {"recording.csv": csv_text(("time",) + tuple(rec.names),
+                                       np.column_stack([rec.time, rec.data])),
+             "events.csv": events, "truth.json": dumps(truth) + "\n"}
+    with output_directory(args.out, argument="out") as d:
+        for name, text in files.items():
+            (d / name).write_text(text)
+    print(f"wrote {len(rec.time)} samples, {len(rec.events)} heel strikes and the truth to "
+          f"{args.out}/ (recording.csv, events.csv, truth.json)")
+    return 0
+
+
+def _record_parser(ws: Any) -> None:
+    r = ws.add_parser("record", help="continuous synthetic recording (leg angles, or Hof's "
+                      "CoM and foot tracks) with heel-strike events and known truth")
+    r.add_argument("--model", required=True, choices=("simplest", "compass", "hof"))
+    r.add_argument("--duration", type=float, required=True,
+                   help="length (model time units: s for compass and hof)")
+    r.add_argument("--rate", type=float, default=100.0, help="samples per time unit "
+                   "(default: %(default)s)")
+    r.add_argument("--noise", type=float, default=0.0,
+                   help="measurement-noise SD of every column (default: %(default)s)")
+    r.add_argument("--process-noise", dest="process_noise", type=float,
+                   help="per-stride process-noise SD (walkers: state kick at each heel strike of "
+                        "leg 1; hof: foot-placement noise, m)")
+    r.add_argument("--gamma", type=float, help="walker slope in rad (default: the model's)")
+    r.add_argument("--controller", default="positional", choices=("offset", "positional"),
+                   help="hof: foot-placement controller (default: %(default)s)")
+    r.add_argument("--bz", dest="b_z", type=float, help="hof: lateral offset b_z, m")
+    r.add_argument("--k", type=float, help="hof: positional gain k")
+    r.add_argument("--engine", default="scipy", choices=("scipy", "compiled"),
+                   help="walker integrator (default: %(default)s)")
+    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--out", required=True, help="output folder")
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.set_defaults(func=cmd_record)
+
+
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait walker {floquet,strides,continue,design,codegen}``."""
+    """Register ``symgait walker {floquet,strides,continue,design,codegen,record}``."""
     w = subparsers.add_parser("walker", help="walking models with exact Floquet multipliers")
     ws = w.add_subparsers(dest="walker_command", metavar="SUBCOMMAND")
     w.set_defaults(func=lambda a: (w.print_help(), 0)[1])
@@ -179,3 +238,5 @@ def add_cli(subparsers: Any) -> None:
     g.add_argument("--model", required=True, choices=_MODELS)
     g.add_argument("--out", required=True, help="output directory")
     g.set_defaults(func=cmd_codegen)
+
+    _record_parser(ws)
