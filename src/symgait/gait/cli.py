@@ -209,8 +209,8 @@ def add_cli(subparsers: Any) -> None:
     p.add_argument("--w-max", dest="w_max", type=float, default=0.8, metavar="W",
                    help="largest step width of the recovery basin, m (default: %(default)s)")
     p.add_argument("--g", type=float, default=9.81, help="gravity, m/s^2 (default: %(default)s)")
-    p.add_argument("--window", type=float, metavar="S", help="Savitzky-Golay window of the "
-                   "CoM velocity, s (default: 8%% of the median step)")
+    p.add_argument("--window", type=float, metavar="S", help="window of the one-sided cubic "
+                   "fit giving the CoM state at heel strike, s (default: 15%% of the median step)")
     p.add_argument("--max-gap", dest="max_gap", type=int, default=10, metavar="N",
                    help="fill gaps of up to N samples linearly (default: %(default)s)")
     p.add_argument("--plot", metavar="FILE.png", help="margins and fits (PNG)")
