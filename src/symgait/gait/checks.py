@@ -171,8 +171,9 @@ def placement_recovery() -> list[CheckResult]:
     e0 = float(np.max(np.abs(f0.mos_lateral - tr0.b_z)))
     out.append(CheckResult("gait.placement.mos_equals_bz", MODEL, "noise-free offset walker: "
                            "lateral margin of stability at every detected heel strike vs b_z "
-                           "(2.16b) (placement noise 1e-7 m), max |error| (m; limited by the one-sided cubic "
-                           "fit of the cosh/sinh CoM and the sub-sample heel strikes)", tr0.b_z,
+                           "(2.16b) (placement noise 1e-7 m), max |error| (m; limited by the "
+                           "one-sided cubic fit of the cosh/sinh CoM and the sub-sample heel "
+                           "strikes)", tr0.b_z,
                            float(f0.mos_lateral.mean()), e0, 5e-4))
     for ctrl, k in (("positional", 0.101), ("offset", 0.0)):
         tr = hof_tracks(100.0, 100.0, 1e-5, controller=ctrl, k=k, seed=4)

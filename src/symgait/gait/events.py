@@ -101,7 +101,8 @@ def stride_period(t: np.ndarray, x: np.ndarray) -> float:
     return lag * h
 
 
-def detect_heel_strikes(t: np.ndarray, x: np.ndarray, min_stride: float | None = None) -> np.ndarray:
+def detect_heel_strikes(t: np.ndarray, x: np.ndarray,
+                        min_stride: float | None = None) -> np.ndarray:
     """Heel-strike times detected as the once-per-stride peaks of a signal (see the rule above).
 
     Parameters

@@ -146,7 +146,7 @@ def standardise(X: np.ndarray, names: tuple) -> np.ndarray:
 
 
 def resample_batch(Z: np.ndarray, J: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    """Residual-bootstrap series ``(c, B, M, d)`` of centred series ``Z (c, M, d)`` under ``J (c, d, d)``.
+    """Residual-bootstrap series ``(c, B, M, d)`` of centred ``Z (c, M, d)`` under ``J (c, d, d)``.
 
     ``idx (B, M - 1)``: residual indices (shared by all ``c`` series).  Series
     start at the observed first stride, as :func:`symgait.floquet.bootstrap.resample_series`.

@@ -75,7 +75,7 @@ class StrideData(Result):
         }
 
     def stride_files(self) -> dict[str, str]:
-        """``{file name: CSV text}``: one stride CSV per phase (``symgait floquet estimate`` input)."""
+        """``{file name: CSV text}``: a stride CSV per phase (input of ``floquet estimate``)."""
         ps = self.states
         out = {}
         for p, X in zip(ps.phases, ps.states, strict=True):
@@ -152,6 +152,9 @@ def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
         if sig_name not in rec.names:
             raise InputError("detect", detect, "must name a column of the recording "
                              f"({', '.join(rec.names)}); a leading '-' detects minima")
+        if sig_name in rec.text_columns:
+            raise InputError("detect", detect, "is not a numeric column: "
+                             f"{rec.text_columns[sig_name]}")
     chans = split_columns(channels, "channels")
     if chans is None:
         chans = [n for n in rec.names if n != sig_name and n not in rec.text_columns]

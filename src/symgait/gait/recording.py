@@ -167,7 +167,8 @@ def check_time(t: np.ndarray, *, argument: str = "file", path: str = "") -> None
         i = int(np.flatnonzero(d <= 0)[0])
         kind = "repeated" if d[i] == 0 else "decreasing (unsorted)"
         raise InputError(argument, where, f"time stamps must be strictly increasing: row {i + 3} "
-                         f"(t = {float(t[i + 1])!r}) is {kind} after row {i + 2} (t = {float(t[i])!r})")
+                         f"(t = {float(t[i + 1])!r}) is {kind} after row {i + 2} "
+                         f"(t = {float(t[i])!r})")
 
 
 def fill_gaps(rec: Recording, max_gap: int = MAX_GAP) -> Recording:

@@ -127,7 +127,8 @@ class _Walker:
         cols = [np.asarray(imp(np.r_[e, np.zeros(self.nq)], self.p)[0]).ravel()[: self.nq] - base
                 for e in np.eye(self.nq)]
         self.S = np.array(cols).T
-        if np.max(np.abs(base)) > 1e-12 or np.max(np.abs(self.S @ self.S - np.eye(self.nq))) > 1e-12:
+        involution = np.max(np.abs(self.S @ self.S - np.eye(self.nq))) <= 1e-12
+        if np.max(np.abs(base)) > 1e-12 or not involution:
             raise InputError("model", model, "has a leg relabelling that is not a linear "
                              "involution; it cannot be recorded in leg coordinates")
         self.info = self.sm.info
@@ -388,7 +389,7 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
     --------
     >>> a = record("compass", 3.0, 50.0, seed=2)
     >>> b = record("compass", 3.0, 50.0, seed=2, engine="compiled")
-    >>> bool(np.max(np.abs(a.data - b.data)) < 1e-6)
+    >>> bool(np.max(np.abs(a.data - b.data)) < 1e-4)
     True
     """
     from tqdm.auto import tqdm

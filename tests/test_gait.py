@@ -1,0 +1,168 @@
+"""Tests of the gait package: bad input through the CLI, identities, equivalence with floquet."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from symgait.cli import main
+
+
+def _write(path, header, rows):
+    path.write_text(header + "\n" + "\n".join(",".join(str(v) for v in r) for r in rows) + "\n")
+    return path
+
+
+@pytest.fixture
+def recording(tmp_path):
+    t = np.arange(0, 30, 0.01)
+    x = np.cos(2 * np.pi * t / 1.1) + 0.01 * np.random.default_rng(0).standard_normal(t.size)
+    y = np.sin(2 * np.pi * t / 1.1 + 0.3) + 0.05 * np.random.default_rng(1).standard_normal(t.size)
+    return _write(tmp_path / "rec.csv", "time,knee,hip", np.column_stack([t, x, y]))
+
+
+def _err(capsys):
+    return capsys.readouterr().err
+
+
+def test_strides_json_and_files(recording, tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["gait", "strides", str(recording), "--detect", "knee", "--derivatives",
+                 "--phases", "0:100:25", "--out", str(out), "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["state"] == ["hip", "hip_dot"] and len(res["phases"]) == 5
+    assert (out / "phase_050.csv").is_file() and (out / "summary.json").is_file()
+    # the stride CSV is what `symgait floquet estimate` reads
+    assert main(["floquet", "estimate", str(out / "phase_050.csv"), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["n_strides"] == res["n_strides"]
+
+
+def test_floquet_json_fields(recording, tmp_path, capsys):
+    png = tmp_path / "fm.png"
+    assert main(["gait", "floquet", str(recording), "--detect", "knee", "--phases", "10,60",
+                 "--bootstrap", "50", "--plot", str(png), "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert {"n_strides", "dimension", "phases"} <= set(res)
+    assert {"phase", "multipliers", "max_abs", "max_abs_interval"} <= set(res["phases"][0])
+    assert png.stat().st_size > 1000
+
+
+@pytest.mark.parametrize("rows, what", [
+    ([(0.0, 1), (0.02, 2), (0.01, 3)], "decreasing"),
+    ([(0.0, 1), (0.0, 2), (0.01, 3)], "repeated"),
+])
+def test_bad_time_stamps(tmp_path, capsys, rows, what):
+    f = _write(tmp_path / "r.csv", "time,knee", rows)
+    assert main(["gait", "strides", str(f), "--detect", "knee"]) == 2
+    assert what in _err(capsys)
+
+
+def test_missing_channel(recording, capsys):
+    assert main(["gait", "strides", str(recording), "--detect", "knee",
+                 "--channels", "ankle"]) == 2
+    assert "channels" in _err(capsys)
+
+
+def test_too_few_strides_and_events_outside(recording, tmp_path, capsys):
+    ev = _write(tmp_path / "e.csv", "time", [(1.0,), (2.1,), (3.2,)])
+    assert main(["gait", "strides", str(recording), "--events", str(ev)]) == 2
+    assert "3 strides" in _err(capsys)
+    ev = _write(tmp_path / "e2.csv", "time", [(1.0,), (2.1,), (3.2,), (4.3,), (55.0,)])
+    assert main(["gait", "strides", str(recording), "--events", str(ev)]) == 2
+    assert "outside the recording" in _err(capsys)
+
+
+def test_nan_gaps(tmp_path, capsys):
+    t = np.arange(0, 20, 0.01)
+    x = np.cos(2 * np.pi * t / 1.1)
+    y = np.sin(2 * np.pi * t / 1.1) + 0.05 * np.random.default_rng(2).standard_normal(t.size)
+    cells = [[f"{a}", f"{b}", f"{c}"] for a, b, c in zip(t, x, y, strict=True)]
+    for i in range(500, 505):
+        cells[i][2] = ""                                   # a 5-sample gap: filled
+    f = tmp_path / "g.csv"
+    f.write_text("time,knee,hip\n" + "\n".join(",".join(r) for r in cells) + "\n")
+    assert main(["gait", "strides", str(f), "--detect", "knee", "--json"]) == 0
+    gaps = json.loads(capsys.readouterr().out)["gaps"]
+    assert gaps["filled"] == [{"channel": "hip", "start_time": 5.0, "samples": 5}]
+    assert main(["gait", "strides", str(f), "--detect", "knee", "--max-gap", "3"]) == 2
+    assert "gap of 5 samples" in _err(capsys)
+
+
+def test_non_numeric_cell_named(tmp_path, capsys):
+    f = _write(tmp_path / "r.csv", "time,knee", [(0.0, 1), (0.01, "x"), (0.02, 3)])
+    assert main(["gait", "strides", str(f), "--detect", "knee"]) == 2
+    assert "row 3 holds 'x'" in _err(capsys)
+
+
+def test_phase_bootstrap_equals_floquet():
+    """One phase of the stacked bootstrap is floquet's bootstrap_intervals, draw for draw."""
+    from symgait.floquet.bootstrap import bootstrap_intervals
+    from symgait.floquet.montecarlo import simulate
+    from symgait.gait.phasewise import phase_multipliers
+
+    X = simulate([[0.2, 0.01], [0.4, 0.85]], 50, 2, seed=3) * 2 + 1
+    for kind in ("bias-corrected", "basic"):
+        r = phase_multipliers(X, "vaah", n_boot=100, seed=4, kind=kind)
+        for p in range(2):
+            ci = bootstrap_intervals(X[p], "vaah", n_boot=100, seed=4, kind=kind)
+            assert np.allclose(ci["max_abs"], r.max_abs_interval[p], atol=1e-12)
+            assert np.allclose(ci["multipliers_abs"], r.abs_intervals[p], atol=1e-12)
+
+
+def test_multipliers_invariant_under_linear_change_of_variables():
+    """Eigenvalues of the stride map do not depend on the units or mixing of the channels."""
+    from symgait.floquet.montecarlo import simulate
+    from symgait.gait.phasewise import phase_multipliers
+
+    X = simulate([[0.5, 0.2], [-0.1, 0.3]], 60, 1, seed=5)
+    T = np.array([[3.0, 1.0], [0.5, -2.0]])
+    a = phase_multipliers(X, "yw", n_boot=20)
+    b = phase_multipliers(X @ T.T + 7.0, "yw", n_boot=20)
+    assert np.allclose(np.sort_complex(a.multipliers[0]), np.sort_complex(b.multipliers[0]))
+
+
+def test_walker_record_cli(tmp_path, capsys):
+    out = tmp_path / "rec"
+    assert main(["walker", "record", "--model", "compass", "--duration", "3", "--rate", "50",
+                 "--engine", "compiled", "--out", str(out), "--quiet"]) == 0
+    truth = json.loads((out / "truth.json").read_text())
+    assert abs(truth["max_abs"] - 0.5799523) < 1e-6
+    assert main(["walker", "record", "--model", "hof", "--duration", "5", "--out",
+                 str(tmp_path / "hof")]) == 0
+    assert (tmp_path / "hof" / "events.csv").read_text().startswith("time,foot")
+
+
+def test_placement_cli(tmp_path, capsys):
+    from symgait.walking.tracks import hof_tracks
+
+    tr = hof_tracks(30.0, 100.0, 1e-5, seed=1)
+    f = tmp_path / "hof.csv"
+    f.write_text("time," + ",".join(tr.names) + "\n" + "\n".join(
+        ",".join(repr(float(v)) for v in row) for row in np.column_stack([tr.time, tr.data])))
+    assert main(["gait", "placement", str(f), "--com", "com_x,com_z", "--foot",
+                 "left_x,left_z,right_x,right_z", "--leg-length", str(9.81 / tr.omega**2),
+                 "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["better"] == "positional" and res["basin"]["stable"]
+    assert main(["gait", "placement", str(f), "--com", "com_x", "--foot", "left_x,left_z"]) == 2
+
+
+def test_c3d_roundtrip(tmp_path):
+    ezc3d = pytest.importorskip("ezc3d")
+    from symgait.gait.recording import read_recording
+
+    c = ezc3d.c3d()
+    c["parameters"]["POINT"]["RATE"]["value"] = [100]
+    c["parameters"]["POINT"]["LABELS"]["value"] = ("heel", "hip")
+    t = np.arange(200) / 100
+    pts = np.zeros((4, 2, 200))
+    pts[0, 0] = np.sin(t)
+    pts[3] = 1
+    c["data"]["points"] = pts
+    c.write(str(tmp_path / "a.c3d"))
+    rec = read_recording(tmp_path / "a.c3d")
+    assert rec.names[:3] == ("heel_x", "heel_y", "heel_z")
+    assert np.allclose(rec.column("heel_x"), np.sin(t), atol=1e-6)
+    assert np.allclose(rec.time, t)
