@@ -271,7 +271,7 @@ def record_batch(model: str, n_strides: int, rate: float, noise: float = 0.0, *,
     >>> len(recs), len(recs[0].events)
     (2, 4)
     """
-    from symgait.gait.compat import require_int, require_work
+    from symgait.errors import require_int, require_work
     from symgait.walkers.truth import DEFAULT_NOISE
 
     n_strides = require_int("n_strides", n_strides, 1, 100_000)
@@ -395,7 +395,7 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
     from tqdm.auto import tqdm
 
     from symgait.errors import require_choice
-    from symgait.gait.compat import require_work
+    from symgait.errors import require_work
     from symgait.walkers.truth import DEFAULT_NOISE
 
     require_choice("engine", engine, ("scipy", "compiled"))

@@ -138,7 +138,7 @@ def hof_tracks(duration: float, rate: float, noise: float = 0.0, *,
     >>> bool(abs(tr.data[i, 1]) < 0.2)
     True
     """
-    from symgait.gait.compat import require_int, require_work
+    from symgait.errors import require_int, require_work
     from symgait.walking.maps import step_map
     from symgait.walking.params import WalkingParams
 
