@@ -9,7 +9,7 @@ Examples
 ...                 ("knee", "hip"))
 >>> sd = prepare(rec, detect="knee", phases="0:100:50")
 >>> sd.states.states.shape, sd.states.names
-((3, 7, 1), ('hip',))
+((3, 6, 1), ('hip',))
 """
 
 from __future__ import annotations

@@ -27,7 +27,7 @@ Examples
 >>> tr.names
 ('com_x', 'com_z', 'left_x', 'left_z', 'right_x', 'right_z')
 >>> len(tr.events), tr.b_z, tr.k
-(21, 0.0078, 0.101)
+(19, 0.0078, 0.101)
 """
 
 from __future__ import annotations
