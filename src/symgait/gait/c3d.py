@@ -23,8 +23,8 @@ import numpy as np
 from symgait.errors import InputError
 
 
-def read_c3d(path: str | Path, *, argument: str = "file"):
-    """A :class:`~symgait.gait.recording.Recording` from a C3D file.
+def read_c3d(path: str | Path, *, argument: str = "file") -> tuple:
+    """Times, samples and channel names of a C3D file.
 
     Parameters
     ----------
@@ -35,7 +35,9 @@ def read_c3d(path: str | Path, *, argument: str = "file"):
 
     Returns
     -------
-    Recording
+    (numpy.ndarray, numpy.ndarray, tuple of str)
+        ``time (n,)``, ``data (n, c)`` with NaN gaps, channel names
+        (:func:`symgait.gait.recording.read_recording` makes the recording).
 
     Raises
     ------
@@ -48,8 +50,6 @@ def read_c3d(path: str | Path, *, argument: str = "file"):
     except ImportError:
         raise InputError(argument, str(path), 'is a C3D file, which needs the optional extra: '
                          'pip install "symgait[c3d]" (ezc3d); or export it as CSV') from None
-    from symgait.gait.recording import Recording, check_time
-
     p = Path(path)
     if not p.is_file():
         raise InputError(argument, str(path), "must be an existing C3D file")
@@ -83,6 +83,4 @@ def read_c3d(path: str | Path, *, argument: str = "file"):
     if len(set(names)) != len(names):
         raise InputError(argument, str(path), "has repeated marker or analog labels")
     t = np.arange(n) / rate
-    check_time(t, argument=argument, path=str(path))
-    return Recording(t, np.column_stack(cols) if cols else np.zeros((n, 0)), tuple(names),
-                     argument)
+    return t, np.column_stack(cols) if cols else np.zeros((n, 0)), tuple(names)

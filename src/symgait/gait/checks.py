@@ -27,7 +27,7 @@ COVER = {"model": "compass", "strides": 60, "level": 0.90, "n_boot": 200, "rate"
          "noise": 1e-4}
 
 
-def _walker_recording_states(r, phases: str, derivatives: bool = False, channels=None):
+def walker_recording_states(r, phases: str, derivatives: bool = False, channels=None):
     from symgait.gait.recording import Recording
     from symgait.gait.strides import cut_strides, phase_states
 
@@ -46,7 +46,7 @@ def coverage_study(reps: int, phases: str = "50", seed: int = 11) -> dict:
     truth = float(np.max(np.abs(recs[0].stride_multipliers)))
     hits, est, width = [], [], []
     for i, r in enumerate(recs):
-        res = phase_multipliers(_walker_recording_states(r, phases), "vaah", n_boot=c["n_boot"],
+        res = phase_multipliers(walker_recording_states(r, phases), "vaah", n_boot=c["n_boot"],
                                 level=c["level"], seed=seed * 1000 + i)
         lo, hi = res.max_abs_interval[:, 0], res.max_abs_interval[:, 1]
         hits.append((lo <= truth) & (truth <= hi))

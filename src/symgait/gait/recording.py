@@ -258,5 +258,7 @@ def read_recording(path: str | Path, time: str = "time", *, argument: str = "fil
     if Path(path).suffix.lower() == ".c3d":
         from symgait.gait.c3d import read_c3d
 
-        return read_c3d(path, argument=argument)
+        t, data, names = read_c3d(path, argument=argument)
+        check_time(t, argument=argument, path=str(path))
+        return Recording(t, data, names, argument)
     return read_csv_recording(path, time, argument=argument)

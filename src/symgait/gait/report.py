@@ -15,7 +15,7 @@ import numpy as np
 
 def report_section(outdir: Path, full: bool) -> str:
     """Markdown; writes ``gait_walker_fm.png``, ``gait_real_fm.png``, ``gait_placement.png``."""
-    from symgait.gait.checks import COVER, _walker_recording_states
+    from symgait.gait.checks import COVER, walker_recording_states
     from symgait.gait.figures import plot_max_modulus, plot_placement
     from symgait.gait.phasewise import phase_multipliers
     from symgait.gait.pipeline import prepare
@@ -28,7 +28,7 @@ def report_section(outdir: Path, full: bool) -> str:
     outdir.mkdir(parents=True, exist_ok=True)
     lines = ["## gait: from a recording to stability numbers", ""]
     r = record_batch("compass", 100 if full else 60, COVER["rate"], COVER["noise"], seed=1)[0]
-    res = phase_multipliers(_walker_recording_states(r, "0:100:5"), n_boot=300)
+    res = phase_multipliers(walker_recording_states(r, "0:100:5"), n_boot=300)
     truth = float(np.max(np.abs(r.stride_multipliers)))
     plot_max_modulus(res, outdir / "gait_walker_fm.png", truth=truth,
                      title=f"compass walker recording, {res.n_strides} strides")

@@ -394,8 +394,7 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
     """
     from tqdm.auto import tqdm
 
-    from symgait.errors import require_choice
-    from symgait.errors import require_work
+    from symgait.errors import require_choice, require_work
     from symgait.walkers.truth import DEFAULT_NOISE
 
     require_choice("engine", engine, ("scipy", "compiled"))
