@@ -241,6 +241,7 @@ def phase_multipliers(states, method: str = "vaah", *, n_boot: int = 1000, level
                       kind: str = "bias-corrected", correction: str = "thesis",
                       seed: int | None = 0, phases: np.ndarray | None = None,
                       names: tuple | None = None, progress: bool = False) -> PhaseMultipliers:
+    # long: argument checks, then one stacked pipeline; to split (issue 12)
     """Floquet multipliers and bootstrap intervals at every phase.
 
     Parameters

@@ -338,6 +338,7 @@ def fit_recording(rec, *, com: str, foot: str, leg_length: float | None = None,
                   events: np.ndarray | None = None, w_max: float = 0.8, g: float = 9.81,
                   max_gap: int = 10, window: float | None = None,
                   level: float = 0.95) -> PlacementFit:
+    # long: one pass from tracks to fits; to split (issue 12)
     """XCoM, margins and controller fits of a recording with CoM and foot tracks.
 
     Parameters

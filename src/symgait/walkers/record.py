@@ -237,6 +237,7 @@ def _noise_draws(reps: int, n_strides: int, n: int, seed: int) -> np.ndarray:
 def record_batch(model: str, n_strides: int, rate: float, noise: float = 0.0, *,
                  process_noise: float | None = None, reps: int = 1, legs: bool = False,
                  params: dict | None = None, seed: int = 0) -> list[WalkerRecording]:
+    # long: one simulation loop over steps; to split (issue 12)
     """``reps`` recordings of ``n_strides`` strides each by the compiled integrator.
 
     Parameters
@@ -355,6 +356,7 @@ def _scipy_step(w: _Walker, x0: np.ndarray) -> tuple[Any, float, np.ndarray]:
 def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
            process_noise: float | None = None, legs: bool = False, params: dict | None = None,
            seed: int = 0, engine: str = "scipy", progress: bool = False) -> WalkerRecording:
+    # long: one simulation loop over steps; to split (issue 12)
     """One recording of ``duration`` time units (whole strides, at least 3).
 
     Parameters

@@ -104,6 +104,7 @@ def hof_tracks(duration: float, rate: float, noise: float = 0.0, *,
                controller: str = "positional", b_z: float | None = None, k: float | None = None,
                b_x: float | None = None, omega: float | None = None, T: float | None = None,  # noqa: N803
                process_noise: float | None = None, z_c: float = 0.0, seed: int = 0) -> HofTracks:
+    # long: simulation then sampling of CoM and feet; to split (issue 12)
     """Sampled tracks of Hof's model walking under ``controller`` (see the module notes).
 
     Parameters
