@@ -32,6 +32,7 @@ PUBLIC = [
     "symgait.floquet",
     "symgait.lyapunov",
     "symgait.walkers",
+    "symgait.gait",
 ]
 
 #: Packages not yet brought into the documented shape (issue 12); emptied as they are.
@@ -231,7 +232,8 @@ def test_public_api_documents_parameters_returns_examples():
 
 
 @pytest.mark.parametrize("pkg", ["symgait", "symgait.standing", "symgait.walking",
-                                 "symgait.floquet", "symgait.lyapunov", "symgait.walkers"])
+                                 "symgait.floquet", "symgait.lyapunov", "symgait.walkers",
+                                 "symgait.gait"])
 def test_import_is_light(pkg):
     code = (f"import sys, {pkg}; heavy = [m for m in ('sympy', 'casadi') if m in sys.modules]; "
             "print(','.join(heavy))")

@@ -58,6 +58,7 @@ __all__ = [
     "Table",
     "atomic_write_bytes",
     "atomic_write_text",
+    "csv_text",
     "csv_writer",
     "iter_csv",
     "output_directory",
@@ -641,6 +642,38 @@ def _csv_cell(s: str) -> str:
     if any(c in s for c in ',"\n\r'):
         return '"' + s.replace('"', '""') + '"'
     return s
+
+
+def csv_text(names: Sequence[str], rows: Any, fmt: str | None = None) -> str:
+    """The text of a numeric CSV table with a header row (vectorised, no per-row Python).
+
+    For files assembled inside an :func:`output_directory` (which makes the
+    whole directory atomic); a single file is better written by :func:`write_csv`.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Header row.
+    rows : array_like, shape (n, len(names))
+        The table, one row per line.
+    fmt : str, optional
+        ``%``-format for the numbers (default: shortest round-trip, like ``repr``).
+
+    Returns
+    -------
+    str
+        Header and rows, each ending in a newline.
+
+    Examples
+    --------
+    >>> csv_text(("a", "b"), [[1, 0.1]])
+    'a,b\\n1.0,0.1\\n'
+    """
+    data = np.atleast_2d(np.asarray(rows, dtype=np.float64))
+    if data.ndim != 2 or data.shape[1] != len(names):
+        raise ValueError(f"rows of shape {data.shape} do not match the {len(names)} names")
+    head = ",".join(_csv_cell(n) for n in names) + "\n"
+    return head + _format_columns(list(data.T), fmt)
 
 
 class CsvWriter:

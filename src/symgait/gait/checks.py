@@ -22,9 +22,16 @@ import numpy as np
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "gait"
-#: Coverage design: compass walker, strides per recording, nominal level, resamples.
+#: Coverage design: compass walker, strides per recording, nominal level, resamples, sampling
+#: rate, measurement and per-stride process noise.  The process noise is small enough for the
+#: walker to stay in its linear regime (at 1e-3 its nonlinearity adds about +0.02 to the
+#: largest modulus the data show, 0.5 SD at 240 strides), so the exact multipliers of the
+#: linearised stride map are the truth; the measurement noise is a tenth of it.
 COVER = {"model": "compass", "strides": 60, "level": 0.90, "n_boot": 200, "rate": 100.0,
-         "noise": 1e-4}
+         "noise": 1e-5, "process_noise": 1e-4}
+#: Stride counts of the heavy coverage check: the short one (where the interval is known to
+#: under-cover, docs/gait.md) and a long one (where it should be nominal).
+COVER_FULL = (60, 240)
 
 
 def walker_recording_states(r, phases: str, derivatives: bool = False, channels=None):
@@ -36,41 +43,62 @@ def walker_recording_states(r, phases: str, derivatives: bool = False, channels=
     return phase_states(rec, cut_strides(r.events), phases, derivatives=derivatives)
 
 
-def coverage_study(reps: int, phases: str = "50", seed: int = 11) -> dict:
-    """Recordings of the compass walker, phase-wise intervals, coverage of the exact multiplier."""
-    from symgait.gait.phasewise import phase_multipliers
+def coverage_study(reps: int, phases: str = "50", seed: int = 11,
+                   strides: int | None = None) -> dict:
+    """Recordings of the compass walker, phase-wise intervals, coverage of the exact multiplier.
+
+    The recordings' states at each phase are stacked (recordings in place of
+    phases) into one vectorised :func:`~symgait.gait.phasewise.phase_multipliers`
+    call per phase, with independent bootstrap draws per recording.
+    """
+    from symgait.gait.phasewise import BOOT_BIAS_WARN, phase_multipliers
     from symgait.walkers.record import record_batch
 
     c = COVER
-    recs = record_batch(c["model"], c["strides"], c["rate"], c["noise"], reps=reps, seed=seed)
+    recs = record_batch(c["model"], strides or c["strides"], c["rate"], c["noise"],
+                        process_noise=c["process_noise"], reps=reps, seed=seed)
     truth = float(np.max(np.abs(recs[0].stride_multipliers)))
-    hits, est, width = [], [], []
-    for i, r in enumerate(recs):
-        res = phase_multipliers(walker_recording_states(r, phases), "vaah", n_boot=c["n_boot"],
-                                level=c["level"], seed=seed * 1000 + i)
+    per_rec = [walker_recording_states(r, phases).states for r in recs]      # (P, M, d) each
+    m = min(s.shape[1] for s in per_rec)
+    S = np.stack([s[:, :m] for s in per_rec], axis=1)                         # (P, reps, M, d)
+    hits, above, est, width, warned = [], [], [], [], []
+    for p, X in enumerate(S):
+        res = phase_multipliers(X, "vaah", n_boot=c["n_boot"], level=c["level"],
+                                seed=seed * 1000 + p, common_draws=False)
         lo, hi = res.max_abs_interval[:, 0], res.max_abs_interval[:, 1]
         hits.append((lo <= truth) & (truth <= hi))
+        above.append(lo > truth)
         est.append(res.max_abs)
         width.append(hi - lo)
-    hits = np.array(hits)
-    return {"truth": truth, "coverage": hits.mean(axis=0), "n": reps,
-            "mean_estimate": np.mean(est, axis=0), "mean_width": np.mean(width, axis=0)}
+        warned.append(res.bootstrap_bias > BOOT_BIAS_WARN)
+    return {"truth": truth, "coverage": np.mean(hits, axis=1), "n": reps, "strides": m,
+            "above": np.mean(above, axis=1), "mean_estimate": np.mean(est, axis=1),
+            "mean_width": np.mean(width, axis=1), "warned": np.mean(warned, axis=1)}
 
 
-def _coverage_results(reps: int, phases: str, tag: str) -> list[CheckResult]:
-    st = coverage_study(reps, phases)
+def _coverage_results(reps: int, phases: str, tag: str, strides: int | None = None,
+                      nominal: bool = True) -> list[CheckResult]:
+    st = coverage_study(reps, phases, strides=strides)
     lvl = COVER["level"]
     se = math.sqrt(lvl * (1 - lvl) / reps)
     tol = 3 * se + 0.01
+    design = (f"over {reps} recordings of {st['strides']} strides (compiled engine, process "
+              f"noise {COVER['process_noise']}, measurement noise {COVER['noise']}, "
+              f"{COVER['rate']:g} Hz)")
     out = []
-    for p, cov in zip(phases.split(","), st["coverage"], strict=True):
-        out.append(CheckResult(
-            f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
-            f"{100 * lvl:.0f}% bias-corrected interval of max |multiplier| at phase {p}% covers "
-            f"the compass walker's exact {st['truth']:.4f} over {reps} recordings "
-            f"({COVER['strides']} strides, solve-free compiled engine, measurement noise "
-            f"{COVER['noise']}); |coverage - {lvl}| (3 SE + 0.01)", lvl, float(cov),
-            abs(float(cov) - lvl), tol))
+    for p, cov, above in zip(phases.split(","), st["coverage"], st["above"], strict=True):
+        what = (f"{100 * lvl:.0f}% bias-corrected interval of max |multiplier| at phase {p}%: "
+                f"coverage of the compass walker's exact {st['truth']:.4f} {design}; "
+                f"{100 * above:.0f}% of intervals lie above it")
+        if nominal:
+            out.append(CheckResult(f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
+                                   f"{what}; |coverage - {lvl}| (3 SE + 0.01)", lvl, float(cov),
+                                   abs(float(cov) - lvl), tol))
+        else:
+            out.append(CheckResult(f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
+                                   f"{what}; coverage / ({lvl} - 3 SE - 0.01) <= 1 confirms the "
+                                   "documented under-coverage at short records", lvl, float(cov),
+                                   float(cov) / (lvl - tol), 1.0))
     return out
 
 
@@ -82,8 +110,10 @@ def floquet_coverage() -> list[CheckResult]:
 
 @check(MODEL, heavy=True)
 def floquet_coverage_full() -> list[CheckResult]:
-    """Interval coverage over 400 recordings at three phases."""
-    return _coverage_results(400, "25,50,75", "full")
+    """Coverage over 400 recordings: under-coverage at 60 strides (3 phases), nominal at 240."""
+    short, long = COVER_FULL
+    return (_coverage_results(400, "25,50,75", f"full.M{short}", short, nominal=False)
+            + _coverage_results(400, "50", f"full.M{long}", long))
 
 
 @check(MODEL)

@@ -43,6 +43,19 @@ MIN_STRIDES = 3
 def read_events(path: str | Path, *, argument: str = "events") -> np.ndarray:
     """Heel-strike times from a CSV file with a column ``time`` (sorted, distinct).
 
+    Parameters
+    ----------
+    path : path-like
+        CSV with a header row and a column ``time`` (seconds), one row per heel
+        strike of the leg analysed; other columns are ignored.
+    argument : str
+        Parameter name used in errors.
+
+    Returns
+    -------
+    numpy.ndarray
+        Heel-strike times (s), strictly increasing.
+
     Examples
     --------
     >>> import tempfile, pathlib

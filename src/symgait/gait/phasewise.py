@@ -46,8 +46,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from symgait.errors import InputError, require_choice
-from symgait.gait.compat import Result, require_finite_result, require_int, require_work
+from symgait.errors import (
+    InputError,
+    require_choice,
+    require_finite_result,
+    require_int,
+    require_work,
+)
+from symgait.results import Result
 
 METHODS = ("yw", "ls", "burg", "ahn", "vaah")
 KINDS = ("bias-corrected", "basic")
@@ -55,6 +61,8 @@ KINDS = ("bias-corrected", "basic")
 PAIRS_PER_PARAMETER = 10
 #: Warn when the first-order law expects a larger bias of the largest modulus.
 BIAS_WARN = 0.05
+#: Warn when the bootstrap's bias of the largest modulus exceeds this many bootstrap SDs.
+BOOT_BIAS_WARN = 0.25
 #: Memory for one chunk of stacked resamples (bytes).
 CHUNK_BYTES = 2e8
 
@@ -77,6 +85,10 @@ class PhaseMultipliers(Result):
         Bootstrap interval of each modulus (decreasing order).
     expected_bias : numpy.ndarray, shape (P,)
         First-order bias of the (uncorrected) largest modulus at the corrected fit.
+    bootstrap_bias : numpy.ndarray, shape (P,)
+        Mean resampled largest modulus minus that of the fit resampled from, in
+        bootstrap SDs: the bias the intervals do not remove (above
+        :data:`BOOT_BIAS_WARN` they cover less than ``level``; see docs/gait.md).
     n_strides, dimension : int
         Strides ``M`` and state dimension ``d``.
     method, kind : str
@@ -89,6 +101,15 @@ class PhaseMultipliers(Result):
         State variables.
     warnings : list of str
         Too few strides for the dimension, with the expected bias.
+
+    Examples
+    --------
+    >>> from symgait.floquet.montecarlo import simulate
+    >>> r = phase_multipliers(simulate(0.6, 15, 1, seed=2), "yw", n_boot=50)
+    >>> r.multipliers.shape, r.max_abs_interval.shape, r.warnings[0].split(",")[0]
+    ((1, 1), (1, 2), '15 strides for dimension 1: 14 stride pairs')
+    >>> sorted(r.as_dict())
+    ['dimension', 'interval', 'method', 'n_strides', 'phases', 'state', 'warnings']
     """
 
     phases: np.ndarray
@@ -97,6 +118,7 @@ class PhaseMultipliers(Result):
     max_abs_interval: np.ndarray
     abs_intervals: np.ndarray
     expected_bias: np.ndarray
+    bootstrap_bias: np.ndarray
     n_strides: int
     dimension: int
     method: str
@@ -112,10 +134,11 @@ class PhaseMultipliers(Result):
                    "multipliers": [{"re": float(z.real), "im": float(z.imag), "abs": float(abs(z))}
                                    for z in w],
                    "max_abs": float(m), "max_abs_interval": [float(lo), float(hi)],
-                   "abs_intervals": ai.tolist(), "expected_bias": float(b)}
-                  for p, w, m, (lo, hi), ai, b in zip(
+                   "abs_intervals": ai.tolist(), "expected_bias": float(b),
+                   "bootstrap_bias_sd": float(bb)}
+                  for p, w, m, (lo, hi), ai, b, bb in zip(
                       self.phases, self.multipliers, self.max_abs, self.max_abs_interval,
-                      self.abs_intervals, self.expected_bias, strict=True)]
+                      self.abs_intervals, self.expected_bias, self.bootstrap_bias, strict=True)]
         return {"n_strides": self.n_strides, "dimension": self.dimension,
                 "state": list(self.names), "method": self.method,
                 "interval": {"kind": self.kind, "level": self.level, "n_boot": self.n_boot},
@@ -148,13 +171,17 @@ def standardise(X: np.ndarray, names: tuple) -> np.ndarray:
 def resample_batch(Z: np.ndarray, J: np.ndarray, idx: np.ndarray) -> np.ndarray:
     """Residual-bootstrap series ``(c, B, M, d)`` of centred ``Z (c, M, d)`` under ``J (c, d, d)``.
 
-    ``idx (B, M - 1)``: residual indices (shared by all ``c`` series).  Series
-    start at the observed first stride, as :func:`symgait.floquet.bootstrap.resample_series`.
+    ``idx``: residual indices, ``(B, M - 1)`` shared by all ``c`` series, or
+    ``(c, B, M - 1)``, one set per series.  Series start at the observed first
+    stride, as :func:`symgait.floquet.bootstrap.resample_series`.
     """
     Jt = np.swapaxes(J, -1, -2)
     E = Z[:, 1:] - Z[:, :-1] @ Jt
     E = E - E.mean(axis=1, keepdims=True)
-    Eb = E[:, idx]                                   # (c, B, M - 1, d)
+    if idx.ndim == 2:
+        Eb = E[:, idx]                               # (c, B, M - 1, d)
+    else:
+        Eb = E[np.arange(len(E))[:, None, None], idx]
     c, B = Eb.shape[:2]
     out = np.empty((c, B) + Z.shape[1:])
     out[:, :, 0] = Z[:, None, 0]
@@ -164,8 +191,20 @@ def resample_batch(Z: np.ndarray, J: np.ndarray, idx: np.ndarray) -> np.ndarray:
     return out
 
 
+@dataclass(frozen=True)
+class _Intervals:
+    lo: np.ndarray        # (P, d) every modulus
+    hi: np.ndarray
+    max_lo: np.ndarray    # (P,) the largest modulus
+    max_hi: np.ndarray
+    fit: np.ndarray       # (P, d, d) the corrected fits
+    boot_bias: np.ndarray  # (P,) mean resampled largest modulus minus that of the fit resampled
+    boot_sd: np.ndarray    # (P,) SD of the resampled largest modulus
+
+
 def _bootstrap(Z: np.ndarray, method: str, correction: str, kind: str, n_boot: int,
-               level: float, seed: int | None, progress: bool) -> tuple[np.ndarray, ...]:
+               level: float, seed: int | None, common_draws: bool,
+               progress: bool) -> _Intervals:
     """Intervals of every modulus and of the largest, for all phases (chunked)."""
     from tqdm.auto import tqdm
 
@@ -174,34 +213,38 @@ def _bootstrap(Z: np.ndarray, method: str, correction: str, kind: str, n_boot: i
 
     P, M, d = Z.shape
     rng = np.random.default_rng(seed)
-    idx = rng.integers(0, M - 1, size=(n_boot, M - 1))
+    shared = rng.integers(0, M - 1, size=(n_boot, M - 1)) if common_draws else None
     a = (1 - level) / 2
     per_phase = n_boot * (M * d + 4 * d**4 + 8 * d * d) * 8.0
     chunk = max(1, int(CHUNK_BYTES // per_phase))
-    lo = np.empty((P, d))
-    hi = np.empty((P, d))
-    mlo = np.empty(P)
-    mhi = np.empty(P)
-    Jc = np.empty((P, d, d))
+    out = {k: np.empty((P, d)) for k in ("lo", "hi")}
+    out.update({k: np.empty(P) for k in ("max_lo", "max_hi", "boot_bias", "boot_sd")})
+    out["fit"] = np.empty((P, d, d))
     for s in tqdm(range(0, P, chunk), desc="bootstrap", unit="chunk", disable=not progress):
         sl = slice(s, min(P, s + chunk))
         Zc = Z[sl]
-        Jc[sl] = np.stack([corrected_fit(z) for z in Zc])
-        if kind == "bias-corrected":
-            Xb = resample_batch(Zc, Jc[sl], idx)
-            tb = np.abs(estimate_multipliers(Xb, "vaah", correction="first-order"))
-            lo[sl], hi[sl] = np.quantile(tb, [a, 1 - a], axis=1)
-            mlo[sl], mhi[sl] = np.quantile(tb.max(axis=-1), [a, 1 - a], axis=1)
-        else:
+        idx = shared if common_draws else rng.integers(0, M - 1, size=(len(Zc), n_boot, M - 1))
+        out["fit"][sl] = np.stack([corrected_fit(z) for z in Zc])
+        if kind == "bias-corrected":           # percentile of corrected re-estimates
+            J, kw = out["fit"][sl], {"method": "vaah", "correction": "first-order"}
+            tb = np.abs(estimate_multipliers(resample_batch(Zc, J, idx), **kw))
+            q = np.quantile(tb, [a, 1 - a], axis=1)
+            qm = np.quantile(tb.max(axis=-1), [a, 1 - a], axis=1)
+        else:                                   # reverse percentile around method's estimate
             J = estimate_jacobian(Zc, method, correction=correction)
             t = np.abs(estimate_multipliers(Zc, method, correction=correction))
-            Xb = resample_batch(Zc, J, idx)
-            tb = np.abs(estimate_multipliers(Xb, method, correction=correction))
-            q_lo, q_hi = np.quantile(tb, [a, 1 - a], axis=1)
-            lo[sl], hi[sl] = 2 * t - q_hi, 2 * t - q_lo
-            q_lo, q_hi = np.quantile(tb.max(axis=-1), [a, 1 - a], axis=1)
-            mlo[sl], mhi[sl] = 2 * t.max(axis=-1) - q_hi, 2 * t.max(axis=-1) - q_lo
-    return np.maximum(lo, 0.0), hi, np.maximum(mlo, 0.0), mhi, Jc
+            tb = np.abs(estimate_multipliers(resample_batch(Zc, J, idx), method,
+                                             correction=correction))
+            q = 2 * t - np.quantile(tb, [1 - a, a], axis=1)
+            qm = 2 * t.max(axis=-1) - np.quantile(tb.max(axis=-1), [1 - a, a], axis=1)
+        out["lo"][sl], out["hi"][sl] = q
+        out["max_lo"][sl], out["max_hi"][sl] = qm
+        top = tb.max(axis=-1)
+        out["boot_bias"][sl] = top.mean(axis=1) - np.abs(np.linalg.eigvals(J)).max(axis=-1)
+        out["boot_sd"][sl] = top.std(axis=1)
+    out["lo"] = np.maximum(out["lo"], 0.0)
+    out["max_lo"] = np.maximum(out["max_lo"], 0.0)
+    return _Intervals(**out)
 
 
 def expected_bias(Z: np.ndarray, Jc: np.ndarray) -> np.ndarray:
@@ -215,33 +258,89 @@ def expected_bias(Z: np.ndarray, Jc: np.ndarray) -> np.ndarray:
             - np.max(np.abs(np.linalg.eigvals(J)), axis=-1))
 
 
-def bias_warnings(M: int, d: int, bias: np.ndarray, phases: np.ndarray, method: str) -> list:
-    """The warning of too few strides for the dimension (empty when there are enough)."""
+def bias_warnings(M: int, d: int, bias: np.ndarray, phases: np.ndarray, method: str,
+                  boot_ratio: np.ndarray | None = None, level: float = 0.95) -> list:
+    """Warnings of too few strides for the dimension (empty when there are enough).
+
+    Two criteria: the first-order bias law (fewer than ten stride pairs per
+    regression parameter, or an expected bias of the uncorrected largest modulus
+    above :data:`BIAS_WARN`), and the bootstrap's own bias of the largest modulus
+    (median over phases above :data:`BOOT_BIAS_WARN` bootstrap SDs), which is
+    what makes the intervals cover less than their level (see docs/gait.md).
+    """
+    out = []
     pairs = M - 1
     need = PAIRS_PER_PARAMETER * (d + 1)
     worst = int(np.argmax(np.abs(bias)))
-    if pairs >= need and abs(bias[worst]) <= BIAS_WARN:
-        return []
-    corrected = method in ("ahn", "vaah")
-    return [f"{M} strides for dimension {d}: {pairs} stride pairs, fewer than the "
-            f"{need} (ten per parameter of each of the {d} regressions) that keep the "
-            f"small-sample bias small" if pairs < need else
-            f"{M} strides for dimension {d}: the small-sample bias is large",
-            f"the first-order bias law (-(1 + 3 lambda)/(M - 1) in 1-D; the Nicholls-Pope matrix "
-            f"for d = {d}) expects the uncorrected (yw/ls) largest modulus to be off by "
-            f"{bias[worst]:+.3f} at phase {phases[worst]:g} (median over phases "
-            f"{np.median(bias):+.3f})" + ("; the point estimates of " + method +
-                                          " are bias-reduced, not bias-free" if corrected else
-                                          "; the point estimates of " + method +
-                                          " carry that bias")
-            + "; the bias-corrected intervals account for it"]
+    if pairs < need or abs(bias[worst]) > BIAS_WARN:
+        corrected = method in ("ahn", "vaah")
+        out += [f"{M} strides for dimension {d}: {pairs} stride pairs, fewer than the "
+                f"{need} (ten per parameter of each of the {d} regressions) that keep the "
+                f"small-sample bias small" if pairs < need else
+                f"{M} strides for dimension {d}: the small-sample bias is large",
+                f"the first-order bias law (-(1 + 3 lambda)/(M - 1) in 1-D; the Nicholls-Pope "
+                f"matrix for d = {d}) expects the uncorrected (yw/ls) largest modulus to be off "
+                f"by {bias[worst]:+.3f} at phase {phases[worst]:g} (median over phases "
+                f"{np.median(bias):+.3f}); the point estimates of {method} "
+                + ("are bias-reduced, not bias-free" if corrected else "carry that bias")]
+    if boot_ratio is not None and np.median(boot_ratio) > BOOT_BIAS_WARN:
+        out.append(f"the bootstrap finds the largest modulus biased upwards by "
+                   f"{np.median(boot_ratio):.2f} bootstrap SDs (median over phases; the "
+                   f"eigenvalue nonlinearity the first-order correction leaves): expect the "
+                   f"{100 * level:g}% intervals to cover less than {100 * level:g}% "
+                   f"(simulated: 90% intervals cover 0.83 for a 4-D stride map at 60 "
+                   f"strides); more strides reduce it")
+    return out
+
+
+def _as_states(states: object, phases: np.ndarray | None, names: tuple | None
+               ) -> tuple[np.ndarray, np.ndarray, tuple]:
+    """``(P, M, d)`` states, phase labels and names from PhaseStates or an array."""
+    if hasattr(states, "states"):
+        phases = states.phases if phases is None else phases
+        names = states.names if names is None else names
+        X = np.asarray(states.states, dtype=float)
+    else:
+        X = np.asarray(states, dtype=float)
+    if X.ndim == 2:
+        X = X[None]
+    if X.ndim != 3 or not np.all(np.isfinite(X)):
+        raise InputError("states", getattr(X, "shape", None), "must be a finite array "
+                         "(phases, strides, d)")
+    P, M, d = X.shape
+    phases = np.arange(P, dtype=float) if phases is None else np.asarray(phases, dtype=float)
+    names = tuple(names) if names is not None else tuple(f"x{j + 1}" for j in range(d))
+    return X, phases, names
+
+
+def _check(X: np.ndarray, method: str, kind: str, correction: str, n_boot: int,
+           level: float) -> int:
+    """Argument checks before any work; returns ``n_boot``."""
+    from symgait.floquet.estimators import minimum_strides
+
+    P, M, d = X.shape
+    require_choice("method", method, METHODS)
+    require_choice("kind", kind, KINDS)
+    require_choice("correction", correction, ("thesis", "first-order"))
+    n_boot = require_int("n_boot", n_boot, 20, 100_000)
+    if not 0 < level < 1:
+        raise InputError("level", level, "must be in (0, 1)")
+    if method == "ahn" and d != 1:
+        raise InputError("method", method, "ahn needs one state variable; use vaah for d > 1")
+    need = max(minimum_strides(method, d), 3)
+    if M < need:
+        raise InputError("events", f"{M} strides", f"method {method} needs at least {need} "
+                         f"strides for {d} state variable(s)")
+    require_work("n_boot", float(n_boot) * P * M * d, 5e10, "resampled state values "
+                 "(n_boot x phases x strides x d)")
+    return n_boot
 
 
 def phase_multipliers(states, method: str = "vaah", *, n_boot: int = 1000, level: float = 0.95,
                       kind: str = "bias-corrected", correction: str = "thesis",
                       seed: int | None = 0, phases: np.ndarray | None = None,
-                      names: tuple | None = None, progress: bool = False) -> PhaseMultipliers:
-    # long: argument checks, then one stacked pipeline; to split (issue 12)
+                      names: tuple | None = None, common_draws: bool = True,
+                      progress: bool = False) -> PhaseMultipliers:
     """Floquet multipliers and bootstrap intervals at every phase.
 
     Parameters
@@ -262,6 +361,12 @@ def phase_multipliers(states, method: str = "vaah", *, n_boot: int = 1000, level
         Bootstrap seed.
     phases, names : optional
         Phase labels and variable names for a plain array.
+    common_draws : bool
+        Draw the same residual indices at every phase (common random numbers:
+        a smoother curve over phases, and each phase's interval equals
+        :func:`symgait.floquet.bootstrap.bootstrap_intervals` with the same
+        seed); ``False`` draws them independently per phase (independent
+        series stacked as phases, as in a coverage study).
     progress : bool
         Progress bar over chunks of phases.
 
@@ -278,48 +383,25 @@ def phase_multipliers(states, method: str = "vaah", *, n_boot: int = 1000, level
     >>> r.dimension, r.n_strides, r.max_abs.round(2).tolist()
     (2, 80, [0.85, 0.68, 0.86])
     """
-    from symgait.floquet.estimators import estimate_multipliers, minimum_strides
+    from symgait.floquet.estimators import estimate_multipliers
 
-    if hasattr(states, "states"):
-        phases = states.phases if phases is None else phases
-        names = states.names if names is None else names
-        X = np.asarray(states.states, dtype=float)
-    else:
-        X = np.asarray(states, dtype=float)
-    if X.ndim == 2:
-        X = X[None]
-    if X.ndim != 3 or not np.all(np.isfinite(X)):
-        raise InputError("states", getattr(X, "shape", None), "must be a finite array "
-                         "(phases, strides, d)")
+    X, phases, names = _as_states(states, phases, names)
+    n_boot = _check(X, method, kind, correction, n_boot, level)
     P, M, d = X.shape
-    phases = np.arange(P, dtype=float) if phases is None else np.asarray(phases, dtype=float)
-    names = tuple(names) if names is not None else tuple(f"x{j + 1}" for j in range(d))
-    require_choice("method", method, METHODS)
-    require_choice("kind", kind, KINDS)
-    require_choice("correction", correction, ("thesis", "first-order"))
-    n_boot = require_int("n_boot", n_boot, 20, 100_000)
-    if not 0 < level < 1:
-        raise InputError("level", level, "must be in (0, 1)")
-    if method == "ahn" and d != 1:
-        raise InputError("method", method, "ahn needs one state variable; use vaah for d > 1")
-    need = max(minimum_strides(method, d), 3)
-    if M < need:
-        raise InputError("events", f"{M} strides", f"method {method} needs at least {need} "
-                         f"strides for {d} state variable(s)")
-    require_work("n_boot", float(n_boot) * P * M * d, 5e10, "resampled state values "
-                 "(n_boot x phases x strides x d)")
     Z = standardise(X, names)
     try:
         w = estimate_multipliers(Z, method, correction=correction)
-        lo, hi, mlo, mhi, Jc = _bootstrap(Z, method, correction, kind, n_boot, level, seed,
-                                          progress)
-        bias = expected_bias(Z, Jc)
+        iv = _bootstrap(Z, method, correction, kind, n_boot, level, seed, common_draws,
+                        progress)
+        bias = expected_bias(Z, iv.fit)
     except np.linalg.LinAlgError:
         raise InputError("channels", ",".join(names), "give a singular stride-to-stride "
                          "covariance at some phase (collinear channels)") from None
-    for what, v in (("multiplier", w), ("interval", np.stack([mlo, mhi])), ("bias", bias)):
+    interval = np.stack([iv.max_lo, iv.max_hi], axis=-1)
+    ratio = iv.boot_bias / np.maximum(iv.boot_sd, 1e-300)
+    for what, v in (("multiplier", w), ("interval", interval), ("bias", bias), ("bias", ratio)):
         require_finite_result(what, v, {"channels": ",".join(names)})
-    return PhaseMultipliers(phases, w, np.abs(w).max(axis=-1), np.stack([mlo, mhi], axis=-1),
-                            np.stack([lo, hi], axis=-1), bias, int(M), int(d), method, kind,
-                            float(level), n_boot, names,
-                            bias_warnings(M, d, bias, phases, method))
+    return PhaseMultipliers(phases, w, np.abs(w).max(axis=-1), interval,
+                            np.stack([iv.lo, iv.hi], axis=-1), bias, ratio, int(M), int(d), method,
+                            kind, float(level), n_boot, names,
+                            bias_warnings(M, d, bias, phases, method, ratio, level))

@@ -20,8 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from symgait.errors import InputError
-from symgait.gait.compat import Result, csv_text
 from symgait.gait.strides import DEFAULT_PHASES, POLYORDER, PhaseStates, Strides
+from symgait.io import csv_text
+from symgait.results import Result
 
 
 @dataclass(frozen=True)
@@ -44,6 +45,16 @@ class StrideData(Result):
         Samples trimmed at the ends for missing values.
     max_gap : int
         Longest gap filled (samples).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symgait.gait.recording import Recording
+    >>> t = np.arange(0, 6, 0.01)
+    >>> rec = Recording(t, np.column_stack([np.cos(2 * np.pi * t), t]), ("knee", "x"))
+    >>> sd = prepare(rec, detect="knee", phases="0,50")
+    >>> sd.events_source, sd.strides.n, sorted(sd.stride_files())
+    ('detected', 4, ['phase_000.csv', 'phase_050.csv', 'strides.csv'])
     """
 
     states: PhaseStates
@@ -104,6 +115,17 @@ def split_columns(text: str | Sequence[str] | None, argument: str) -> list[str] 
     return names
 
 
+def detection_column(rec, detect: str) -> str:
+    """The column ``detect`` names (``"-name"``: detect minima on ``name``), checked."""
+    name = detect[1:] if detect.startswith("-") else detect
+    if name not in rec.names:
+        raise InputError("detect", detect, "must name a column of the recording "
+                         f"({', '.join(rec.names)}); a leading '-' detects minima")
+    if name in rec.text_columns:
+        raise InputError("detect", detect, f"is not a numeric column: {rec.text_columns[name]}")
+    return name
+
+
 def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
             min_stride: float | None = None, channels: str | Sequence[str] | None = None,
             derivatives: bool = False, phases: str | Sequence[float] = DEFAULT_PHASES,
@@ -136,6 +158,18 @@ def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
     Returns
     -------
     StrideData
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symgait.gait.recording import Recording
+    >>> t = np.arange(0, 5.5, 0.01)
+    >>> x = np.sin(2 * np.pi * t)
+    >>> x[200:203] = np.nan                                  # a 3-sample gap: filled
+    >>> rec = Recording(t, np.column_stack([x, np.cos(2 * np.pi * t)]), ("knee", "hip"))
+    >>> sd = prepare(rec, events=np.arange(0.1, 5.2, 1.0), channels="knee,hip", phases="25")
+    >>> sd.strides.n, sd.gaps, np.round(sd.states.states[0, 0], 3)
+    (5, [{'channel': 'knee', 'start_time': 2.0, 'samples': 3}], array([ 0.809, -0.588]))
     """
     from symgait.gait.events import check_events, detect_heel_strikes
     from symgait.gait.recording import MAX_GAP, fill_gaps, uniform
@@ -146,15 +180,7 @@ def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
                          "give exactly one of events (a file of heel strikes) and detect "
                          "(a column to detect them on)")
     max_gap = MAX_GAP if max_gap is None else max_gap
-    sig_name = None
-    if detect is not None:
-        sig_name = detect[1:] if detect.startswith("-") else detect
-        if sig_name not in rec.names:
-            raise InputError("detect", detect, "must name a column of the recording "
-                             f"({', '.join(rec.names)}); a leading '-' detects minima")
-        if sig_name in rec.text_columns:
-            raise InputError("detect", detect, "is not a numeric column: "
-                             f"{rec.text_columns[sig_name]}")
+    sig_name = None if detect is None else detection_column(rec, detect)
     chans = split_columns(channels, "channels")
     if chans is None:
         chans = [n for n in rec.names if n != sig_name and n not in rec.text_columns]

@@ -54,7 +54,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from symgait.errors import InputError, require_positive
-from symgait.gait.compat import Result
+from symgait.results import Result
 
 
 def xcom(position, velocity, omega0: float):
@@ -231,6 +231,16 @@ class PlacementFit(Result):
         Recorded post-strike states inside the better controller's basin.
     warnings : list of str
         What limits the numbers.
+
+    Examples
+    --------
+    >>> from symgait.gait.recording import Recording
+    >>> from symgait.walking.tracks import hof_tracks
+    >>> tr = hof_tracks(20.0, 100.0, 1e-5, seed=1)
+    >>> fit = fit_recording(Recording(tr.time, tr.data, tr.names), com="com_x,com_z",
+    ...                     foot="left_x,left_z,right_x,right_z", leg_length=9.81 / tr.omega**2)
+    >>> fit.better, abs(fit.positional.k - tr.k) < 0.05, fit.as_dict()["basin"]["stable"]
+    ('positional', True, True)
     """
 
     events: np.ndarray
@@ -334,11 +344,86 @@ def _basins(omega0: float, T: float, off: ControllerFit, pos: ControllerFit, w_m
     return out
 
 
+def _tracks(rec, com: str, foot: str, max_gap: int
+            ) -> tuple[np.ndarray, np.ndarray, list[np.ndarray], bool]:
+    """Gap-filled, uniformly sampled CoM ``(n, 2|3)`` and foot tracks; each column list checked
+    under its own argument."""
+    from symgait.gait.pipeline import split_columns
+    from symgait.gait.recording import fill_gaps, uniform
+
+    cc = split_columns(com, "com")
+    fc = split_columns(foot, "foot")
+    if len(cc) not in (2, 3):
+        raise InputError("com", com, "must name 2 (X,Z) or 3 (X,Y,Z) columns")
+    if len(fc) not in (2, 4):
+        raise InputError("foot", foot, "must name 4 (LX,LZ,RX,RZ) or 2 (X,Z) columns")
+    rec.select(cc, argument="com")
+    rec.select(fc, argument="foot")
+    r, _ = uniform(fill_gaps(rec.select(cc + [c for c in fc if c not in cc]), max_gap))
+    feet = [r.select(fc[i:i + 2]).data for i in range(0, len(fc), 2)]
+    return r.time, r.select(cc).data, feet, len(cc) == 3
+
+
+def _strikes(t: np.ndarray, feet: list[np.ndarray], events: np.ndarray | None,
+             window: float | None) -> tuple[np.ndarray, np.ndarray | None, float, float]:
+    """Heel strikes (given or detected), the foot of each (``None`` if given), step time, window."""
+    from symgait.gait.events import check_events
+
+    if events is None:
+        ev, who = _foot_events(t, feet)
+    else:
+        ev, who = check_events(events, t), None
+    if len(ev) < 7:
+        raise InputError("events", f"{len(ev)} heel strikes", "at least 7 heel strikes "
+                         "(6 steps) are needed")
+    step_T = float(np.median(np.diff(ev)))
+    win = 0.15 * step_T if window is None else require_positive("window", window)
+    if ev[0] - t[0] < win:                       # the first strike needs a full window
+        ev = ev[1:]
+        who = None if who is None else who[1:]
+    return ev, who, step_T, win
+
+
+def _placements(t: np.ndarray, ev: np.ndarray, feet: list[np.ndarray],
+                who: np.ndarray | None) -> np.ndarray:
+    """Position ``(x, z)`` of the new foot at each heel strike (median over its stance)."""
+    ends = np.r_[ev[1:], t[-1]]
+    U = np.empty((len(ev), 2))
+    for n, (a, b) in enumerate(zip(ev, ends, strict=True)):
+        sel = (t >= a) & (t <= b)
+        if who is None and len(feet) == 2:        # the striking foot moved over the last step
+            prev = (t >= (ev[n - 1] if n else t[0])) & (t <= a)
+            moved = [np.ptp(F[prev], axis=0).sum() if prev.sum() > 1 else 0.0 for F in feet]
+            j = int(np.argmax(moved))
+        else:
+            j = 0 if who is None else int(who[n])
+        U[n] = np.median(feet[j][sel], axis=0)
+    return U
+
+
+def _recoverable(better: str, fits: dict, basins: dict, omega0: float, step_T: float,
+                 w_max: float, side: np.ndarray, at: np.ndarray, vel: np.ndarray,
+                 U: np.ndarray) -> float | None:
+    """Fraction of recorded post-strike lateral states inside the better controller's basin."""
+    from symgait.walking.basins import recoverable
+    from symgait.walking.params import WalkingParams
+
+    b = basins.get(better, {})
+    if "stable" not in b or b["empty"]:
+        return None
+    fit, pos = fits[better], fits["positional"]
+    p = WalkingParams(omega=omega0, T=step_T, b_z=fit.b_z, k=max(fit.k, 0.0), w_max=w_max)
+    zp = -side * (at[:, 1] - U[:, 1])
+    zdp = -side * vel[:, 1]
+    X = np.column_stack([zp, zdp] + ([-side * ((pos.z_c or 0.0) - U[:, 1])]
+                                     if better == "positional" else []))
+    return float(np.mean(recoverable(better, p, X)))
+
+
 def fit_recording(rec, *, com: str, foot: str, leg_length: float | None = None,
                   events: np.ndarray | None = None, w_max: float = 0.8, g: float = 9.81,
                   max_gap: int = 10, window: float | None = None,
                   level: float = 0.95) -> PlacementFit:
-    # long: one pass from tracks to fits; to split (issue 12)
     """XCoM, margins and controller fits of a recording with CoM and foot tracks.
 
     Parameters
@@ -368,81 +453,44 @@ def fit_recording(rec, *, com: str, foot: str, leg_length: float | None = None,
     Returns
     -------
     PlacementFit
-    """
-    from symgait.gait.events import check_events
-    from symgait.gait.pipeline import split_columns
-    from symgait.gait.recording import fill_gaps, uniform
 
-    cc = split_columns(com, "com")
-    fc = split_columns(foot, "foot")
-    if len(cc) not in (2, 3):
-        raise InputError("com", com, "must name 2 (X,Z) or 3 (X,Y,Z) columns")
-    if len(fc) not in (2, 4):
-        raise InputError("foot", foot, "must name 4 (LX,LZ,RX,RZ) or 2 (X,Z) columns")
+    Examples
+    --------
+    >>> from symgait.gait.recording import Recording
+    >>> from symgait.walking.tracks import hof_tracks
+    >>> tr = hof_tracks(20.0, 100.0, 1e-5, seed=1)
+    >>> rec = Recording(tr.time, tr.data, tr.names)
+    >>> fit_recording(rec, com="com_x,com_z", foot="left_x,left_z,right_x,nope")
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: foot = 'left_x,left_z,right_x,nope' is not allowed: names ...
+    """
     g = require_positive("g", g)
     w_max = require_positive("w_max", w_max)
-    r, _ = uniform(fill_gaps(rec.select(cc + [c for c in fc if c not in cc], argument="com"),
-                             max_gap))
-    t = r.time
-    C = r.select(cc).data
-    Fs = [r.select(fc[i:i + 2], argument="foot").data for i in range(0, len(fc), 2)]
+    t, C, feet, vertical = _tracks(rec, com, foot, max_gap)
     warnings = []
     if leg_length is None:
-        leg_length = float(C[:, 1].mean()) if len(cc) == 3 else 1.0
-        warnings.append(f"leg length {leg_length:.4g} m " + ("(mean CoM height)" if len(cc) == 3
+        leg_length = float(C[:, 1].mean()) if vertical else 1.0
+        warnings.append(f"leg length {leg_length:.4g} m " + ("(mean CoM height)" if vertical
                         else "assumed (no --leg-length and no vertical CoM column)"))
     leg_length = require_positive("leg_length", leg_length)
     omega0 = math.sqrt(g / leg_length)
     Cxz = C[:, [0, -1]]
-    if events is None:
-        ev, who = _foot_events(t, Fs)
-    else:
-        ev = check_events(events, t)
-        who = None
-    if len(ev) < 7:
-        raise InputError("events", f"{len(ev)} heel strikes", "at least 7 heel strikes "
-                         "(6 steps) are needed")
-    step_T = float(np.median(np.diff(ev)))
-    win = 0.15 * step_T if window is None else require_positive("window", window)
-    if ev[0] - t[0] < win:                       # the first strike needs a full window
-        ev = ev[1:] if who is None else ev[1:]
-        who = None if who is None else who[1:]
+    ev, who, step_T, win = _strikes(t, feet, events, window)
     at, vel = left_fit(t, Cxz, ev, win)
-    V = np.gradient(Cxz, t, axis=0)
     xi = xcom(at, vel, omega0)
-    ends = np.r_[ev[1:], t[-1]]
-    U = np.empty((len(ev), 2))
-    for n, (a, b) in enumerate(zip(ev, ends, strict=True)):
-        sel = (t >= a) & (t <= b)
-        if who is None and len(Fs) == 2:        # the striking foot moved over the last step
-            prev = (t >= (ev[n - 1] if n else t[0])) & (t <= a)
-            moved = [np.ptp(F[prev], axis=0).sum() if prev.sum() > 1 else 0.0 for F in Fs]
-            j = int(np.argmax(moved))
-        else:
-            j = 0 if who is None else int(who[n])
-        U[n] = np.median(Fs[j][sel], axis=0)
+    U = _placements(t, ev, feet, who)
     side = np.sign(U[:, 1] - at[:, 1])
     mos = side * (U[:, 1] - xi[:, 1])
-    direction = np.sign(np.mean(V[:, 0])) or 1.0
+    direction = np.sign(np.mean(np.gradient(Cxz[:, 0], t))) or 1.0
     mos_ap = direction * (U[:, 0] - xi[:, 0])
     off, pos, pval = fit_foot_placement(mos, side, xi[:, 1], level=level)
     better = "positional" if pos.bic < off.bic else "offset"
     basins = _basins(omega0, step_T, off, pos, w_max)
-    frac = None
-    b = basins.get(better, {})
-    if "stable" in b and not b["empty"]:
-        from symgait.walking.basins import recoverable
-        from symgait.walking.params import WalkingParams
-
-        fit = pos if better == "positional" else off
-        p = WalkingParams(omega=omega0, T=step_T, b_z=fit.b_z, k=max(fit.k, 0.0), w_max=w_max)
-        zp = -side * (at[:, 1] - U[:, 1])
-        zdp = -side * vel[:, 1]
-        X = np.column_stack([zp, zdp] + ([-side * ((pos.z_c or 0.0) - U[:, 1])]
-                                         if better == "positional" else []))
-        frac = float(np.mean(recoverable(better, p, X)))
-    elif "reason" in b:
-        warnings.append(b["reason"])
+    frac = _recoverable(better, {"offset": off, "positional": pos}, basins, omega0, step_T,
+                        w_max, side, at, vel, U)
+    if frac is None and "reason" in basins.get(better, {}):
+        warnings.append(basins[better]["reason"])
     if len(ev) < 30:
         warnings.append(f"only {len(ev)} steps: the intervals of b_z and k are wide")
     reg = side * (xi[:, 1] - (pos.z_c if pos.z_c is not None else 0.0))

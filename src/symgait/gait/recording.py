@@ -61,6 +61,16 @@ class Recording:
         Gaps filled (``channel``, ``start_time``, ``samples``).
     trimmed : dict
         Rows dropped at the start and end for missing samples.
+    text_columns : dict
+        Columns with a non-numeric cell (name -> where), refused when used.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rec = Recording(np.array([0.0, 0.01, 0.02]), np.array([[1.0, 5], [2, 6], [3, 7]]),
+    ...                 ("knee", "hip"))
+    >>> rec.select(["hip"]).data[:, 0].tolist(), round(rec.rate)
+    ([5.0, 6.0, 7.0], 100)
     """
 
     time: np.ndarray
@@ -174,13 +184,40 @@ def check_time(t: np.ndarray, *, argument: str = "file", path: str = "") -> None
 def fill_gaps(rec: Recording, max_gap: int = MAX_GAP) -> Recording:
     """Trim missing samples at both ends, fill inner gaps of <= ``max_gap`` samples linearly.
 
+    Parameters
+    ----------
+    rec : Recording
+        Channels with NaN marking missing samples.
+    max_gap : int
+        Longest run of missing samples (per channel) filled by linear
+        interpolation between its neighbours, 0 to 10**6.
+
+    Returns
+    -------
+    Recording
+        Gap-free, with ``gaps`` (what was filled) and ``trimmed`` (rows dropped
+        at the start and end) recorded.
+
     Raises
     ------
     InputError
         Naming ``max_gap`` when a longer gap is found (channel, start time,
         length), or ``file`` when a channel has no values at all.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rec = Recording(np.arange(5) * 0.1, np.array([[np.nan], [1.0], [np.nan], [3.0], [4.0]]),
+    ...                 ("a",))
+    >>> out = fill_gaps(rec)
+    >>> out.data[:, 0].tolist(), out.trimmed
+    ([1.0, 2.0, 3.0, 4.0], {'start': 1, 'end': 0})
+    >>> fill_gaps(rec, max_gap=0)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: max_gap = 0 is not allowed: channel 'a' has a gap of 1 samples ...
     """
-    from symgait.gait.compat import require_int
+    from symgait.errors import require_int
 
     max_gap = require_int("max_gap", max_gap, 0, 10**6)
     ok_rows = np.all(np.isfinite(rec.data), axis=1)

@@ -27,7 +27,8 @@ def report_section(outdir: Path, full: bool) -> str:
 
     outdir.mkdir(parents=True, exist_ok=True)
     lines = ["## gait: from a recording to stability numbers", ""]
-    r = record_batch("compass", 100 if full else 60, COVER["rate"], COVER["noise"], seed=1)[0]
+    r = record_batch("compass", 100 if full else 60, COVER["rate"], COVER["noise"],
+                     process_noise=COVER["process_noise"], seed=1)[0]
     res = phase_multipliers(walker_recording_states(r, "0:100:5"), n_boot=300)
     truth = float(np.max(np.abs(r.stride_multipliers)))
     plot_max_modulus(res, outdir / "gait_walker_fm.png", truth=truth,

@@ -2,8 +2,16 @@
 
 Stride ``k`` runs from heel strike ``t_k`` to ``t_{k+1}``; phase ``p`` (percent)
 is the time ``t_k + (p / 100)(t_{k+1} - t_k)``, where every channel is read by
-linear interpolation.  So phase 100 of stride ``k`` is phase 0 of stride
-``k + 1``.
+**cubic (4-point Lagrange) interpolation through samples of that stride only**
+(:func:`interpolate_in_strides`): the stencil is the four samples around the
+time, moved inwards near the stride's ends, so a signal that jumps or kinks at
+heel strike (a relabelled leg, an impact) is never read across the strike.
+For a continuous signal phase 100 of stride ``k`` is phase 0 of stride ``k + 1``
+to interpolation accuracy.  Linear interpolation at 100 Hz errs by
+``h^2 |x''| / 8`` (up to 6e-4 rad/s for the compass walker's swing-leg
+velocity, 0.7 of its stride-to-stride SD at small noise), an error that acts
+like measurement noise and biases the multipliers towards zero; the cubic's is
+``O(h^4)`` (about 1e-4 of that SD).
 
 Strides that are irregular (duration outside ``stride_range`` times the median,
 0.6-1.5 by default: a missed or a doubled heel strike, a pause or a turn) are
@@ -43,8 +51,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from symgait.errors import InputError
-from symgait.gait.compat import Result
 from symgait.gait.events import MIN_STRIDES
+from symgait.results import Result
 
 #: Default phases (percent of the stride): ``0:100:10``.
 DEFAULT_PHASES = "0:100:10"
@@ -113,6 +121,12 @@ class Strides(Result):
         Strides dropped (irregular ones and those outside the longest run).
     irregular : list of dict
         The irregular strides (``start``, ``duration``).
+
+    Examples
+    --------
+    >>> st = cut_strides([0.0, 1.0, 2.0, 3.1, 4.1])
+    >>> st.n, st.durations.round(2).tolist(), st.dropped
+    (4, [1.0, 1.0, 1.1, 1.0], 0)
     """
 
     start: np.ndarray
@@ -201,6 +215,15 @@ class PhaseStates(Result):
         Savitzky-Golay degree.
     resampled : bool
         Whether the recording was resampled to a uniform grid first.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symgait.gait.recording import Recording
+    >>> t = np.linspace(0, 3, 301)
+    >>> ps = phase_states(Recording(t, t[:, None], ("x",)), cut_strides([0, 1, 2, 3]), "0,50")
+    >>> ps.states.shape, ps.states[1, :, 0].tolist()       # (phases, strides, d)
+    ((2, 3, 1), [0.5, 1.5, 2.5])
     """
 
     phases: np.ndarray
@@ -213,9 +236,26 @@ class PhaseStates(Result):
 
 def savgol_derivative(t: np.ndarray, x: np.ndarray, window: float, polyorder: int = POLYORDER
                       ) -> tuple[np.ndarray, int]:
-    """Savitzky-Golay first derivative of uniformly sampled columns ``x`` (``(n,)`` or ``(n, c)``).
+    """Savitzky-Golay first derivative of uniformly sampled columns ``x``.
 
-    Returns the derivative and the window length in samples (odd).
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Uniform sample times (s); the step is their median difference.
+    x : numpy.ndarray, shape (n,) or (n, c)
+        Samples (one column per channel).
+    window : float
+        Window length (s), rounded to an odd number of samples, at least
+        ``polyorder + 2``.
+    polyorder : int
+        Degree of the local least-squares polynomial.
+
+    Returns
+    -------
+    derivative : numpy.ndarray
+        ``dx/dt``, the shape of ``x``.
+    samples : int
+        Window length in samples (odd).
 
     Examples
     --------
@@ -269,7 +309,7 @@ def phase_states(rec, strides: Strides, phases: Sequence[float] | str = DEFAULT_
     >>> phase_states(rec, cut_strides([0, 1, 2, 3]), "50").states[0, :, 0]
     array([0.25, 2.25, 6.25])
     """
-    from symgait.gait.compat import require_int
+    from symgait.errors import require_int
     from symgait.gait.recording import uniform
 
     ph = parse_phases(phases) if not isinstance(phases, np.ndarray) else parse_phases(phases)
@@ -294,7 +334,60 @@ def phase_states(rec, strides: Strides, phases: Sequence[float] | str = DEFAULT_
         data = np.concatenate([urec.data, dx], axis=1)
         names = names + tuple(f"{n}_dot" for n in rec.names)
     when = strides.start[None, :] + ph[:, None] / 100.0 * strides.durations[None, :]
-    out = np.empty(when.shape + (data.shape[1],))
-    for j in range(data.shape[1]):
-        out[..., j] = np.interp(when, t, data[:, j])
+    out = interpolate_in_strides(t, data, when, strides.start, strides.end)
     return PhaseStates(ph, out, names, used_window, polyorder, resampled)
+
+
+def interpolate_in_strides(t: np.ndarray, data: np.ndarray, when: np.ndarray,
+                           start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """Cubic (4-point Lagrange) interpolation of ``data`` at ``when``, within each stride.
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (n,)
+        Strictly increasing sample times (any spacing).
+    data : numpy.ndarray, shape (n, c)
+        Samples.
+    when : numpy.ndarray, shape (P, M)
+        Times to read, column ``m`` inside stride ``[start[m], end[m]]``.
+    start, end : numpy.ndarray, shape (M,)
+        Stride limits (s).
+
+    Returns
+    -------
+    numpy.ndarray, shape (P, M, c)
+        Interpolated values; the stencil uses only samples in ``[start[m], end[m]]``.
+
+    Raises
+    ------
+    InputError
+        Naming ``events`` when a stride holds fewer than 4 samples.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0, 2.001, 0.1)
+    >>> x = np.where(t < 1.05, t ** 3, 5.0)[:, None]         # jumps at the stride's end
+    >>> interpolate_in_strides(t, x, np.array([[0.55], [1.05]]), np.array([0.0]),
+    ...                        np.array([1.05])).ravel().round(6)      # exact for a cubic
+    array([0.166375, 1.157625])
+    """
+    first = np.searchsorted(t, start - 1e-12 * np.abs(start).clip(1), side="left")
+    last = np.searchsorted(t, end + 1e-12 * np.abs(end).clip(1), side="right") - 1
+    few = last - first < 3
+    if few.any():
+        m = int(np.flatnonzero(few)[0])
+        raise InputError("events", f"{start[m]:.6g}-{end[m]:.6g} s", f"stride {m + 1} holds "
+                         f"{max(int(last[m] - first[m]) + 1, 0)} samples; at least 4 are needed "
+                         "to read its states (sample faster or check the heel strikes)")
+    i = np.searchsorted(t, when, side="right") - 2               # stencil i .. i + 3
+    i = np.clip(i, first[None, :], last[None, :] - 3)
+    nodes = t[i[..., None] + np.arange(4)]                        # (P, M, 4)
+    out = np.zeros(when.shape + (data.shape[1],))
+    for a in range(4):
+        w = np.ones(when.shape)
+        for b in range(4):
+            if b != a:
+                w *= (when - nodes[..., b]) / (nodes[..., a] - nodes[..., b])
+        out += w[..., None] * data[i + a]
+    return out

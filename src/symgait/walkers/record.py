@@ -49,6 +49,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -141,17 +142,22 @@ class _Walker:
         _, _, xe = self.sm.fn["event"](x0, self.gait.period, self.p)
         return np.asarray(xe).ravel()
 
+    def _batch(self, piece: str, X: np.ndarray) -> np.ndarray:
+        fn = compiled_pieces(self.info.name)[piece]
+        x, p = fn.input_names
+        return fn(**{x: X.reshape(-1, self.n), p: self.p})[fn.output_names[0]]
+
     def f(self, X: np.ndarray) -> np.ndarray:
         """Field at the rows of ``X``."""
-        return np.asarray(self.sm.casadi["dynamics"](X.T, self.p)[0]).T.reshape(X.shape)
+        return self._batch("dynamics", X).reshape(X.shape)
 
     def guard(self, X: np.ndarray) -> np.ndarray:
         """``(rows, 3)``: heel-strike function, accept, fall."""
-        return np.asarray(self.sm.casadi["guard"](X.T, self.p)).reshape(3, -1).T
+        return self._batch("guard", X)
 
     def impact(self, X: np.ndarray) -> np.ndarray:
         """Post-impact states of the rows of ``X``."""
-        return np.asarray(self.sm.casadi["impact"](X.T, self.p)[0]).T.reshape(X.shape)
+        return self._batch("impact", X).reshape(X.shape)
 
     def phys(self, X: np.ndarray, step: int) -> np.ndarray:
         """States in leg coordinates (``S`` applied on odd steps)."""
@@ -228,6 +234,57 @@ def _compiled_step(w: _Walker, x: np.ndarray, T_guess: np.ndarray) -> tuple[Any,
     return nodes, F, h, te, _hermite(a, fa, b, fb, h[:, None], s)
 
 
+@functools.lru_cache(maxsize=4)
+def compiled_pieces(model: str) -> dict[str, Any]:
+    """The walker's derived ``dynamics``, ``guard`` and ``impact`` as compiled batch functions.
+
+    The generated C batch loop (ctypes, no per-row Python or CasADi call
+    overhead); CasADi's evaluator when there is no C compiler.  Cached per process.
+    """
+    from symgait.codegen.batch import CompiledFunction
+    from symgait.models import derivation
+
+    ds = derivation("walkers")
+    return {k: CompiledFunction(ds.function(f"walkers_{model}_{k}"))
+            for k in ("dynamics", "guard", "impact")}
+
+
+def _grid(t0: np.ndarray, te: np.ndarray, rate: float) -> tuple[np.ndarray, np.ndarray]:
+    """Sample times ``i / rate`` in ``[t0, t0 + te)`` of every row, and the row of each."""
+    i0 = np.ceil(t0 * rate - 1e-9).astype(np.int64)
+    counts = np.maximum(np.ceil((t0 + te) * rate - 1e-9).astype(np.int64) - i0, 0)
+    row = np.repeat(np.arange(len(t0)), counts)
+    first = np.repeat(np.cumsum(counts) - counts, counts)
+    return (i0[row] + np.arange(row.size) - first) / rate, row
+
+
+def _finish(w: _Walker, times: list[np.ndarray], chunks: list[np.ndarray], t_end: float,
+            x_end: np.ndarray, last_step: int, steps: np.ndarray, *, rate: float, noise: float,
+            sd: float, legs: bool, noise_key: list[int]) -> WalkerRecording:
+    """One recording from its sampled pieces: the end sample, measurement noise, the truth."""
+    tt = np.concatenate(times + [[t_end]])
+    data = np.concatenate(chunks + [w.view(x_end[None], last_step, legs)])
+    keep = np.r_[np.diff(tt) > 1e-9 / rate, True]                  # end sample unless on grid
+    tt, data = tt[keep], data[keep]
+    data = data + noise * np.random.default_rng(noise_key).standard_normal(data.shape)
+    return _result(w, tt, data, steps, noise, sd, legs)
+
+
+def _setup(model: str, rate: float, noise: float, process_noise: float | None,
+           params: dict | None) -> tuple[_Walker, float, float, float]:
+    """Checked arguments shared by :func:`record` and :func:`record_batch`."""
+    from symgait.walkers.truth import DEFAULT_NOISE
+
+    if model not in RECORD_MODELS:
+        raise InputError("model", model, "must be one of " + ", ".join(RECORD_MODELS)
+                         + " (walkers whose leg relabelling is a linear involution)")
+    rate = require_positive("rate", rate)
+    noise = require_nonnegative("noise", noise)
+    sd = require_nonnegative("process_noise", DEFAULT_NOISE[model] if process_noise is None
+                             else process_noise)
+    return _Walker(model, params), rate, noise, sd
+
+
 def _noise_draws(reps: int, n_strides: int, n: int, seed: int) -> np.ndarray:
     """Process-noise draws ``(reps, n_strides, n)``, one generator per recording."""
     return np.stack([np.random.default_rng([seed, r, 0]).standard_normal((n_strides, n))
@@ -237,7 +294,6 @@ def _noise_draws(reps: int, n_strides: int, n: int, seed: int) -> np.ndarray:
 def record_batch(model: str, n_strides: int, rate: float, noise: float = 0.0, *,
                  process_noise: float | None = None, reps: int = 1, legs: bool = False,
                  params: dict | None = None, seed: int = 0) -> list[WalkerRecording]:
-    # long: one simulation loop over steps; to split (issue 12)
     """``reps`` recordings of ``n_strides`` strides each by the compiled integrator.
 
     Parameters
@@ -273,51 +329,41 @@ def record_batch(model: str, n_strides: int, rate: float, noise: float = 0.0, *,
     (2, 4)
     """
     from symgait.errors import require_int, require_work
-    from symgait.walkers.truth import DEFAULT_NOISE
 
     n_strides = require_int("n_strides", n_strides, 1, 100_000)
     reps = require_int("reps", reps, 1, 100_000)
-    rate = require_positive("rate", rate)
-    noise = require_nonnegative("noise", noise)
-    sd = require_nonnegative("process_noise", DEFAULT_NOISE[model] if process_noise is None
-                             and model in DEFAULT_NOISE else process_noise)
-    w = _Walker(model, params)
+    w, rate, noise, sd = _setup(model, rate, noise, process_noise, params)
     spp = w.per_stride(legs)
     require_work("n_strides", reps * n_strides * spp * w.gait.period * rate, 1e8, "samples")
     E = _noise_draws(reps, n_strides, w.n, seed)
     x = np.tile(w.gait.fixed_point, (reps, 1))
     T = np.full(reps, w.gait.period)
     t0 = np.zeros(reps)
-    chunks: list[list[np.ndarray]] = [[] for _ in range(reps)]
-    times: list[list[np.ndarray]] = [[] for _ in range(reps)]
+    rows, times, chunks = [], [], []
     steps = np.zeros((reps, spp * n_strides + 1))
     for j in range(spp * n_strides):
         if j % spp == 0:
             x = x + sd * E[:, j // spp]
         nodes, F, h, te, xm = _compiled_step(w, x, T)
-        for r in range(reps):
-            i0 = int(np.ceil(t0[r] * rate - 1e-9))
-            i1 = int(np.ceil((t0[r] + te[r]) * rate - 1e-9))
-            tt = np.arange(i0, i1) / rate
-            u = (tt - t0[r]) / h[r]
-            kk = np.minimum(np.floor(u).astype(int), NODES - 1)
-            X = _hermite(nodes[r, kk], F[r, kk], nodes[r, kk + 1], F[r, kk + 1], h[r], u - kk)
-            chunks[r].append(w.view(X, j, legs))
-            times[r].append(tt)
+        tt, r = _grid(t0, te, rate)            # every recording's samples of this step at once
+        u = (tt - t0[r]) / h[r]
+        kk = np.minimum(np.floor(u).astype(int), NODES - 1)
+        X = _hermite(nodes[r, kk], F[r, kk], nodes[r, kk + 1], F[r, kk + 1], h[r, None], u - kk)
+        rows.append(r)
+        times.append(tt)
+        chunks.append(w.view(X, j, legs))
         t0 = t0 + te
         steps[:, j + 1] = t0
         T = te
         x = w.impact(xm)
-    out = []
-    for r in range(reps):
-        tt = np.concatenate(times[r] + [t0[r:r + 1]])
-        end = w.view(xm[r:r + 1], spp * n_strides - 1, legs)
-        data = np.concatenate(chunks[r] + [end])
-        keep = np.r_[np.diff(tt) > 1e-9 / rate, True]                  # end sample unless on grid
-        tt, data = tt[keep], data[keep]
-        data = data + noise * np.random.default_rng([seed, r, 1]).standard_normal(data.shape)
-        out.append(_result(w, tt, data, steps[r], noise, sd, legs))
-    return out
+    row = np.concatenate(rows)
+    order = np.argsort(row, kind="stable")     # by recording, in time order within each
+    cut = np.cumsum(np.bincount(row, minlength=reps))[:-1]
+    tt_r = np.split(np.concatenate(times)[order], cut)
+    data_r = np.split(np.concatenate(chunks)[order], cut)
+    return [_finish(w, [tt_r[r]], [data_r[r]], t0[r], xm[r], spp * n_strides - 1, steps[r],
+                    rate=rate, noise=noise, sd=sd, legs=legs, noise_key=[seed, r, 1])
+            for r in range(reps)]
 
 
 def _result(w: _Walker, t: np.ndarray, data: np.ndarray, steps: np.ndarray, noise: float,
@@ -356,7 +402,6 @@ def _scipy_step(w: _Walker, x0: np.ndarray) -> tuple[Any, float, np.ndarray]:
 def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
            process_noise: float | None = None, legs: bool = False, params: dict | None = None,
            seed: int = 0, engine: str = "scipy", progress: bool = False) -> WalkerRecording:
-    # long: one simulation loop over steps; to split (issue 12)
     """One recording of ``duration`` time units (whole strides, at least 3).
 
     Parameters
@@ -397,15 +442,10 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
     from tqdm.auto import tqdm
 
     from symgait.errors import require_choice, require_work
-    from symgait.walkers.truth import DEFAULT_NOISE
 
     require_choice("engine", engine, ("scipy", "compiled"))
-    if model not in RECORD_MODELS:
-        raise InputError("model", model, "must be one of " + ", ".join(RECORD_MODELS))
     duration = require_positive("duration", duration)
-    rate = require_positive("rate", rate)
-    noise = require_nonnegative("noise", noise)
-    w = _Walker(model, params)
+    w, rate, noise, sd = _setup(model, rate, noise, process_noise, params)
     spp = w.per_stride(legs)
     n_strides = int(duration // (spp * w.gait.period * 1.02)) + 1
     if duration < 3 * spp * w.gait.period:
@@ -413,11 +453,9 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
                          f"({3 * spp * w.gait.period:.4g} time units for {model})")
     require_work("duration", duration * rate, 1e8, "samples")
     if engine == "compiled":
-        rec = record_batch(model, n_strides + 1, rate, noise, process_noise=process_noise,
+        rec = record_batch(model, n_strides + 1, rate, noise, process_noise=sd,
                            legs=legs, params=params, seed=seed)[0]
         return _trim(rec, duration)
-    sd = require_nonnegative("process_noise", DEFAULT_NOISE[model] if process_noise is None
-                             else process_noise)
     E = _noise_draws(1, n_strides + 1, w.n, seed)[0]
     x = w.gait.fixed_point.copy()
     t0, ts, chunks, steps = 0.0, [], [], [0.0]
@@ -425,9 +463,7 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
         if j % spp == 0:
             x = x + sd * E[j // spp]
         (sol1, sol2), te, xm = _scipy_step(w, x)
-        i0 = int(np.ceil(t0 * rate - 1e-9))
-        i1 = int(np.ceil((t0 + te) * rate - 1e-9))
-        tt = np.arange(i0, i1) / rate
+        tt, _ = _grid(np.array([t0]), np.array([te]), rate)
         u = tt - t0
         X = np.where((u < w.info.t_min)[:, None], sol1(np.minimum(u, w.info.t_min)).T,
                      sol2(np.maximum(u, w.info.t_min)).T)
@@ -436,12 +472,9 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
         t0 += te
         steps.append(t0)
         x = w.impact(xm[None])[0]
-    tt = np.concatenate(ts + [[t0]])
-    data = np.concatenate(chunks + [w.view(xm[None], spp * (n_strides + 1) - 1, legs)])
-    keep = np.r_[np.diff(tt) > 1e-9 / rate, True]
-    tt, data = tt[keep], data[keep]
-    data = data + noise * np.random.default_rng([seed, 0, 1]).standard_normal(data.shape)
-    return _trim(_result(w, tt, data, np.array(steps), noise, sd, legs), duration)
+    rec = _finish(w, ts, chunks, t0, xm, spp * (n_strides + 1) - 1, np.array(steps), rate=rate,
+                  noise=noise, sd=sd, legs=legs, noise_key=[seed, 0, 1])
+    return _trim(rec, duration)
 
 
 def _trim(rec: WalkerRecording, duration: float) -> WalkerRecording:

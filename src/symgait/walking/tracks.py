@@ -33,10 +33,14 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from symgait.errors import InputError, require_choice, require_nonnegative, require_positive
+
+if TYPE_CHECKING:
+    from symgait.walking.params import WalkingParams
 
 #: Default foot-placement noise SD (m).
 PROCESS_NOISE = 0.005
@@ -100,11 +104,78 @@ def _flow(omega: float, t: np.ndarray, x0: float, v0: float, u: float) -> tuple[
     return u + c * (x0 - u) + s * v0 / omega, omega * s * (x0 - u) + c * v0
 
 
+def _walk(p: WalkingParams, controller: str, n_steps: int, sd: float, z_c: float,
+          rng: np.random.Generator) -> list[tuple]:
+    """Steps ``(t0, Ux, Uz, X, Vx, Z, Vz, stance foot)`` from the fixed point, noisy placements."""
+    from symgait.walking.maps import step_map
+
+    sag = step_map("offset", p).fixed_point()
+    lat = step_map(controller, p).fixed_point()
+    s = 1.0
+    Ux, Uz = 0.0, 0.0
+    X, Vx = Ux + sag[0], sag[1]
+    Z, Vz = Uz + s * lat[-3 if controller == "positional" else 2], \
+        s * lat[-2 if controller == "positional" else 3]
+    if controller == "positional":  # the local target z_c+ = s (z_c - U_z) at the fixed point
+        Uz = z_c - s * lat[2]
+        Z, Vz = Uz + s * lat[0], s * lat[1]
+    steps = []
+    stance = 1
+    for n in range(n_steps):
+        steps.append((n * p.T, Ux, Uz, X, Vx, Z, Vz, stance))
+        X, Vx = _flow(p.omega, np.array(p.T), X, Vx, Ux)
+        Z, Vz = _flow(p.omega, np.array(p.T), Z, Vz, Uz)
+        xi_x, xi_z = X + Vx / p.omega, Z + Vz / p.omega
+        Ux = float(xi_x - p.b_x + sd * rng.standard_normal())
+        Uz = float(xi_z + p.k * (xi_z - z_c) * (controller == "positional") + s * p.b_z
+                   + sd * rng.standard_normal())
+        s = -s
+        stance = 1 - stance
+    return steps
+
+
+def _com_samples(p: WalkingParams, t: np.ndarray, steps: list[tuple]) -> np.ndarray:
+    """CoM ``(x, z)`` at times ``t``: the pendulum flow about each step's foot."""
+    out = np.empty((len(t), 2))
+    for n, (t0, ux, uz, x0, vx0, z0, vz0, _) in enumerate(steps):
+        last = n == len(steps) - 1
+        sel = (t >= t0 - 1e-12) & ((t < t0 + p.T - 1e-12) | last)
+        tau = t[sel] - t0
+        out[sel, 0] = _flow(p.omega, tau, x0, vx0, ux)[0]
+        out[sel, 1] = _flow(p.omega, tau, z0, vz0, uz)[0]
+    return out
+
+
+def _foot_samples(p: WalkingParams, t: np.ndarray, steps: list[tuple]) -> np.ndarray:
+    """Feet ``(left x, z, right x, z)`` at times ``t``: held on their prints, swung between."""
+    # footprints (time placed, x, z); foot 1 stands first, foot 0 swings from its last print,
+    # one stride behind its first placement (the fixed point: step length b_x (e^{omega T} - 1))
+    first = steps[1]
+    prints = {0: [(-np.inf, first[1] - 2 * p.b_x * (p.E - 1), first[2])],
+              1: [(-np.inf, steps[0][1], steps[0][2])]}
+    for t0, ux, uz, *_rest, foot in steps[1:]:
+        prints[foot].append((t0, ux, uz))
+    out = np.empty((len(t), 4))
+    for foot in (0, 1):
+        pr = prints[foot]
+        cols = (2 * foot, 1 + 2 * foot)
+        for (ta, xa, za), (tb, xb, zb) in zip(pr[:-1], pr[1:], strict=True):
+            swing_start = tb - p.T
+            hold = (t >= (ta if np.isfinite(ta) else -np.inf)) & (t < swing_start)
+            out[hold, cols[0]], out[hold, cols[1]] = xa, za
+            sw = (t >= swing_start) & (t < tb)
+            r = (t[sw] - swing_start) / p.T
+            m = r * r * (2 - r)                  # lifts off at rest, lands at 3/4 of peak speed
+            out[sw, cols[0]], out[sw, cols[1]] = xa + m * (xb - xa), za + m * (zb - za)
+        last = t >= pr[-1][0]
+        out[last, cols[0]], out[last, cols[1]] = pr[-1][1], pr[-1][2]
+    return out
+
+
 def hof_tracks(duration: float, rate: float, noise: float = 0.0, *,
                controller: str = "positional", b_z: float | None = None, k: float | None = None,
                b_x: float | None = None, omega: float | None = None, T: float | None = None,  # noqa: N803
                process_noise: float | None = None, z_c: float = 0.0, seed: int = 0) -> HofTracks:
-    # long: simulation then sampling of CoM and feet; to split (issue 12)
     """Sampled tracks of Hof's model walking under ``controller`` (see the module notes).
 
     Parameters
@@ -140,7 +211,6 @@ def hof_tracks(duration: float, rate: float, noise: float = 0.0, *,
     True
     """
     from symgait.errors import require_int, require_work
-    from symgait.walking.maps import step_map
     from symgait.walking.params import WalkingParams
 
     require_choice("controller", controller, ("offset", "positional"))
@@ -158,56 +228,11 @@ def hof_tracks(duration: float, rate: float, noise: float = 0.0, *,
         raise InputError("duration", duration, f"must cover at least 4 steps of T = {p.T} s")
     require_work("duration", duration * rate, 1e8, "samples")
     rng = np.random.default_rng(seed)
-    sag = step_map("offset", p).fixed_point()
-    lat = step_map(controller, p).fixed_point()
-    s = 1.0
-    Ux, Uz = 0.0, 0.0
-    X, Vx = Ux + sag[0], sag[1]
-    Z, Vz = Uz + s * lat[-3 if controller == "positional" else 2], \
-        s * lat[-2 if controller == "positional" else 3]
-    zc = z_c
-    if controller == "positional":  # the local target z_c+ = s (z_c - U_z) at the fixed point
-        Uz = z_c - s * lat[2]
-        Z, Vz = Uz + s * lat[0], s * lat[1]
-    steps = []                                   # (t0, Ux, Uz, X, Vx, Z, Vz, stance foot)
-    stance = 1
-    for n in range(n_steps):
-        steps.append((n * p.T, Ux, Uz, X, Vx, Z, Vz, stance))
-        X, Vx = _flow(p.omega, np.array(p.T), X, Vx, Ux)
-        Z, Vz = _flow(p.omega, np.array(p.T), Z, Vz, Uz)
-        xi_x, xi_z = X + Vx / p.omega, Z + Vz / p.omega
-        Ux = float(xi_x - p.b_x + sd * rng.standard_normal())
-        Uz = float(xi_z + p.k * (xi_z - zc) * (controller == "positional") + s * p.b_z
-                   + sd * rng.standard_normal())
-        s = -s
-        stance = 1 - stance
+    steps = _walk(p, controller, n_steps, sd, z_c, rng)
     t = np.arange(int(np.floor(n_steps * p.T * rate + 1e-9)) + 1) / rate
     out = np.empty((len(t), 6))
-    # footprints (time placed, x, z); foot 1 stands first, foot 0 swings from its last print,
-    # one stride behind its first placement (the fixed point: step length b_x (e^{omega T} - 1))
-    first = steps[1]
-    prints = {0: [(-np.inf, first[1] - 2 * p.b_x * (p.E - 1), first[2])],
-              1: [(-np.inf, steps[0][1], steps[0][2])]}
-    for t0, ux, uz, *_rest, foot in steps[1:]:
-        prints[foot].append((t0, ux, uz))
-    for n, (t0, ux, uz, x0, vx0, z0, vz0, _) in enumerate(steps):
-        sel = (t >= t0 - 1e-12) & (t < t0 + p.T - 1e-12) if n < n_steps - 1 else (t >= t0 - 1e-12)
-        tau = t[sel] - t0
-        out[sel, 0] = _flow(p.omega, tau, x0, vx0, ux)[0]
-        out[sel, 1] = _flow(p.omega, tau, z0, vz0, uz)[0]
-    for foot in (0, 1):
-        pr = prints[foot]
-        cols = (2 + 2 * foot, 3 + 2 * foot)
-        for (ta, xa, za), (tb, xb, zb) in zip(pr[:-1], pr[1:], strict=True):
-            swing_start = tb - p.T
-            hold = (t >= (ta if np.isfinite(ta) else -np.inf)) & (t < swing_start)
-            out[hold, cols[0]], out[hold, cols[1]] = xa, za
-            sw = (t >= swing_start) & (t < tb)
-            r = (t[sw] - swing_start) / p.T
-            m = r * r * (2 - r)                  # lifts off at rest, lands at 3/4 of peak speed
-            out[sw, cols[0]], out[sw, cols[1]] = xa + m * (xb - xa), za + m * (zb - za)
-        last = t >= pr[-1][0]
-        out[last, cols[0]], out[last, cols[1]] = pr[-1][1], pr[-1][2]
+    out[:, :2] = _com_samples(p, t, steps)
+    out[:, 2:] = _foot_samples(p, t, steps)
     out += noise * rng.standard_normal(out.shape)
     events = np.array([st[0] for st in steps[1:]])
     feet = np.array([st[7] for st in steps[1:]], dtype=float)
