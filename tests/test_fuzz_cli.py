@@ -62,6 +62,14 @@ BASE: dict[str, list[str]] = {
     "walker continue": ["--model", "simplest", "--gamma-min", "0.005", "--gamma-max", "0.006",
                         "--steps", "2", "--json", "--quiet"],
     "walker codegen": ["--model", "simplest", "--out", "{outdir}"],
+    "walker record": ["--model", "compass", "--duration", "2.5", "--rate", "50", "--out",
+                      "{outdir}", "--quiet"],
+    "gait strides": ["{gait:time,knee,hip}", "--detect", "knee", "--phases", "0:100:25",
+                     "--out", "{outdir}", "--json"],
+    "gait floquet": ["{gait:time,knee,hip}", "--events", "{gait_events}", "--phases", "20,70",
+                     "--bootstrap", "40", "--json"],
+    "gait placement": ["{hof:time,com_x,com_z,left_x,left_z,right_x,right_z}", "--com",
+                       "com_x,com_z", "--foot", "left_x,left_z,right_x,right_z", "--json"],
 }
 
 #: Subcommands not fuzzed, and why.
@@ -171,6 +179,31 @@ class Workspace:
             return str(path)
         return self.csv(["x"], kind)
 
+    def recording(self, kind: str) -> str:
+        """A valid gait recording: ``gait`` (knee and hip angles of 12 strides of 1.1 s,
+        100 Hz), ``gait_events`` (its heel strikes) or ``hof`` (CoM and foot tracks)."""
+        import numpy as np
+
+        self.n += 1
+        path = self.root / f"{kind}{self.n}.csv"
+        rng = np.random.default_rng(self.n)
+        if kind == "hof":
+            from symgait.walking.tracks import hof_tracks
+
+            tr = hof_tracks(8.0, 100.0, 1e-5, seed=1)
+            names, data = ("time", *tr.names), np.column_stack([tr.time, tr.data])
+        elif kind == "gait_events":
+            names, data = ("time",), (0.3 + 1.1 * np.arange(11))[:, None]
+        else:
+            t = np.arange(0, 13.2, 0.01)
+            w = 2 * np.pi * t / 1.1
+            names = ("time", "knee", "hip")
+            data = np.column_stack([t, np.cos(w) + 0.02 * rng.standard_normal(t.size),
+                                    np.sin(w + 0.3) + 0.05 * rng.standard_normal(t.size)])
+        path.write_text(",".join(names) + "\n" + "\n".join(
+            ",".join(repr(float(v)) for v in row) for row in data) + "\n")
+        return str(path)
+
     def out(self, kind: str, suffix: str = ".csv") -> str:
         self.n += 1
         path = self.root / f"out{self.n}{suffix}"
@@ -214,6 +247,8 @@ def _materialise(argv: list[str], ws: Workspace) -> list[str]:
             out.append(ws.csv(a[5:-1].split(","), "good"))
         elif a == "{series}":
             out.append(ws.series("good"))
+        elif a.startswith(("{gait", "{hof")):
+            out.append(ws.recording(a[1:-1].split(":")[0]))
         elif a == "{out}":
             out.append(ws.out("fresh"))
         elif a == "{outdir}":
@@ -312,8 +347,8 @@ def _apply(name: str, base: list[str], edits: list[tuple[str, str, str]],
 
 def _base_columns(base: list[str]) -> list[str]:
     for a in base:
-        if a.startswith("{csv:"):
-            return a[5:-1].split(",")
+        if a.startswith(("{csv:", "{gait:", "{hof:")):
+            return a[a.index(":") + 1:-1].split(",")
     return ["x"]
 
 

@@ -150,7 +150,14 @@ def test_placement_cli(tmp_path, capsys):
 
 
 def test_c3d_roundtrip(tmp_path):
-    ezc3d = pytest.importorskip("ezc3d")
+    """ezc3d is in the test extra (wheels for CPython 3.11+ on Linux, macOS, Windows); outside CI
+    a missing ezc3d skips this test, under CI it must be there."""
+    import os
+
+    if os.environ.get("CI"):
+        import ezc3d
+    else:
+        ezc3d = pytest.importorskip("ezc3d")
     from symgait.gait.recording import read_recording
 
     c = ezc3d.c3d()
@@ -166,3 +173,151 @@ def test_c3d_roundtrip(tmp_path):
     assert rec.names[:3] == ("heel_x", "heel_y", "heel_z")
     assert np.allclose(rec.column("heel_x"), np.sin(t), atol=1e-6)
     assert np.allclose(rec.time, t)
+
+
+# ------------------------------------------------------------------ hostile input, flags named
+def _hof_csv(path, duration=12.0):
+    from symgait.walking.tracks import hof_tracks
+
+    tr = hof_tracks(duration, 100.0, 1e-5, seed=1)
+    path.write_text("time," + ",".join(tr.names) + "\n" + "\n".join(
+        ",".join(repr(float(v)) for v in row) for row in np.column_stack([tr.time, tr.data])))
+    return path, tr
+
+
+def _last_error(capsys):
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("symgait gait") and ": error: " in lines[0]
+    return lines[0]
+
+
+@pytest.mark.parametrize("com, foot, flag, value", [
+    ("com_x,com_z", "left_x,left_z,right_x,nope", "--foot", "left_x,left_z,right_x,nope"),
+    ("com_x,nope", "left_x,left_z,right_x,right_z", "--com", "com_x,nope"),
+])
+def test_placement_names_the_flag_of_a_missing_column(tmp_path, capsys, com, foot, flag, value):
+    f, _ = _hof_csv(tmp_path / "hof.csv")
+    assert main(["gait", "placement", str(f), "--com", com, "--foot", foot]) == 2
+    err = _last_error(capsys)
+    assert f"{flag} = '{value}'" in err and "'nope'" in err
+    other = "--com" if flag == "--foot" else "--foot"
+    assert other not in err
+
+
+def test_placement_too_few_steps_and_bad_plot(tmp_path, capsys):
+    f, tr = _hof_csv(tmp_path / "hof.csv")
+    ev = _write(tmp_path / "e.csv", "time", [(t,) for t in tr.events[:4]])
+    args = ["gait", "placement", str(f), "--com", "com_x,com_z", "--foot",
+            "left_x,left_z,right_x,right_z"]
+    assert main(args + ["--events", str(ev)]) == 2
+    assert "--events" in _last_error(capsys)
+    assert main(args + ["--plot", str(tmp_path / "fit.txt")]) == 2
+    assert "--plot" in _last_error(capsys) and not (tmp_path / "fit.txt").exists()
+
+
+@pytest.mark.parametrize("rows, what", [
+    ([(1.0,), (2.1,), (2.1,), (3.2,), (4.3,)], "repeated"),
+    ([(1.0,), (3.2,), (2.1,), (4.3,), (5.4,)], "decreasing"),
+])
+def test_bad_event_files(recording, tmp_path, capsys, rows, what):
+    ev = _write(tmp_path / "e.csv", "time", rows)
+    assert main(["gait", "floquet", str(recording), "--events", str(ev)]) == 2
+    err = _last_error(capsys)
+    assert err.split(": error: ")[1].startswith("--events") and what in err
+
+
+def test_missing_columns_name_their_flags(recording, capsys):
+    assert main(["gait", "strides", str(recording), "--detect", "ankle"]) == 2
+    assert "--detect = 'ankle'" in _last_error(capsys)
+    assert main(["gait", "strides", str(recording), "--time", "t", "--detect", "knee"]) == 2
+    assert "--time = 't'" in _last_error(capsys)
+
+
+def test_time_column_with_a_gap(tmp_path, capsys):
+    f = _write(tmp_path / "r.csv", "time,knee", [(0.0, 1), ("", 2), (0.02, 3)])
+    assert main(["gait", "strides", str(f), "--detect", "knee"]) == 2
+    assert "FILE" in _last_error(capsys)
+
+
+def test_too_few_detected_strides_names_detect(tmp_path, capsys):
+    t = np.arange(0, 3.5, 0.01)                      # three periods of 1.1 s: 2 strides
+    f = _write(tmp_path / "r.csv", "time,knee,hip",
+               np.column_stack([t, np.cos(2 * np.pi * t / 1.1), np.sin(2 * np.pi * t / 1.1)]))
+    assert main(["gait", "strides", str(f), "--detect", "knee", "--min-stride", "0.8"]) == 2
+    assert "--detect" in _last_error(capsys)
+
+
+def test_too_few_strides_for_the_dimension_names_events(recording, tmp_path, capsys):
+    ev = _write(tmp_path / "e.csv", "time", [(0.3 + 1.1 * k,) for k in range(5)])
+    assert main(["gait", "floquet", str(recording), "--events", str(ev), "--derivatives",
+                 "--bootstrap", "20"]) == 2
+    err = _last_error(capsys)
+    assert "--events = '4 strides'" in err and "needs at least" in err
+
+
+@pytest.mark.parametrize("flag, value", [
+    ("--seed", "-1"), ("--rate", "2"), ("--duration", "1e5"), ("--noise", "5"),
+])
+def test_walker_record_refuses_and_writes_nothing(tmp_path, capsys, flag, value):
+    out = tmp_path / "rec"
+    opts = {"--model": "compass", "--duration": "3", "--rate": "50", "--out": str(out)}
+    opts[flag] = value
+    argv = ["walker", "record", *[a for kv in opts.items() for a in kv], "--quiet"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"{flag} = " in err[0]
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+# ------------------------------------------------------------------ phase states, draws, warning
+def test_phase_states_match_a_finely_sampled_referee():
+    """States read at 100 Hz (cubic, within strides) equal those of the same walk at 4 kHz."""
+    from symgait.gait.checks import walker_recording_states
+    from symgait.walkers.record import record_batch
+
+    coarse, fine = (record_batch("compass", 20, rate, 0.0, process_noise=1e-4, seed=2)[0]
+                    for rate in (100.0, 4000.0))
+    for phase in ("3", "50", "97"):
+        a = walker_recording_states(coarse, phase).states[0]
+        b = walker_recording_states(fine, phase).states[0]
+        assert np.max(np.abs(a - b) / b.std(axis=0)) < 1e-2, phase
+
+
+def test_interpolation_never_reads_across_the_heel_strike():
+    from symgait.gait.recording import Recording
+    from symgait.gait.strides import cut_strides, phase_states
+
+    t = np.arange(0, 4.001, 0.01)
+    k = np.floor(t + 1e-9)                             # strides [0, 1], [1, 2], ...
+    x = (t - k) ** 3 + 10 * k                          # a cubic in each stride, jumps between
+    ps = phase_states(Recording(t, x[:, None], ("x",)), cut_strides([0, 1, 2, 3, 4]),
+                      "0,1,50,99,100")
+    expect = (np.array([0, 0.01, 0.5, 0.99, 1.0]) ** 3)[:, None] + 10 * np.arange(4)[None, :]
+    assert np.allclose(ps.states[..., 0], expect, atol=1e-9)
+
+
+def test_independent_draws_per_phase():
+    from symgait.floquet.montecarlo import simulate
+    from symgait.gait.phasewise import phase_multipliers
+
+    x = simulate(0.5, 50, 1, seed=1)[0]
+    X = np.stack([x, x])
+    same = phase_multipliers(X, "yw", n_boot=50, seed=3)
+    diff = phase_multipliers(X, "yw", n_boot=50, seed=3, common_draws=False)
+    assert np.array_equal(same.max_abs_interval[0], same.max_abs_interval[1])
+    assert not np.array_equal(diff.max_abs_interval[0], diff.max_abs_interval[1])
+
+
+def test_bootstrap_bias_warning():
+    """The compass walker's 4-D stride map at 40 strides: the bootstrap finds the upward bias
+    that makes its intervals under-cover; a 1-D AR(1) with 300 strides has none."""
+    from symgait.floquet.montecarlo import simulate
+    from symgait.gait.phasewise import phase_multipliers
+    from symgait.walkers.poincare import find_gait
+
+    J = find_gait("compass").jacobian
+    short = phase_multipliers(simulate(J, 40, 9, seed=1), n_boot=100, seed=1)
+    assert np.median(short.bootstrap_bias) > 0.25
+    assert any("bootstrap finds" in w for w in short.warnings)
+    long = phase_multipliers(simulate(0.5, 300, 3, seed=1), n_boot=100, seed=1)
+    assert not any("bootstrap finds" in w for w in long.warnings)

@@ -1,10 +1,8 @@
 """From a gait recording to stability numbers: strides, Floquet multipliers per phase, placement.
 
 Imports are lazy (PEP 562): ``import symgait.gait`` loads neither SciPy nor
-SymPy nor CasADi.
+SymPy nor CasADi (see docs/gait.md for a walk from a file to figures):
 
-Examples
---------
 >>> import symgait.gait as g
 >>> "phase_multipliers" in g.__all__
 True

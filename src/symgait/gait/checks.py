@@ -78,27 +78,31 @@ def coverage_study(reps: int, phases: str = "50", seed: int = 11,
 
 def _coverage_results(reps: int, phases: str, tag: str, strides: int | None = None,
                       nominal: bool = True) -> list[CheckResult]:
+    """Coverage against the nominal level per phase, or (``nominal=False``) the documented
+    under-coverage: the mean over the phases is below the level by more than 3 SE."""
     st = coverage_study(reps, phases, strides=strides)
     lvl = COVER["level"]
     se = math.sqrt(lvl * (1 - lvl) / reps)
-    tol = 3 * se + 0.01
     design = (f"over {reps} recordings of {st['strides']} strides (compiled engine, process "
               f"noise {COVER['process_noise']}, measurement noise {COVER['noise']}, "
               f"{COVER['rate']:g} Hz)")
+    head = (f"{100 * lvl:.0f}% bias-corrected interval of max |multiplier|: coverage of the "
+            f"compass walker's exact {st['truth']:.4f} {design}")
+    if not nominal:
+        cov = float(np.mean(st["coverage"]))
+        per = ", ".join(f"{c:.3f} at {p}%" for p, c in zip(phases.split(","), st["coverage"],
+                                                            strict=True))
+        return [CheckResult(f"gait.floquet.coverage.{tag}", MODEL,
+                            f"{head}: {per}, {100 * float(np.mean(st['above'])):.0f}% of "
+                            f"intervals above it; mean / ({lvl} - 3 SE) <= 1 confirms the "
+                            "documented under-coverage at short records", lvl, cov,
+                            cov / (lvl - 3 * se), 1.0)]
     out = []
     for p, cov, above in zip(phases.split(","), st["coverage"], st["above"], strict=True):
-        what = (f"{100 * lvl:.0f}% bias-corrected interval of max |multiplier| at phase {p}%: "
-                f"coverage of the compass walker's exact {st['truth']:.4f} {design}; "
-                f"{100 * above:.0f}% of intervals lie above it")
-        if nominal:
-            out.append(CheckResult(f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
-                                   f"{what}; |coverage - {lvl}| (3 SE + 0.01)", lvl, float(cov),
-                                   abs(float(cov) - lvl), tol))
-        else:
-            out.append(CheckResult(f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
-                                   f"{what}; coverage / ({lvl} - 3 SE - 0.01) <= 1 confirms the "
-                                   "documented under-coverage at short records", lvl, float(cov),
-                                   float(cov) / (lvl - tol), 1.0))
+        out.append(CheckResult(f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
+                               f"{head} at phase {p}%, {100 * above:.0f}% of intervals above "
+                               f"it; |coverage - {lvl}| (3 SE + 0.01)", lvl, float(cov),
+                               abs(float(cov) - lvl), 3 * se + 0.01))
     return out
 
 

@@ -16,6 +16,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from symgait.errors import InputError
+
 
 def _inputs(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE", help="recording: CSV with a header row (or .c3d)")
@@ -42,6 +44,12 @@ def _inputs(p: argparse.ArgumentParser) -> None:
                    help="fill gaps (empty/nan cells) of up to N samples by linear "
                         "interpolation; longer gaps are an error (default: %(default)s)")
     p.add_argument("--json", action="store_true", help="JSON output")
+
+
+def _check_plot(plot: str | None) -> None:
+    """``--plot`` must name a PNG (checked before any work)."""
+    if plot and Path(plot).suffix.lower() != ".png":
+        raise InputError("plot", plot, "must be a .png file name")
 
 
 def _prepare(args: argparse.Namespace) -> Any:
@@ -90,13 +98,15 @@ def cmd_floquet(args: argparse.Namespace) -> int:
     from symgait.gait.phasewise import phase_multipliers
     from symgait.results import dumps
 
-    if args.plot and Path(args.plot).suffix.lower() != ".png":
-        from symgait.errors import InputError
-
-        raise InputError("plot", args.plot, "must be a .png file name")
+    _check_plot(args.plot)
     sd = _prepare(args)
-    res = phase_multipliers(sd.states, args.method, n_boot=args.n_boot, level=args.level,
-                            kind=args.kind, seed=args.seed, progress=sys.stderr.isatty())
+    try:
+        res = phase_multipliers(sd.states, args.method, n_boot=args.n_boot, level=args.level,
+                                kind=args.kind, seed=args.seed, progress=sys.stderr.isatty())
+    except InputError as exc:            # the states' strides came from --events or --detect
+        if exc.argument == "states":
+            raise exc.renamed(lambda _: "detect" if args.detect else "events") from None
+        raise
     out = res.as_dict()
     out["strides"] = sd.as_dict()["strides"] | {"events": sd.events_source}
     out["gaps"] = sd.as_dict()["gaps"]
@@ -128,6 +138,7 @@ def cmd_placement(args: argparse.Namespace) -> int:
     from symgait.gait.recording import read_recording
     from symgait.results import dumps
 
+    _check_plot(args.plot)
     rec = read_recording(args.file, args.time, argument="file")
     events = read_events(args.events, argument="events") if args.events else None
     fit = fit_recording(rec, com=args.com, foot=args.foot, leg_length=args.leg_length,

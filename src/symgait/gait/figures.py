@@ -40,7 +40,7 @@ def plot_max_modulus(res: Any, path: str | Path, *, truth: float | None = None,
     ax.set_ylim(0, max(1.05, float(np.max(hi)) * 1.05))
     ax.set_title(title or f"{res.n_strides} strides, dimension {res.dimension}")
     ax.legend(fontsize=8, loc="upper right")
-    return save_figure(fig, path, argument=argument)
+    return save_figure(fig, path, argument=argument, make_parents=False)
 
 
 def plot_placement(fit: Any, path: str | Path, *, argument: str = "plot") -> Path:
@@ -65,4 +65,4 @@ def plot_placement(fit: Any, path: str | Path, *, argument: str = "plot") -> Pat
     a2.set_ylabel("lateral margin (m)")
     a2.set_title(f"better: {fit.better}")
     a2.legend(fontsize=8)
-    return save_figure(fig, path, argument=argument)
+    return save_figure(fig, path, argument=argument, make_parents=False)

@@ -19,16 +19,29 @@ here is similarity-covariant) and the sums are better conditioned.
 analytic first-order correction; ``"basic"``: reverse percentile), run for all
 phases and resamples at once: the resampled series of every phase are stacked
 into one ``(phases, resamples, strides, d)`` array and estimated in one
-vectorised call (chunks bounded to ~200 MB).  Resample ``b`` draws the same
-residual indices at every phase, so for one phase the interval is exactly
-:func:`symgait.floquet.bootstrap.bootstrap_intervals` with the same seed.
+vectorised call (chunks bounded to ~200 MB).  By default resample ``b`` draws
+the same residual indices at every phase, so for one phase the interval is
+exactly :func:`symgait.floquet.bootstrap.bootstrap_intervals` with the same
+seed; ``common_draws=False`` draws them independently per phase (independent
+series stacked as phases, as the coverage check does with 100 recordings).
+
+**Coverage**: for a 4-D stride map (the compass walker) at 60 strides the 90%
+interval of the largest modulus covers 0.83 (0.84 at 120 strides, 0.88 at
+240), nearly every miss above the truth: the largest modulus of the estimated
+map is biased upwards by the curvature of the eigenvalue modulus, which the
+first-order matrix correction does not remove (docs/gait.md gives the numbers
+and the alternatives tried).
 
 **Bias warning**: the estimators' small-sample bias is ``O(1/M)`` (seed 000;
 the first-order law ``-(1 + 3 lambda)/(M - 1)`` in 1-D with the mean removed,
 the Nicholls-Pope matrix in ``d`` dimensions, :mod:`symgait.floquet.var_bias`).
 With fewer than ``10 (d + 1)`` stride pairs (ten per parameter of each
 regression) or an expected bias of the largest modulus above 0.05, a warning
-gives the bias that law predicts at the bias-corrected fit.
+gives the bias that law predicts at the bias-corrected fit.  A second warning
+comes from the bootstrap itself: when the resampled largest modulus lies above
+that of the fit it was resampled from by more than :data:`BOOT_BIAS_WARN`
+bootstrap SDs (median over phases), the intervals are expected to cover less
+than their level.
 
 Examples
 --------
@@ -51,6 +64,7 @@ from symgait.errors import (
     require_choice,
     require_finite_result,
     require_int,
+    require_seed,
     require_work,
 )
 from symgait.results import Result
@@ -314,7 +328,7 @@ def _as_states(states: object, phases: np.ndarray | None, names: tuple | None
 
 
 def _check(X: np.ndarray, method: str, kind: str, correction: str, n_boot: int,
-           level: float) -> int:
+           level: float, seed: int | None) -> int:
     """Argument checks before any work; returns ``n_boot``."""
     from symgait.floquet.estimators import minimum_strides
 
@@ -323,13 +337,14 @@ def _check(X: np.ndarray, method: str, kind: str, correction: str, n_boot: int,
     require_choice("kind", kind, KINDS)
     require_choice("correction", correction, ("thesis", "first-order"))
     n_boot = require_int("n_boot", n_boot, 20, 100_000)
+    require_seed("seed", seed)
     if not 0 < level < 1:
         raise InputError("level", level, "must be in (0, 1)")
     if method == "ahn" and d != 1:
         raise InputError("method", method, "ahn needs one state variable; use vaah for d > 1")
     need = max(minimum_strides(method, d), 3)
     if M < need:
-        raise InputError("events", f"{M} strides", f"method {method} needs at least {need} "
+        raise InputError("states", f"{M} strides", f"method {method} needs at least {need} "
                          f"strides for {d} state variable(s)")
     require_work("n_boot", float(n_boot) * P * M * d, 5e10, "resampled state values "
                  "(n_boot x phases x strides x d)")
@@ -386,7 +401,7 @@ def phase_multipliers(states, method: str = "vaah", *, n_boot: int = 1000, level
     from symgait.floquet.estimators import estimate_multipliers
 
     X, phases, names = _as_states(states, phases, names)
-    n_boot = _check(X, method, kind, correction, n_boot, level)
+    n_boot = _check(X, method, kind, correction, n_boot, level, seed)
     P, M, d = X.shape
     Z = standardise(X, names)
     try:

@@ -117,13 +117,32 @@ def split_columns(text: str | Sequence[str] | None, argument: str) -> list[str] 
 
 def detection_column(rec, detect: str) -> str:
     """The column ``detect`` names (``"-name"``: detect minima on ``name``), checked."""
+    from symgait.gait.recording import name_list
+
     name = detect[1:] if detect.startswith("-") else detect
     if name not in rec.names:
         raise InputError("detect", detect, "must name a column of the recording "
-                         f"({', '.join(rec.names)}); a leading '-' detects minima")
+                         f"({name_list(rec.names)}); a leading '-' detects minima")
     if name in rec.text_columns:
         raise InputError("detect", detect, f"is not a numeric column: {rec.text_columns[name]}")
     return name
+
+
+def heel_strike_strides(rec, events: np.ndarray | None, detect: str | None,
+                        min_stride: float | None) -> Strides:
+    """Strides between the given heel strikes, or between those detected on ``detect``."""
+    from symgait.gait.events import check_events, detect_heel_strikes
+    from symgait.gait.recording import uniform
+    from symgait.gait.strides import cut_strides
+
+    if events is not None:
+        return cut_strides(check_events(events, rec.time))
+    u, _ = uniform(rec.select([detection_column(rec, detect)], argument="detect"))
+    x = u.data[:, 0] * (-1.0 if detect.startswith("-") else 1.0)
+    try:
+        return cut_strides(detect_heel_strikes(u.time, x, min_stride))
+    except InputError as exc:            # too few regular strides: name what gave the strikes
+        raise (exc.renamed(lambda _: "detect") if exc.argument == "events" else exc) from None
 
 
 def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
@@ -171,9 +190,8 @@ def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
     >>> sd.strides.n, sd.gaps, np.round(sd.states.states[0, 0], 3)
     (5, [{'channel': 'knee', 'start_time': 2.0, 'samples': 3}], array([ 0.809, -0.588]))
     """
-    from symgait.gait.events import check_events, detect_heel_strikes
-    from symgait.gait.recording import MAX_GAP, fill_gaps, uniform
-    from symgait.gait.strides import cut_strides, phase_states
+    from symgait.gait.recording import MAX_GAP, fill_gaps
+    from symgait.gait.strides import phase_states
 
     if (events is None) == (detect is None):
         raise InputError("events", events if events is not None else "-",
@@ -190,15 +208,8 @@ def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
     used = rec.select(chans + ([sig_name] if sig_name and sig_name not in chans else []),
                       argument="channels")
     filled = fill_gaps(used, max_gap)
-    if events is not None:
-        ev = check_events(events, filled.time)
-        source = "file"
-    else:
-        u, _ = uniform(filled.select([sig_name], argument="detect"))
-        x = u.data[:, 0] * (-1.0 if detect.startswith("-") else 1.0)
-        ev = detect_heel_strikes(u.time, x, min_stride)
-        source = "detected"
-    strides = cut_strides(ev)
+    strides = heel_strike_strides(filled, events, detect, min_stride)
+    source = "file" if events is not None else "detected"
     ps = phase_states(filled.select(chans), strides, phases, derivatives=derivatives,
                       window=window, polyorder=polyorder)
     return StrideData(ps, strides, source, detect, filled.gaps, filled.trimmed, int(max_gap))

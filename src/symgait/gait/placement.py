@@ -133,7 +133,7 @@ class ControllerFit(Result):
 
 
 def _ols(y: np.ndarray, A: np.ndarray, level: float) -> tuple:
-    from scipy import stats
+    from scipy.special import stdtrit  # Student t quantile (scipy.stats costs 1 s to import)
 
     n, p = A.shape
     beta, *_ = np.linalg.lstsq(A, y, rcond=None)
@@ -142,7 +142,7 @@ def _ols(y: np.ndarray, A: np.ndarray, level: float) -> tuple:
     dof = n - p
     s2 = rss / dof
     cov = s2 * np.linalg.inv(A.T @ A)
-    tq = stats.t.ppf(0.5 + level / 2, dof)
+    tq = stdtrit(dof, 0.5 + level / 2)
     half = tq * np.sqrt(np.diag(cov))
     H = A @ np.linalg.solve(A.T @ A, A.T)
     loo = r / (1 - np.diag(H))
@@ -180,7 +180,7 @@ def fit_foot_placement(mos, side, xi, *, level: float = 0.95) -> tuple[Controlle
     >>> round(pos.k, 2), round(pos.b_z, 3), p < 1e-6
     (0.2, 0.01, True)
     """
-    from scipy import stats
+    from scipy.special import fdtrc  # F distribution survival function
 
     y, s, x = (np.asarray(v, dtype=float).ravel() for v in (mos, side, xi))
     n = len(y)
@@ -202,7 +202,7 @@ def fit_foot_placement(mos, side, xi, *, level: float = 0.95) -> tuple[Controlle
     pos = ControllerFit("positional", float(b1[0]), [float(b1[0] - h1[0]), float(b1[0] + h1[0])],
                         k, [k - float(h1[1]), k + float(h1[1])], z_c, sd1, aic1, bic1, loo1)
     F = ((rss0 - rss1) / 2) / (rss1 / (n - 3))
-    return off, pos, float(stats.f.sf(F, 2, n - 3))
+    return off, pos, float(fdtrc(2, n - 3, F))
 
 
 @dataclass(frozen=True)

@@ -43,6 +43,19 @@ MAX_GAP = 10
 UNIFORM_TOL = 0.01
 
 
+def name_list(names: Sequence[str], most: int = 12) -> str:
+    """``"a, b, c"``, shortened to the first ``most`` names and a count of the rest.
+
+    Examples
+    --------
+    >>> name_list(["a", "b", "c"], most=2)
+    'a, b, ... (1 more)'
+    """
+    names = list(names)
+    head = ", ".join(names[:most])
+    return head if len(names) <= most else f"{head}, ... ({len(names) - most} more)"
+
+
 @dataclass(frozen=True)
 class Recording:
     """Samples of named channels at strictly increasing times.
@@ -85,7 +98,7 @@ class Recording:
         """One channel by name (``InputError`` naming ``argument`` if it is absent)."""
         if name not in self.names:
             raise InputError(argument, name, "must name a column of the recording "
-                             f"({', '.join(self.names)})")
+                             f"({name_list(self.names)})")
         return self.data[:, self.names.index(name)]
 
     def select(self, names: Sequence[str], argument: str = "channels") -> Recording:
@@ -96,7 +109,7 @@ class Recording:
         missing = [n for n in names if n not in self.names]
         if missing:
             raise InputError(argument, ",".join(names), f"names columns {missing} that the "
-                             f"recording does not have ({', '.join(self.names)})")
+                             f"recording does not have ({name_list(self.names)})")
         idx = [self.names.index(n) for n in names]
         return replace(self, data=self.data[:, idx], names=tuple(names))
 
@@ -134,7 +147,7 @@ def read_csv_recording(path: str | Path, time: str, *, argument: str = "file") -
         raise InputError(argument, str(path), "must have a header row and data rows")
     header = [h.strip() for h in rows[0]]
     if time not in header:
-        raise InputError("time", time, f"must name a column of {path} ({', '.join(header)})")
+        raise InputError("time", time, f"must name a column of {path} ({name_list(header)})")
     if len(set(header)) != len(header):
         raise InputError(argument, str(path), "has repeated column names in its header")
     data = np.empty((len(rows) - 1, len(header)))
@@ -223,7 +236,7 @@ def fill_gaps(rec: Recording, max_gap: int = MAX_GAP) -> Recording:
     ok_rows = np.all(np.isfinite(rec.data), axis=1)
     if not ok_rows.any():
         raise InputError(rec.argument, "recording", "has no row where every channel used "
-                         f"({', '.join(rec.names)}) has a value")
+                         f"({name_list(rec.names)}) has a value")
     first = int(np.argmax(ok_rows))
     last = int(len(ok_rows) - np.argmax(ok_rows[::-1]))
     t = rec.time[first:last]

@@ -4,8 +4,9 @@ Stride ``k`` runs from heel strike ``t_k`` to ``t_{k+1}``; phase ``p`` (percent)
 is the time ``t_k + (p / 100)(t_{k+1} - t_k)``, where every channel is read by
 **cubic (4-point Lagrange) interpolation through samples of that stride only**
 (:func:`interpolate_in_strides`): the stencil is the four samples around the
-time, moved inwards near the stride's ends, so a signal that jumps or kinks at
-heel strike (a relabelled leg, an impact) is never read across the strike.
+time, moved inwards near the stride's ends (extrapolating over less than one
+sample at phases 0 and 100), so a signal that jumps or kinks at heel strike (a
+relabelled leg, an impact) is never read across the strike.
 For a continuous signal phase 100 of stride ``k`` is phase 0 of stride ``k + 1``
 to interpolation accuracy.  Linear interpolation at 100 Hz errs by
 ``h^2 |x''| / 8`` (up to 6e-4 rad/s for the compass walker's swing-leg
@@ -62,6 +63,8 @@ WINDOW_FRACTION = 0.08
 POLYORDER = 3
 #: Regular strides: duration within this range times the median.
 STRIDE_RANGE = (0.6, 1.5)
+#: A sample this close (s) to a heel strike is not read as part of either stride.
+EDGE = 1e-9
 #: At most this many phases (bounded work).
 MAX_PHASES = 1001
 
@@ -356,7 +359,9 @@ def interpolate_in_strides(t: np.ndarray, data: np.ndarray, when: np.ndarray,
     Returns
     -------
     numpy.ndarray, shape (P, M, c)
-        Interpolated values; the stencil uses only samples in ``[start[m], end[m]]``.
+        Interpolated values; the stencil uses only samples strictly inside
+        ``(start[m], end[m])`` (a sample within :data:`EDGE` of a heel strike
+        belongs to neither stride), extrapolating over less than a sample at the ends.
 
     Raises
     ------
@@ -372,8 +377,9 @@ def interpolate_in_strides(t: np.ndarray, data: np.ndarray, when: np.ndarray,
     ...                        np.array([1.05])).ravel().round(6)      # exact for a cubic
     array([0.166375, 1.157625])
     """
-    first = np.searchsorted(t, start - 1e-12 * np.abs(start).clip(1), side="left")
-    last = np.searchsorted(t, end + 1e-12 * np.abs(end).clip(1), side="right") - 1
+    # samples strictly inside the stride: one at a heel strike belongs to neither side
+    first = np.searchsorted(t, start + EDGE, side="right")
+    last = np.searchsorted(t, end - EDGE, side="left") - 1
     few = last - first < 3
     if few.any():
         m = int(np.flatnonzero(few)[0])

@@ -135,9 +135,15 @@ def cmd_record(args: argparse.Namespace) -> int:
     """``symgait walker record``: a continuous synthetic recording with known truth."""
     import numpy as np
 
+    from symgait.errors import require_work
     from symgait.io import csv_text, output_directory
     from symgait.results import dumps
 
+    samples = args.duration * args.rate          # the library checks each (finite, > 0)
+    if args.duration > 0 and args.rate > 0 and np.isfinite(samples):
+        # the CSV text is built in memory: about 8 s and 200 MB per million samples
+        require_work("duration", samples, 2e6, "samples in recording.csv (duration x rate)",
+                     value=args.duration)
     if args.model == "hof":
         from symgait.walking.tracks import hof_tracks
 

@@ -61,7 +61,20 @@ from symgait.errors import InputError, require_nonnegative, require_positive
 RECORD_MODELS = ("simplest", "compass")
 #: Nodes of the compiled pass per step of the walker (the coarse C function's block).
 NODES = 64
-
+#: Fewest samples per step of the walker a recording may have (phase states need 4 per stride).
+MIN_SAMPLES_PER_STEP = 4
+#: Highest sampling rate (samples per time unit).
+MAX_RATE = 1e5
+#: Largest measurement or process noise SD (a walker is knocked off its gait well before).
+MAX_NOISE = 1.0
+#: Most samples of one call (all recordings together): about 1 GB of float64 columns.
+MAX_SAMPLES = 2e7
+#: Most walker steps integrated by solve_ivp in one recording (about 15 ms each).
+MAX_SCIPY_STEPS = 1000
+#: Most walker steps of the compiled engine in one call (a Python loop, about 1.5 ms each).
+MAX_COMPILED_STEPS = 10_000
+#: Most walker steps of all recordings of one compiled call together (about 0.1-0.2 ms each).
+MAX_BATCH_STEPS = 200_000
 
 @dataclass(frozen=True)
 class WalkerRecording:
@@ -271,18 +284,31 @@ def _finish(w: _Walker, times: list[np.ndarray], chunks: list[np.ndarray], t_end
 
 
 def _setup(model: str, rate: float, noise: float, process_noise: float | None,
-           params: dict | None) -> tuple[_Walker, float, float, float]:
+           params: dict | None, seed: int) -> tuple[_Walker, float, float, float]:
     """Checked arguments shared by :func:`record` and :func:`record_batch`."""
+    from symgait.errors import require_seed
     from symgait.walkers.truth import DEFAULT_NOISE
 
     if model not in RECORD_MODELS:
         raise InputError("model", model, "must be one of " + ", ".join(RECORD_MODELS)
                          + " (walkers whose leg relabelling is a linear involution)")
-    rate = require_positive("rate", rate)
+    if require_seed("seed", seed) is None:
+        raise InputError("seed", seed, "must be an integer in [0, 4294967295] (recordings "
+                         "are reproducible)")
+    rate = require_positive("rate", rate, upper=MAX_RATE, why="samples per time unit")
     noise = require_nonnegative("noise", noise)
     sd = require_nonnegative("process_noise", DEFAULT_NOISE[model] if process_noise is None
                              else process_noise)
-    return _Walker(model, params), rate, noise, sd
+    for name, v in (("noise", noise), ("process_noise", sd)):
+        if v > MAX_NOISE:
+            raise InputError(name, v, f"must be at most {MAX_NOISE} (rad, rad/s): a larger "
+                             "noise knocks the walker off its gait")
+    w = _Walker(model, params)
+    if rate * w.gait.period < MIN_SAMPLES_PER_STEP:
+        raise InputError("rate", rate, f"must give at least {MIN_SAMPLES_PER_STEP} samples per "
+                         f"step of the walker (step period {w.gait.period:.4g}): rate >= "
+                         f"{MIN_SAMPLES_PER_STEP / w.gait.period:.4g}")
+    return w, rate, noise, sd
 
 
 def _noise_draws(reps: int, n_strides: int, n: int, seed: int) -> np.ndarray:
@@ -332,9 +358,14 @@ def record_batch(model: str, n_strides: int, rate: float, noise: float = 0.0, *,
 
     n_strides = require_int("n_strides", n_strides, 1, 100_000)
     reps = require_int("reps", reps, 1, 100_000)
-    w, rate, noise, sd = _setup(model, rate, noise, process_noise, params)
+    w, rate, noise, sd = _setup(model, rate, noise, process_noise, params, seed)
     spp = w.per_stride(legs)
-    require_work("n_strides", reps * n_strides * spp * w.gait.period * rate, 1e8, "samples")
+    require_work("n_strides", float(n_strides) * spp, MAX_COMPILED_STEPS,
+                 "walker steps per recording (strides x steps per stride)")
+    require_work("reps", float(reps) * n_strides * spp, MAX_BATCH_STEPS,
+                 "walker steps of all recordings (reps x strides x steps per stride)")
+    require_work("n_strides", float(reps) * n_strides * spp * w.gait.period * rate, MAX_SAMPLES,
+                 "samples (reps x duration x rate)")
     E = _noise_draws(reps, n_strides, w.n, seed)
     x = np.tile(w.gait.fixed_point, (reps, 1))
     T = np.full(reps, w.gait.period)
@@ -441,17 +472,14 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
     """
     from tqdm.auto import tqdm
 
-    from symgait.errors import require_choice, require_work
+    from symgait.errors import require_choice
 
     require_choice("engine", engine, ("scipy", "compiled"))
     duration = require_positive("duration", duration)
-    w, rate, noise, sd = _setup(model, rate, noise, process_noise, params)
+    w, rate, noise, sd = _setup(model, rate, noise, process_noise, params, seed)
     spp = w.per_stride(legs)
+    _check_duration(w, duration, rate, spp, engine)
     n_strides = int(duration // (spp * w.gait.period * 1.02)) + 1
-    if duration < 3 * spp * w.gait.period:
-        raise InputError("duration", duration, f"must cover at least 3 strides "
-                         f"({3 * spp * w.gait.period:.4g} time units for {model})")
-    require_work("duration", duration * rate, 1e8, "samples")
     if engine == "compiled":
         rec = record_batch(model, n_strides + 1, rate, noise, process_noise=sd,
                            legs=legs, params=params, seed=seed)[0]
@@ -475,6 +503,22 @@ def record(model: str, duration: float, rate: float, noise: float = 0.0, *,
     rec = _finish(w, ts, chunks, t0, xm, spp * (n_strides + 1) - 1, np.array(steps), rate=rate,
                   noise=noise, sd=sd, legs=legs, noise_key=[seed, 0, 1])
     return _trim(rec, duration)
+
+
+def _check_duration(w: _Walker, duration: float, rate: float, spp: int, engine: str) -> None:
+    """At least 3 strides, and within the work bounds of ``engine``."""
+    from symgait.errors import require_work
+
+    if duration < 3 * spp * w.gait.period:
+        raise InputError("duration", duration, f"must cover at least 3 strides "
+                         f"({3 * spp * w.gait.period:.4g} time units for {w.info.name})")
+    require_work("duration", duration / w.gait.period,
+                 MAX_SCIPY_STEPS if engine == "scipy" else MAX_COMPILED_STEPS,
+                 f"walker steps of the {engine} engine" + (" (--engine compiled is ~100x faster)"
+                                                          if engine == "scipy" else ""),
+                 value=duration)
+    require_work("duration", duration * rate, MAX_SAMPLES, "samples (duration x rate)",
+                 value=duration)
 
 
 def _trim(rec: WalkerRecording, duration: float) -> WalkerRecording:

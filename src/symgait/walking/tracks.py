@@ -99,6 +99,12 @@ class HofTracks:
                 "events": "heel strikes of both feet (foot: 0 left, 1 right)"}
 
 
+#: Most steps of one recording (a Python loop over steps, ~20 us each).
+MAX_STEPS = 200_000
+#: Most samples of one recording (about 1 GB of float64 columns).
+MAX_SAMPLES = 2e7
+
+
 def _flow(omega: float, t: np.ndarray, x0: float, v0: float, u: float) -> tuple[np.ndarray, ...]:
     c, s = np.cosh(omega * t), np.sinh(omega * t)
     return u + c * (x0 - u) + s * v0 / omega, omega * s * (x0 - u) + c * v0
@@ -134,12 +140,17 @@ def _walk(p: WalkingParams, controller: str, n_steps: int, sd: float, z_c: float
     return steps
 
 
+def _span(t: np.ndarray, a: float, b: float) -> slice:
+    """Samples with ``a <= t < b`` (``t`` sorted; 1e-12 s tolerance as before)."""
+    return slice(int(np.searchsorted(t, a - 1e-12, side="left")),
+                 int(np.searchsorted(t, b - 1e-12, side="left")))
+
+
 def _com_samples(p: WalkingParams, t: np.ndarray, steps: list[tuple]) -> np.ndarray:
     """CoM ``(x, z)`` at times ``t``: the pendulum flow about each step's foot."""
     out = np.empty((len(t), 2))
     for n, (t0, ux, uz, x0, vx0, z0, vz0, _) in enumerate(steps):
-        last = n == len(steps) - 1
-        sel = (t >= t0 - 1e-12) & ((t < t0 + p.T - 1e-12) | last)
+        sel = _span(t, t0, t0 + p.T if n < len(steps) - 1 else np.inf)
         tau = t[sel] - t0
         out[sel, 0] = _flow(p.omega, tau, x0, vx0, ux)[0]
         out[sel, 1] = _flow(p.omega, tau, z0, vz0, uz)[0]
@@ -158,17 +169,17 @@ def _foot_samples(p: WalkingParams, t: np.ndarray, steps: list[tuple]) -> np.nda
     out = np.empty((len(t), 4))
     for foot in (0, 1):
         pr = prints[foot]
-        cols = (2 * foot, 1 + 2 * foot)
+        cx, cz = 2 * foot, 1 + 2 * foot
         for (ta, xa, za), (tb, xb, zb) in zip(pr[:-1], pr[1:], strict=True):
             swing_start = tb - p.T
-            hold = (t >= (ta if np.isfinite(ta) else -np.inf)) & (t < swing_start)
-            out[hold, cols[0]], out[hold, cols[1]] = xa, za
-            sw = (t >= swing_start) & (t < tb)
+            hold = _span(t, ta + 1e-12, swing_start + 1e-12)
+            out[hold, cx], out[hold, cz] = xa, za
+            sw = _span(t, swing_start + 1e-12, tb + 1e-12)
             r = (t[sw] - swing_start) / p.T
             m = r * r * (2 - r)                  # lifts off at rest, lands at 3/4 of peak speed
-            out[sw, cols[0]], out[sw, cols[1]] = xa + m * (xb - xa), za + m * (zb - za)
-        last = t >= pr[-1][0]
-        out[last, cols[0]], out[last, cols[1]] = pr[-1][1], pr[-1][2]
+            out[sw, cx], out[sw, cz] = xa + m * (xb - xa), za + m * (zb - za)
+        last = _span(t, pr[-1][0] + 1e-12, np.inf)
+        out[last, cx], out[last, cz] = pr[-1][1], pr[-1][2]
     return out
 
 
@@ -226,7 +237,15 @@ def hof_tracks(duration: float, rate: float, noise: float = 0.0, *,
     n_steps = int(np.floor(duration / p.T + 1e-9))
     if n_steps < 4:
         raise InputError("duration", duration, f"must cover at least 4 steps of T = {p.T} s")
-    require_work("duration", duration * rate, 1e8, "samples")
+    if rate * p.T < 4:
+        raise InputError("rate", rate, f"must give at least 4 samples per step of T = {p.T} s "
+                         f"(rate >= {4 / p.T:.4g})")
+    for name, v in (("noise", noise), ("process_noise", sd)):
+        if v > 1.0:
+            raise InputError(name, v, "must be at most 1 m (noise SD)")
+    require_work("duration", n_steps, MAX_STEPS, "steps", value=duration)
+    require_work("duration", duration * rate, MAX_SAMPLES, "samples (duration x rate)",
+                 value=duration)
     rng = np.random.default_rng(seed)
     steps = _walk(p, controller, n_steps, sd, z_c, rng)
     t = np.arange(int(np.floor(n_steps * p.T * rate + 1e-9)) + 1) / rate
