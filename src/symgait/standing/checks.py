@@ -236,9 +236,8 @@ def critical_values() -> list[CheckResult]:
     from symgait.models import derivation
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.params import StandingParams
-    from symgait.standing.referee import constraint_lines, feasible_interval
+    from symgait.standing.referee import constraint_lines, critical_velocity
 
-    out = []
     err_star, err_cr1, err_cr2, err_tt = 0.0, 0.0, 0.0, 0.0
     for mu, I_scale in ((0.15, 1.0), (0.5, 1.0), (1.0, 1.0), (0.5, 0.5), (0.5, 2.0)):
         base = StandingParams.table33()
@@ -246,43 +245,32 @@ def critical_values() -> list[CheckResult]:
         star = brentq(lambda t, p=p: constraint_lines(t, 0.0, p)[0][..., 1], 0.2, 1.5,
                       xtol=1e-15)
         err_star = max(err_star, abs(star - p.theta_star))
-        for th in np.linspace(-0.9, 0.9, 7) * p.theta_star:
-            b = torque_bounds(th, 0.0, p)
-
-            def gap(td, keys, th=th, p=p):
-                from symgait.standing.referee import NAMES
-
-                A, B = constraint_lines(th, td, p)
-                idx = [NAMES.index(k) for k in keys]
-                A, B = A[..., idx], B[..., idx]
-                lo = np.max(np.where(A > 0, -B / A, -np.inf))
-                up = np.min(np.where(A < 0, -B / A, np.inf))
-                return up - lo
-
-            cr1 = brentq(gap, 0.0, 20.0, args=(("slip_posterior", "slip_anterior"),), xtol=1e-14)
-            cr2 = brentq(gap, 0.0, 20.0, args=(("cop_heel", "cop_toe"),), xtol=1e-14)
-            err_cr1 = max(err_cr1, abs(cr1 - b["thetadot_cr1"][0]) / cr1)
-            err_cr2 = max(err_cr2, abs(cr2 - b["thetadot_cr2"][0]) / cr2)
-        tt_num = brentq(lambda t, p=p: float(np.diff(
-            torque_bounds(t, 0.0, p)["thetadot_cr1"].tolist()
-            + torque_bounds(t, 0.0, p)["thetadot_cr2"].tolist())[0]), -0.2, -1e-6, xtol=1e-15)
-        tt = _theta_tilde(derivation("standing"), p)
-        err_tt = max(err_tt, abs(tt - tt_num))
-        _ = feasible_interval
-    out.append(CheckResult("standing.theta_star", MODEL, "(3.10) theta* vs root of the "
-                           "numeric posterior-slip slope (5 parameter sets; abs error, rad)",
-                           "atan(1/mu)", "brentq", err_star, 1e-12))
-    out.append(CheckResult("standing.thetadot_cr1", MODEL, "(3.11c) vs largest |thetadot| with a "
-                           "non-empty friction interval (35 states; relative error)", "closed",
-                           "brentq", err_cr1, 1e-9))
-    out.append(CheckResult("standing.thetadot_cr2", MODEL, "(3.23b) vs largest |thetadot| with a "
-                           "non-empty COP interval (35 states; relative error)", "closed",
-                           "brentq", err_cr2, 1e-9))
-    out.append(CheckResult("standing.theta_tilde", MODEL, "(A5) vs root of cr2 - cr1 "
-                           "(5 parameter sets; abs error, rad)", "closed", "brentq", err_tt, 1e-10))
+        th = np.linspace(-0.9, 0.9, 7) * p.theta_star
+        b = torque_bounds(th, 0.0, p)
+        cr1 = critical_velocity(th, p, ("slip_posterior", "slip_anterior"))
+        cr2 = critical_velocity(th, p, ("cop_heel", "cop_toe"))
+        err_cr1 = max(err_cr1, float(np.max(np.abs(cr1 - b["thetadot_cr1"]) / cr1)))
+        err_cr2 = max(err_cr2, float(np.max(np.abs(cr2 - b["thetadot_cr2"]) / cr2)))
+        # the crossing of the two critical velocities (themselves checked just above)
+        tt_num = brentq(lambda t, p=p: float(np.diff(np.concatenate([
+            torque_bounds(t, 0.0, p)[k] for k in ("thetadot_cr1", "thetadot_cr2")]))[0]),
+            -0.2, -1e-6, xtol=1e-15)
+        err_tt = max(err_tt, abs(_theta_tilde(derivation("standing"), p) - tt_num))
+    return [
+        CheckResult("standing.theta_star", MODEL, "(3.10) theta* vs root of the numeric "
+                    "posterior-slip slope (5 parameter sets; abs error, rad)", "atan(1/mu)",
+                    "brentq", err_star, 1e-12),
+        CheckResult("standing.thetadot_cr1", MODEL, "(3.11c) vs largest |thetadot| with a "
+                    "non-empty friction interval (35 states, bisection; relative error)",
+                    "closed", "bisection", err_cr1, 1e-9),
+        CheckResult("standing.thetadot_cr2", MODEL, "(3.23b) vs largest |thetadot| with a "
+                    "non-empty COP interval (35 states, bisection; relative error)", "closed",
+                    "bisection", err_cr2, 1e-9),
+        CheckResult("standing.theta_tilde", MODEL, "(A5) vs the root of cr2 - cr1 (5 "
+                    "parameter sets; abs error, rad)", "closed", "brentq", err_tt, 1e-10),
+    ]
     # (the printed theta_tilde = 0.52 deg is not checked here: it is what I = m L^2/12 was
-    # inferred from, see docs/standing.md; the referee above is brentq)
-    return out
+    # inferred from, see docs/standing.md)
 
 
 def _theta_tilde(ds, p) -> float:

@@ -58,6 +58,69 @@ def standing_errata(ds: DerivationSet) -> list[Erratum]:
         note="Wrong cross-reference in section 3.6: appendix A ends at (A5); the friction "
         "critical velocity independent of mu is (3.11c).",
     ))
+    out += claim_errata(ds)
+    return out
+
+
+def claim_errata(ds: DerivationSet) -> list[Erratum]:
+    """Errata of tables, printed numbers and trend claims, with the numbers of the study."""
+    from symgait.standing.parametric import CONTRADICTED, SIGNIFICANT, evaluate_claims
+    from symgait.standing.params import StandingParams
+    from symgait.standing.printed import THETA_TILDE_DEG
+
+    p = StandingParams.table33()
+    d1 = float(ds.expr("Delta_1").subs(S.param_subs(p)).subs(S.theta, 0))
+    out = [Erratum(
+        equation="yang2007:T3.1",
+        printed="Table 3.1 columns '-theta* < theta <= 0 deg' (Delta_1 -) and '0 deg <= theta < "
+        "theta*' (Delta_1 +)",
+        derived="Delta_1 = m r sin(theta) = 0 at theta = 0 (the table's own 0 deg column): "
+        "the two sub-regions are open at 0, as section 3.5.1 has them",
+        counterexample={"parameters": S.param_subs_json(p), "theta": 0.0,
+                        "printed_value": ["-", "+"], "derived_value": d1},
+        note="The headings of Table 3.1 close the sub-regions on either side of the upright "
+        "position at theta = 0, where Delta_1 vanishes; the regions of section 3.5.1 "
+        "(-theta* < theta < 0, 0 < theta < theta*) are open there. Every sign of the table is "
+        "right elsewhere (checked on all seven columns, closed ends and +-theta* included).",
+    )]
+    tt = float(sp.N(ds.expr("theta_tilde").subs(S.param_subs(p))))
+    out.append(Erratum(
+        equation="yang2007:A5",
+        printed=f"'Using parameters shown in Table 3.3, theta_tilde = {THETA_TILDE_DEG} deg'; "
+        "section 3.5.2: 'a small range between -theta_tilde ... and the upright position'",
+        derived="(A5) theta_tilde = -arcsin(c m m_f r / (I (m + m_f) + m m_f r^2)) < 0 for any "
+        "positive parameters; the COP sets the critical velocity on theta_tilde < theta < 0",
+        counterexample={"parameters": S.param_subs_json(p), "printed_value": THETA_TILDE_DEG,
+                        "derived_value": float(np.degrees(tt))},
+        note="Sign slip: (A5) makes theta_tilde negative, and (A4) uses it so "
+        "(theta_tilde < theta < 0); the printed value 0.52 deg and the 'range between "
+        "-theta_tilde and the upright position' of section 3.5.2 treat it as positive. The "
+        "magnitude is consistent with I = m L^2/12 (docs/standing.md).",
+    ))
+    claims = evaluate_claims()
+    for label, equation, summary in (
+            ("Lf.cop_bounds", "yang2007:F3.5", "the upper COP bound (tau_cop_heel) grows in "
+             "proportion to L_f like the lower one, since a = 0.19 L_f"),
+            ("r.marginal", "yang2007:F3.6", "the controllable area falls by far more than "
+             "'marginally' between r/H = 0.5 (or 0.575) and 0.958: the friction critical "
+             "velocity (3.11c) scales as r^(-1/2)"),
+            ("r.upright_region", "yang2007:F3.6.upright", "within +-20 deg the controllable "
+             "area still changes with r/H above 0.5"),
+            ("r.upright_bounds", "yang2007:F3.7.upright", "within +-20 deg the bounds change "
+             "little near rest but by a large part of the torque range at the faster states")):
+        c = claims[label]
+        assert label in CONTRADICTED and not c.holds, label
+        out.append(Erratum(
+            equation=equation, printed=f"section {c.section}: '{c.quote}'",
+            derived=f"{summary}; test: {c.reading}",
+            counterexample={"claim": label, "measured": c.detail,
+                            "threshold": f"relative change {SIGNIFICANT:.0%}"},
+            note=f"Section {c.section} ({c.figure}) says '{c.quote}'. Measured with the "
+            f"numeric referee on the family of the figure: {c.detail}. Words are read with "
+            f"one rule for the whole section (a change above {SIGNIFICANT:.0%} is "
+            "significant, below it marginal), under which the other trend claims of the "
+            "section hold.",
+        ))
     return out
 
 

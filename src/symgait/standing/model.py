@@ -12,7 +12,8 @@ DERIVATION_MODULES = (
     "symgait.standing.derive",
     "symgait.standing.printed",
 )
-CHECK_MODULES = ("symgait.standing.checks",)
+CHECK_MODULES = ("symgait.standing.checks", "symgait.standing.checks_claims")
+COVERAGE_MODULE = "symgait.standing.coverage"
 
 
 def derive() -> Any:

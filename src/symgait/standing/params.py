@@ -26,16 +26,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symgait.errors import InputError, require_positive
+from symgait.standing.printed import TABLE_3_3
 
 #: Parameter names in generated-code order (the thesis's symbols).
 PARAM_NAMES: tuple[str, ...] = ("m", "m_f", "g", "r", "I", "a", "b", "L_f", "mu", "c")
-
-#: Table 3.3 of seed 001 as printed (rounded values).
-TABLE_3_3 = {
-    "H": 1.78, "mass": 80.0, "m_f": 2.32, "m": 77.68, "r": 1.02, "a": 0.05, "b": 0.07,
-    "L_f": 0.27, "L": 1.71, "mu": 0.5, "g": 9.80, "c": 0.085,
-}
-
 
 def rod_inertia(m: float, L: float) -> float:
     """Moment of inertia of a uniform rod of mass ``m``, length ``L`` about its centre."""
@@ -157,6 +151,25 @@ class StandingParams:
     def theta_star(self) -> float:
         """Critical angle ``arctan(1/mu)`` (3.10) [rad]."""
         return float(np.arctan(1.0 / self.mu))
+
+
+def random_params(rng: np.random.Generator, n: int) -> list[StandingParams]:
+    """``n`` random valid parameter sets of human-like proportions (for checks).
+
+    Examples
+    --------
+    >>> ps = random_params(np.random.default_rng(0), 3)
+    >>> len(ps), all(0 < p.a < p.L_f < p.r for p in ps)
+    (3, True)
+    """
+    out = []
+    for _ in range(n):
+        L_f = rng.uniform(0.1, 0.4)
+        out.append(StandingParams(
+            m=rng.uniform(20, 120), m_f=rng.uniform(0.5, 5), g=rng.uniform(9.0, 10.0),
+            r=rng.uniform(0.5, 1.2), I=rng.uniform(1, 30), a=rng.uniform(0.1, 0.45) * L_f,
+            b=rng.uniform(0.03, 0.12), L_f=L_f, mu=rng.uniform(0.2, 1.5)))
+    return out
 
 
 def parse_param_overrides(items: list[str] | None) -> dict[str, float]:

@@ -56,6 +56,67 @@ def feasible_interval(theta, thetadot, params: StandingParams, rel_tol: float = 
     return lower, upper, feasible, names[li], names[ui]
 
 
+def interval_gap(theta, thetadot, params: StandingParams, constraints: tuple[str, ...]):
+    """Upper minus lower bound of the torque interval of ``constraints`` alone (numeric).
+
+    ``-inf`` where one of them is violated whatever the torque; ``+inf`` where a side is
+    unbounded.  Only the constraint lines of the numeric mechanics are used.
+    """
+    A, B = constraint_lines(theta, thetadot, params)
+    idx = [NAMES.index(k) for k in constraints]
+    A, B = A[..., idx], B[..., idx]
+    p = params
+    scale = np.array([(p.m * p.r / p.M if k in NAMES[:3] else 1.0) for k in constraints])
+    regular = np.abs(A) > 1e-12 * scale
+    with np.errstate(divide="ignore", invalid="ignore"):
+        root = np.where(regular, -B / np.where(regular, A, 1.0), 0.0)
+    lo = np.max(np.where(regular & (A > 0), root, -np.inf), axis=-1)
+    up = np.min(np.where(regular & (A < 0), root, np.inf), axis=-1)
+    return np.where(np.all(regular | (B >= 0), axis=-1), up - lo, -np.inf)
+
+
+def critical_velocity(theta, params: StandingParams, constraints: tuple[str, ...],
+                      thetadot_max: float = 50.0, iterations: int = 80) -> np.ndarray:
+    """Largest ``thetadot >= 0`` at which ``constraints`` leave a torque interval.
+
+    Vectorised over ``theta``.  The ground reactions are affine in ``thetadot**2`` at a
+    fixed angle and torque, so the interval's width usually is too: the root is taken from
+    two evaluations and then *verified* with two more, just inside (interval non-empty) and
+    just outside (empty) by a relative 1e-9; angles where the verification fails are found
+    by bisection on ``[0, thetadot_max]`` instead.  Assumes one sign change of
+    :func:`interval_gap` in ``|thetadot|`` (true for the friction pair and the COP pair).
+    ``nan`` where the interval is empty already at rest.
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> p = StandingParams.table33()
+    >>> v = critical_velocity([0.0], p, ("slip_posterior", "slip_anterior"))
+    >>> round(float(v[0]), 9) == round(((p.m + p.m_f) * p.g / (p.m * p.r)) ** 0.5, 9)
+    True
+    """
+    th = np.atleast_1d(np.asarray(theta, dtype=float))
+    g0 = interval_gap(th, np.zeros_like(th), params, constraints)
+    g1 = interval_gap(th, np.ones_like(th), params, constraints)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q = np.where(np.isfinite(g0 - g1) & (g0 > g1), g0 / (g0 - g1), np.nan)
+    v = np.sqrt(np.clip(q, 0.0, None))
+    ok = (np.isfinite(v)
+          & (interval_gap(th, v * (1 - 1e-9), params, constraints) >= 0)
+          & (interval_gap(th, v * (1 + 1e-9) + 1e-300, params, constraints) < 0))
+    need = (g0 >= 0) & ~ok
+    if need.any():
+        lo = np.zeros(int(need.sum()))
+        hi = np.full_like(lo, thetadot_max)
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            inside = interval_gap(th[need], mid, params, constraints) >= 0
+            lo = np.where(inside, mid, lo)
+            hi = np.where(inside, hi, mid)
+        v[need] = 0.5 * (lo + hi)
+    return np.where(g0 >= 0, v, np.nan)
+
+
 def brute_force_interval(theta: float, thetadot: float, params: StandingParams,
                          tau_range: tuple[float, float] = (-3000.0, 3000.0), n: int = 200_001):
     """Feasible torques on a dense grid: ``(min, max, any)`` of those meeting all constraints.

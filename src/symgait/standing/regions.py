@@ -18,11 +18,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from symgait.standing.params import TABLE_3_3, StandingParams
+from symgait.standing.params import StandingParams
+from symgait.standing.printed import TABLE_3_3, TABLE_3_4
 
 #: Table 3.4: (binding lower, binding upper) -> region number.
-REGIONS = {("cop_toe", "slip_posterior"): 1, ("cop_toe", "cop_heel"): 2,
-           ("slip_anterior", "cop_heel"): 3}
+REGIONS = {pair: k for k, pair in TABLE_3_4.items()}
 
 
 def parameter_families(dense: bool = False) -> dict[str, list[tuple[float, StandingParams]]]:

@@ -37,3 +37,15 @@ def param_subs(params) -> dict[sp.Symbol, float]:  # noqa: ANN001 - a StandingPa
     0.5
     """
     return {s: float(getattr(params, str(s))) for s in PARAMS}
+
+
+def param_subs_json(params) -> dict[str, float]:  # noqa: ANN001 - a StandingParams
+    """The parameters as a JSON dict by symbol name (for errata counter-examples).
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> param_subs_json(StandingParams.table33())["L_f"]
+    0.27
+    """
+    return {str(k): v for k, v in param_subs(params).items()}
