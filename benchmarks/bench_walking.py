@@ -20,7 +20,7 @@ def run(quick: bool) -> list[dict]:
     from symgait.codegen import compile_function
     from symgait.models import derivation
     from symgait.walking.admissible import positional_admissible
-    from symgait.walking.basins import recoverable
+    from symgait.walking.basins import recoverable_sympy
     from symgait.walking.maps import step_map, viable_loop, viable_mask
     from symgait.walking.params import WalkingParams
     from symgait.walking.viability import grid_states
@@ -47,8 +47,8 @@ def run(quick: bool) -> list[dict]:
     f = compile_function(spec)
     pv = np.array([p.omega, p.T, p.b_z, p.k, p.w_max])
     t_c = median_time(lambda: f(x=X, p=pv), reps)
-    recoverable("positional", p, X[:10])  # build the lambdified function once
-    t_py = median_time(lambda: recoverable("positional", p, X), reps)
+    recoverable_sympy("positional", p, X[:10])  # build the lambdified function once
+    t_py = median_time(lambda: recoverable_sympy("positional", p, X), reps)
     rows.append(row(f"walking is_recoverable C ({f.backend}) {n} states", t_c,
                     "sympy.lambdify numpy predicate", t_py))
     return rows

@@ -201,9 +201,18 @@ def _observable_basis(A: np.ndarray, C: np.ndarray, tol: float) -> np.ndarray:  
 
 
 def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.ndarray,  # noqa: N803
-                           lower: np.ndarray, upper: np.ndarray, *, max_steps: int = 200,
-                           tol: float = 1e-9) -> AdmissibleSet:
+                           lower: np.ndarray, upper: np.ndarray, *, G: np.ndarray | None = None,
+                           H: np.ndarray | None = None, delta: np.ndarray | None = None,
+                           max_steps: int = 200, tol: float = 1e-9) -> AdmissibleSet:
     """Maximal output admissible set of ``x+ = A x + c`` under ``lower < C x + d < upper``.
+
+    With a bounded disturbance ``w_t`` (``|w_t| <= delta`` componentwise) entering as
+    ``x+ = A x + c + G w`` and ``y = C x + d + H w``, the *robust* set: the states from
+    which the constraints hold at every step for every admissible disturbance sequence.
+    The constraint of step ``t`` is then tightened by its worst case over the box,
+    ``|H| delta + sum_{i<t} |C A^i G| delta`` (a linear form in the disturbances is extreme
+    at a vertex), and Gilbert and Tan's test applies unchanged (Kolmanovsky and Gilbert
+    1998).
 
     Parameters
     ----------
@@ -213,6 +222,9 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
         Outputs ``y = C x + d`` (``(p, n)`` and ``(p,)``).
     lower, upper : array
         Open bounds on each output (``-inf``/``inf`` allowed).
+    G, H, delta : array, optional
+        Disturbance input to the state (``(n, q)``) and to the outputs (``(p, q)``), and
+        its bound (``(q,)``, >= 0).  Default: no disturbance.
     max_steps : int
         Give up (``finitely_determined = False``) after this many steps.
     tol : float
@@ -225,39 +237,39 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
         Non-redundant inequalities on the initial state, ``steps``,
         ``empty`` and ``finitely_determined``.
     """
-    A = np.asarray(A, dtype=float)
-    c = np.asarray(c, dtype=float)
-    C = np.atleast_2d(np.asarray(C, dtype=float))
-    d = np.asarray(d, dtype=float)
-    lo = np.asarray(lower, dtype=float)
-    hi = np.asarray(upper, dtype=float)
+    A, c, C, d = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (A, c, C, d))
+    C = np.atleast_2d(C)
+    A = np.atleast_2d(A)
+    lo, hi = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
     n = A.shape[0]
+    if delta is None:
+        G, H, delta = np.zeros((n, 0)), np.zeros((C.shape[0], 0)), np.zeros(0)
+    G, H, delta = np.atleast_2d(G), np.atleast_2d(H), np.asarray(delta, dtype=float)
     fin = np.concatenate([np.abs(lo[np.isfinite(lo)]), np.abs(hi[np.isfinite(hi)]), [1.0]])
     atol = tol * float(np.max(fin))
     V = _observable_basis(A, C, tol)  # x = V y + (unobservable part, seen by no output)
     A_obs = V.T @ A @ V
+    G_obs = V.T @ G
     rows = _Rows(V.shape[1], atol)
     M = C @ V  # C A^t on the observable coordinates y
     q = np.zeros(n)  # sum_{i<t} A^i c
+    sigma = np.abs(H) @ delta  # worst case of the disturbances on the outputs of step t
     history: list[int] = []
     for t in range(max_steps + 1):
         off = C @ q + d
         new = []
         for j in range(C.shape[0]):
             a = M[j]
-            lj, uj = lo[j] - off[j], hi[j] - off[j]
-            if float(np.max(np.abs(a), initial=0.0)) <= atol:
-                if not (lj < 0.0 < uj):  # constant output outside the box
+            lj, uj = lo[j] - off[j] + sigma[j], hi[j] - off[j] - sigma[j]
+            if float(np.max(np.abs(a), initial=0.0)) <= atol or not lj < uj:
+                if not (lj < 0.0 < uj):  # constant output outside the box, or no room left
                     return AdmissibleSet([], t + 1, True, True, rows.lps, history)
                 continue
             if np.isfinite(uj):
                 new.append((a, uj))
             if np.isfinite(lj):
                 new.append((-a, -lj))
-        if t == 0:
-            kept = new
-        else:
-            kept = [(g, h) for g, h in new if rows.sup(g) > h + atol]
+        kept = new if t == 0 else [(g, h) for g, h in new if rows.sup(g) > h + atol]
         history.append(len(kept))
         if t > 0 and not kept:
             ineq = _prune(rows, atol, V)
@@ -266,6 +278,7 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
             rows.add(g, h)
         if rows.interior_radius() <= atol:
             return AdmissibleSet([], t + 1, True, True, rows.lps, history)
+        sigma = sigma + np.abs(M @ G_obs) @ delta
         M = M @ A_obs
         q = A @ q + c
     return AdmissibleSet(_prune(rows, atol, V), None, False, False, rows.lps, history)
@@ -298,12 +311,42 @@ def _prune(rows: _Rows, atol: float, V: np.ndarray) -> list[Inequality]:  # noqa
 
 
 # --------------------------------------------------------------------------- walking wrappers
+#: The offset input of each controller's lateral and sagittal foot placement.
+PLACEMENT_INPUTS = {"lateral": ("b_z", "W_step"), "sagittal": ("b_x", "L_step")}
+
+
+def placement_disturbance(m: Any, delta: float = 0.0, delta_x: float = 0.0
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(G, H, bound)`` of bounded foot-placement errors for a step map ``m``.
+
+    An error ``d`` in where the foot lands enters exactly as the placement offset does
+    (``u_z = ... + b_z + d``), so its input columns are the offset's columns ``B``, ``D``
+    of :class:`~symgait.walking.maps.AffineMap`.
+    """
+    cols, bound = [], []
+    for axis, value in (("lateral", delta), ("sagittal", delta_x)):
+        names = [n for n in PLACEMENT_INPUTS[axis] if n in m.input_names]
+        if value > 0 and names:
+            cols.append(m.input_names.index(names[0]))
+            bound.append(value)
+    return m.B[:, cols], m.D[:, cols], np.array(bound, dtype=float)
+
+
 def step_admissible(controller: str, p: WalkingParams, *, l_max: float | None = None,
+                    delta: float = 0.0, delta_x: float = 0.0,
                     max_steps: int = 200) -> AdmissibleSet:
     """The admissible set of a walking step map with 0 < width < w_max.
 
     With ``l_max`` the step length is also limited, 0 < length < l_max
-    (controllers with a sagittal state).
+    (controllers with a sagittal state).  With ``delta`` (``delta_x``) > 0, the robust set
+    under lateral (sagittal) foot-placement errors bounded by it at every step.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> s = step_admissible("offset_z", WalkingParams(), delta=0.004)
+    >>> s.steps, [round(q.lower, 6) for q in s.inequalities]
+    (1, [-0.000319])
     """
     from symgait.walking.maps import step_map
 
@@ -315,7 +358,9 @@ def step_admissible(controller: str, p: WalkingParams, *, l_max: float | None = 
     if l_max is not None:
         il = m.output_names.index("length")
         lo[il], hi[il] = 0.0, l_max
-    return maximal_admissible_set(m.A, m.c, m.C, m.d, lo, hi, max_steps=max_steps)
+    G, H, bound = placement_disturbance(m, delta, delta_x)
+    return maximal_admissible_set(m.A, m.c, m.C, m.d, lo, hi, G=G, H=H, delta=bound,
+                                  max_steps=max_steps)
 
 
 def offset_admissible(p: WalkingParams) -> AdmissibleSet:

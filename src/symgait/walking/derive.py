@@ -22,6 +22,9 @@ Examples
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import sympy as sp
 
 from symgait.symbolic import DerivationSet, Equation, FunctionSpec
@@ -179,10 +182,38 @@ def _lower_upper(expr: sp.Expr, var: sp.Symbol, lo: sp.Expr, hi: sp.Expr) -> tup
 
 
 # --------------------------------------------------------------------------- main
-def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesis order
-    """The complete walking derivation (see the module docstring)."""
+def derive() -> DerivationSet:
+    """The complete walking derivation (see the module docstring), in thesis order."""
     eqs: list[Equation] = []
-    add = eqs.append
+    ns: dict[str, Any] = {}
+    for section in (_mechanics, _flow_and_maps, _local_stability, _offset_basin,
+                    _positional_one_step, _positional_recursion, _positional_first_steps,
+                    _positional_basin, _beyond_thesis):
+        section(eqs.append, ns)
+    return DerivationSet(
+        model="walking",
+        title="Hof inverted-pendulum walking: step maps, stability, recovery basins",
+        equations=eqs,
+        printed=_printed(),
+        functions=_functions(ns["maps"], ns["basin_off"], ns["basin_pos"], ns["a_pos"]),
+        notes=_NOTES,
+    )
+
+
+def _unpack(ns: dict[str, Any], names: str) -> tuple:
+    """The values of the space-separated ``names`` from the results of earlier sections."""
+    return tuple(ns[key] for key in names.split())
+
+
+def _beyond_thesis(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Basins the thesis does not derive (see :mod:`symgait.walking.derive_extensions`)."""
+    from symgait.walking.derive_extensions import extensions
+
+    extensions(add, ns)
+
+
+def _mechanics(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapter 2.1: the spherical pendulum, exact and linearised (2.1)-(2.9)."""
     sph = "inverted spherical pendulum, massless leg, point contact"
     small = "small angle: first order in theta"
 
@@ -213,7 +244,9 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
     add(_eq("2.9b", "lip_lateral", lin["2.9b"], "decoupled lateral equation (= 0)", None,
             (small,), ("2.8c", "2.8b")))
 
-    # ---- chapter 2.2-2.3: flow and step maps
+
+def _flow_and_maps(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapters 2.2-2.3: stance flow, heel strike, the three step maps, (2.17)."""
     a_cont, phi_t, phi = stance_flow()
     pc = "centre of pressure constant within a step; omega = sqrt(g/L)"
     add(_eq("2.11", "stance_matrix", a_cont, "stance dynamics in state space (x, xdot)",
@@ -264,8 +297,14 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
             r"l^*", (), ("2.18a", "2.16a")))
     add(_eq("2.17b", "w_star_offset", w_star_off, "steady step width of the offset controller",
             r"w^*", (), ("2.18b", "2.16b")))
+    ns.update(a_const=a_const, a_off=a_off, a_pos=a_pos, c_const=c_const, c_pos=c_pos,
+              maps=maps, phi=phi, xs_off=xs_off, l_star=l_star)
 
-    # ---- chapter 3.1: fixed points and local stability
+
+def _local_stability(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapter 3.1: fixed points, characteristic polynomials, eigenpairs, (3.11)."""
+    a_const, a_off, a_pos, c_const, c_pos, xs_off = _unpack(
+        ns, "a_const a_off a_pos c_const c_pos xs_off")
     add(_eq("3.1", "fixed_point_constant", _simp(fixed_point(a_const, c_const)).applyfunc(
         _trig), "fixed point of the constant step map", r"(x^*, \dot x^*, z^*, \dot z^*)",
         (), ("2.15a", "2.15b")))
@@ -315,8 +354,12 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
     stable_pos = stab.subs({kr: k, ep: E - 1})
     add(_eq("3.11", "stable_positional", stable_pos, "asymptotic stability |lambda_3| < 1, "
             "both sides", None, ("omega T > 0",), ("3.10",)))
+    ns.update(ep=ep, kr=kr, l3r=l3r, lam3=lam3, stable_pos=stable_pos, xs_pos=xs_pos)
 
-    # ---- chapter 3.2.1: constant-offset recovery basin
+
+def _offset_basin(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapter 3.2.1: the recovery basin of the constant offset controller."""
+    maps, phi = _unpack(ns, "maps phi")
     zs, zds = _flow2(phi, z, zdot)
     w_off = sp.simplify(to_E(zs + zds / omega + b_z))
     w_off = from_E(sp.expand(w_off))
@@ -346,11 +389,16 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
     add(_eq("D.empty_offset", "empty_offset", sp.Ge(w1_off, w_max), "the offset basin is "
             "empty (w_max <= w*; at equality every later step has width exactly w_max)",
             None, (), ("3.23",)))
-    add(_eq("D.steps_offset", "steps_offset", sp.Piecewise((2, w1_off >= w_max), (1, True)),
+    steps_off = sp.Piecewise((2, w1_off >= w_max), (1, True))
+    add(_eq("D.steps_offset", "steps_offset", steps_off,
             "steps after which the constraint set stops shrinking (2: empty after 2 steps)",
             None, (), ("D.basin_offset",)))
+    ns.update(basin_off=basin_off, steps_off=steps_off, w_off=w_off, w1_off=w1_off)
 
-    # ---- chapter 3.2.2: positional-control recovery basin
+
+def _positional_one_step(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapter 3.2.2: width of the next step and the one-step set (3.27)-(3.32)."""
+    maps, xs_pos = _unpack(ns, "maps xs_pos")
     nxtp = dict(zip(S.STATE_POSITIONAL, maps["2.21"], strict=True))
     w_pos = maps["2.19"]
     w_pos_s = from_E(sp.expand(sp.simplify(to_E(w_pos).subs(zdot, omega * (s_sym - z)))))
@@ -371,6 +419,12 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
     add(_eq("3.32a", "F_0", f0, "slope of the one-step bounds", r"F_0", (), ("3.30",)))
     add(_eq("3.32b", "G_0", g0, "lower offset of the one-step bounds", r"G_0", (), ("3.30",)))
     add(_eq("3.32c", "H_0", h0, "upper offset of the one-step bounds", r"H_0", (), ("3.30",)))
+    ns.update(f0=f0, g0=g0, h0=h0, nxtp=nxtp, w_pos=w_pos, w_star=w_star)
+
+
+def _positional_recursion(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapter 3.2.2: the F, G, H recursion (3.35)-(3.38)."""
+    ep, kr, l3r, lam3, maps, nxtp = _unpack(ns, "ep kr l3r lam3 maps nxtp")
     # the recursion: constraint F z_c' + G < s' < F z_c' + H at the next step, pulled back
     s_next_p = to_E(S.s_xcom.subs(nxtp, simultaneous=True))
     zc_next = to_E(maps["2.21"][2])
@@ -405,6 +459,14 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
     k_cond = sp.Or(*[sp.reduce_inequalities([c.subs(dr, l3r)], kr) for c in cond.args])
     add(_eq("3.38", "GH_stable", k_cond.subs({kr: k, ep: E - 1}), "the G, H recursions are "
             "stable (|1/D*| < 1)", None, (), ("3.35b", "3.36a")))
+    ns.update(d_m=d_m, d_star=d_star, f_next=f_next, f_star=f_star, g_next=g_next,
+              g_star=g_star, h_next=h_next)
+
+
+def _positional_first_steps(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapter 3.2.2: the first steps of the recursion (3.39)-(3.47)."""
+    d_m, d_star, f0, f_next, g0, g_next, g_star, h0, h_next, w_star = _unpack(
+        ns, "d_m d_star f0 f_next g0 g_next g_star h0 h_next w_star")
     # first-step conditions (3.39)-(3.42): solved for z_c
     sub0 = {F_m: to_E(f0), G_m: to_E(g0), H_m: to_E(h0)}
     f1 = sp.factor(f_next.subs(sub0))
@@ -451,7 +513,14 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
     wm_h0 = from_E(sp.factor(sp.solve(sp.Eq(to_E(h0), gse), w_max)[0]))
     add(_eq("D.H0_below_Hstar", "wmax_H0_below_Hstar", wm_h0, "H_0 < H* iff w_max is below "
             "this (= w*/2)", r"w_{max} <", (), ("3.32c", "3.37")))
+    ns.update(g1=g1, g2=g2, h1=h1, h2=h2, i45=i45)
 
+
+def _positional_basin(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
+    """Chapter 3.2.2: the basin, its inequalities and its step count."""
+    (d_star, f0, f_star, g0, g1, g2, h0, h1, h2, i45, lam3, nxtp, stable_pos, w_pos,
+     w_star) = _unpack(ns, "d_star f0 f_star g0 g1 g2 h0 h1 h2 i45 lam3 nxtp stable_pos "
+                           "w_pos w_star")
     # the basin itself: widths of the next three steps; later ones follow w_{j+1} - w* =
     # D* (w_j - w*) (checked), a geometric sequence
     w0 = w_pos
@@ -492,16 +561,8 @@ def derive() -> DerivationSet:  # noqa: C901, PLR0915 - one derivation, in thesi
     add(_eq("D.steps_positional", "steps_positional", steps_pos, "steps after which the "
             "constraint set stops shrinking (when empty: after which it is empty)", None, (),
             ("3.45", "3.47", "D.basin_positional")))
+    ns.update(basin_pos=basin_pos, steps_pos=steps_pos, empty_pos=empty_pos)
 
-    ds_set = DerivationSet(
-        model="walking",
-        title="Hof inverted-pendulum walking: step maps, stability, recovery basins",
-        equations=eqs,
-        printed=_printed(),
-        functions=_functions(maps, basin_off, basin_pos, a_pos),
-        notes=_NOTES,
-    )
-    return ds_set
 
 
 _NOTES = """\

@@ -155,10 +155,13 @@ def report_section(outdir: Path, full: bool) -> str:
     """Write the figures into ``outdir`` and return the Markdown section."""
     from symgait.walking.admissible import positional_admissible
     from symgait.walking.basins import basin
+    from symgait.walking.figures_extensions import section as extensions_section
+    from symgait.walking.sketches import sketches
 
     t0 = time.perf_counter()
     outdir.mkdir(parents=True, exist_ok=True)
     n = 1000 if full else 500
+    sk = sketches(outdir)
     f31, s31 = fig_3_1(outdir)
     f32 = fig_3_2(outdir)
     f33 = fig_3_3(outdir)
@@ -169,7 +172,7 @@ def report_section(outdir: Path, full: bool) -> str:
     lines = ["## Walking: Hof inverted-pendulum model (Corvino 2024)", "",
              "Thesis parameters: omega = 4.952 1/s (the thesis's \"Hz\"), T = 0.5 s, b_z = "
              "0.0078 m, w_max = 0.8 m, step width 0.1 m and length 0.5 m.", ""]
-    for f in (f31, *f32, *f33, f34, f35, f36):
+    for f in (*sk, f31, *f32, *f33, f34, f35, f36):
         lines.append(f"![{f}]({f})")
     lines += ["", f"- Fig 3.1: the walk started at the fixed point (3.1) is 5 cm off after "
               f"{s31['steps_to_5cm']} steps (thesis: about 13).",
@@ -192,5 +195,21 @@ def report_section(outdir: Path, full: bool) -> str:
         b = basin("offset", WalkingParams(w_max=wm))
         lines.append(f"| offset | - | {wm:g} | True | - | {b['steady_width']:.4g} | "
                      f"{b['empty']} | {b['steps']} | - |")
-    lines += ["", f"(walking section: {time.perf_counter() - t0:.1f} s, grids {n} x {n})", ""]
+    lines += ["", *claims_markdown(), *extensions_section(outdir, full),
+              f"(walking section: {time.perf_counter() - t0:.1f} s, grids {n} x {n})", ""]
     return "\n".join(lines)
+
+
+def claims_markdown() -> list[str]:
+    """The statements of Figs 3.1-3.6 and chapter 4 with their verdicts."""
+    from symgait.walking.claims import CONTRADICTED, evaluate_claims
+    from symgait.walking.printed import CLAIMS
+
+    out = ["### Statements of the figures and of chapter 4", "",
+           "| item | the thesis says | verdict | measured |", "|---|---|---|---|"]
+    for label, (holds, detail) in evaluate_claims().items():
+        verdict = "agrees" if holds else "**differs**" + (
+            " (erratum)" if label in CONTRADICTED else "")
+        out.append(f"| {label} | {CLAIMS[label]} | {verdict} | {detail} |")
+    out.append("")
+    return out

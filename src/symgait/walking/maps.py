@@ -30,6 +30,7 @@ True
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -62,11 +63,17 @@ _INPUTS = {
 }
 
 
+@functools.lru_cache(maxsize=4096)
 def stance_flow(omega: float, T: float) -> np.ndarray:
-    """exp(A_c T) of the linear inverted pendulum x'' = omega^2 x, by ``scipy.linalg.expm``."""
+    """exp(A_c T) of the linear inverted pendulum x'' = omega^2 x, by ``scipy.linalg.expm``.
+
+    Memoised per ``(omega, T)``; the array returned is read-only.
+    """
     from scipy.linalg import expm
 
-    return expm(np.array([[0.0, 1.0], [omega**2, 0.0]]) * T)
+    phi = expm(np.array([[0.0, 1.0], [omega**2, 0.0]]) * T)
+    phi.flags.writeable = False
+    return phi
 
 
 def _compose(controller: str, phi: np.ndarray, omega: float, k: float, X: np.ndarray,
@@ -206,30 +213,63 @@ def step_map(controller: str, p: WalkingParams, *, L_step: float = STEP_LENGTH, 
                      _STATES[controller], _OUTPUTS[controller], _INPUTS[controller])
 
 
+def compose_step(controller: str, p: WalkingParams, X: np.ndarray,
+                 offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One step composed from first principles, with per-row placement offsets.
+
+    ``offsets`` (``(n, len(input_names))`` or broadcastable: ``(b_x, b_z)``, ``(b_z,)`` or
+    ``(L_step, W_step)``) replaces the controller's constant offsets row by row (e.g.
+    ``b_z + d_n`` for a foot-placement error ``d_n``);
+    returns the next states and the step outputs, both ``(n, .)``.  The reference of
+    :meth:`AffineMap.step` under disturbances.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> p = WalkingParams()
+    >>> m = step_map("offset_z", p)
+    >>> x = np.array([[0.01, 0.0]])
+    >>> nxt, _ = compose_step("offset_z", p, x, np.array([[p.b_z]]))
+    >>> bool(np.allclose(nxt, m.step(x)))
+    True
+    """
+    require_choice("controller", controller, CONTROLLERS)
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    b = np.broadcast_to(np.asarray(offsets, dtype=float),
+                        (X.shape[0], len(_INPUTS[controller])))
+    nxt, outs = _compose(controller, stance_flow(p.omega, p.T), p.omega, p.k, X, list(b.T))
+    return np.column_stack(nxt), np.column_stack(outs)
+
+
 def viable_mask(amap: AffineMap, X0: np.ndarray, lower: np.ndarray, upper: np.ndarray,
                 steps: int = 50) -> np.ndarray:
     """Brute force: which initial states keep ``lower < y < upper`` for ``steps`` steps.
 
-    Vectorised over the rows of ``X0``; points are dropped as soon as they
-    violate a constraint, so the cost falls with the basin's size.
+    Vectorised over the rows of ``X0`` (held as a ``(dim, n)`` array so that each step is
+    one small-by-wide matrix product); points are dropped as soon as they violate a
+    constraint, so the cost falls with the basin's size.
     """
-    X = np.ascontiguousarray(X0, dtype=float)
-    alive = np.arange(X.shape[0])
-    lo = np.asarray(lower, dtype=float)
-    hi = np.asarray(upper, dtype=float)
-    At, Ct = amap.A.T.copy(), amap.C.T.copy()
+    X = np.ascontiguousarray(np.asarray(X0, dtype=float).T)
+    alive = np.arange(X.shape[1])
+    lo = np.asarray(lower, dtype=float)[:, None]
+    hi = np.asarray(upper, dtype=float)[:, None]
+    A, C = amap.A, amap.C
+    c, d = amap.c[:, None], amap.d[:, None]
+    buf = np.empty_like(X)
     for _ in range(steps):
-        Y = X @ Ct
-        Y += amap.d
-        ok = np.all((Y > lo) & (Y < hi), axis=1)
+        Y = C @ X
+        Y += d
+        ok = np.all((Y > lo) & (Y < hi), axis=0)
         if not ok.all():
-            X = X[ok]
+            X = np.ascontiguousarray(X[:, ok])
             alive = alive[ok]
+            buf = np.empty_like(X)
         if alive.size == 0:
             break
-        X = X @ At
-        X += amap.c
-    mask = np.zeros(X0.shape[0], dtype=bool)
+        np.matmul(A, X, out=buf)
+        buf += c
+        X, buf = buf, X
+    mask = np.zeros(len(X0), dtype=bool)
     mask[alive] = True
     return mask
 

@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from symgait.walking import model
->>> model.NAME, model.CHECK_MODULES
-('walking', ('symgait.walking.checks',))
+>>> model.NAME, model.CHECK_MODULES[0]
+('walking', 'symgait.walking.checks')
 """
 
 from __future__ import annotations
@@ -17,9 +17,12 @@ DERIVATION_MODULES = (
     "symgait.walking.symbols",
     "symgait.walking.mechanics",
     "symgait.walking.derive",
+    "symgait.walking.derive_extensions",
     "symgait.walking.printed",
 )
-CHECK_MODULES = ("symgait.walking.checks",)
+CHECK_MODULES = ("symgait.walking.checks", "symgait.walking.checks_figures",
+                 "symgait.walking.checks_extensions")
+COVERAGE_MODULE = "symgait.walking.coverage"
 
 
 def derive() -> Any:

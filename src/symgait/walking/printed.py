@@ -42,6 +42,46 @@ from symgait.walking.symbols import (
 
 SEED = "002_26688ff494ff2a84.txt"
 ID = "corvino2024:"
+
+#: Every numbered figure of the thesis (it has no numbered tables), with its caption's gist.
+NUMBERED_ITEMS = (
+    ("Figure 1.1", "Compass walker with swing-leg dynamics (after Garcia et al.)"),
+    ("Figure 1.2", "Inverted pendulum model; the centre of pressure as foot placement"),
+    ("Figure 2.1", "Inverted spherical pendulum: mass m, length L, angles theta and phi"),
+    ("Figure 2.2", "Coordinate system alternating with the stance foot"),
+    ("Figure 3.1", "Unstable trajectory of the constant step width/length controller"),
+    ("Figure 3.2", "Constant offset: (a) stable bundle, (b) stable but unviable start"),
+    ("Figure 3.3", "Positional error control: (a) k = 0.101 stable, (b) k = 0.193 unstable"),
+    ("Figure 3.4", "Numerical and analytical eigenvalues against omega T"),
+    ("Figure 3.5", "Recovery basin of the constant offset controller"),
+    ("Figure 3.6", "Recovery basin of the positional error controller (z_c, z + zdot/omega)"),
+)
+#: Fig 3.1: "the trajectory diverges from the periodic trajectory after about 13 steps".
+FIG_3_1_STEPS = 13
+#: Section 3.1 on Fig 3.2b: "takes a step of over two meters in length backwards".
+FIG_3_2B_BACKWARD = 2.0
+#: The statements of the figures and of chapter 4 that symgait tests, quoted.
+CLAIMS = {
+    "Figure 3.1": "the trajectory diverges from the periodic trajectory after about 13 steps",
+    "Figure 3.2a": "A bundle of stable trajectories centered around the fixed point given in "
+                   "Equation (3.5) ... the inertial semistability of the constant offset "
+                   "controller, since it does not have any bias towards a particular final "
+                   "inertial position, unlike the proportional controller",
+    "Figure 3.2b": "the constant offset controller can produce biodynamically unviable "
+                   "trajectories while remaining stable ... takes a step of over two meters in "
+                   "length backwards as a first step",
+    "Figure 3.3": "(a) ... These simulations converge very quickly to one trajectory. (b) ... "
+                  "While these trajectories remain centered around the target z position, the "
+                  "total width of the trajectory increases step-over-step",
+    "Figure 3.4": "For higher values of k, the allowable normalized step time is small; "
+                  "whereas, for smaller values of k, the range of allowable step times is large",
+    "Figure 3.6": "the tracking of the absolute position target is limited, suggesting that "
+                  "this controller is only viable for targets up to a certain distance away",
+    "Chapter 4: offset": "For the constant offset controller ... the recovery basin ... is set "
+                         "after one step",
+    "Chapter 4: positional": "the basin for the absolute positional error proportional "
+                             "controller, the recovery basin converges in only three steps",
+}
 lam = sp.Symbol("lambda")
 F_m, G_m, H_m = sp.symbols("F_m G_m H_m", real=True)
 c, s = sp.cosh(omega * T), sp.sinh(omega * T)

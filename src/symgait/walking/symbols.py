@@ -20,6 +20,9 @@ omega, T = sp.symbols("omega T", positive=True)
 b_x, b_z, w_max = sp.symbols("b_x b_z w_max", positive=True)
 k = sp.Symbol("k", nonnegative=True)
 L_step, W_step = sp.symbols("L_step W_step", positive=True)
+#: Beyond the thesis: the step-length limit, and the bound on the foot-placement error.
+l_max = sp.Symbol("l_max", positive=True)
+delta = sp.Symbol("delta", nonnegative=True)
 x, xdot, z, zdot, z_c = sp.symbols("x xdot z zdot z_c", real=True)
 t = sp.Symbol("t", nonnegative=True)
 
@@ -38,6 +41,8 @@ PARAMS_CONSTANT = (omega, T, L_step, W_step)
 PARAMS_OFFSET = (omega, T, b_x, b_z)
 PARAMS_OFFSET_BASIN = (omega, T, b_z, w_max)
 PARAMS_POSITIONAL = (omega, T, b_z, k, w_max)
+PARAMS_OFFSET_X_BASIN = (omega, T, b_x, l_max)
+PARAMS_ROBUST_OFFSET = (omega, T, b_z, w_max, delta)
 
 
 def to_E(expr: sp.Basic) -> sp.Basic:
