@@ -62,6 +62,13 @@ BASE: dict[str, list[str]] = {
     "walker continue": ["--model", "simplest", "--gamma-min", "0.005", "--gamma-max", "0.006",
                         "--steps", "2", "--json", "--quiet"],
     "walker codegen": ["--model", "simplest", "--out", "{outdir}"],
+    "walker record": ["--model", "compass", "--duration", "3", "--out", "{outdir}", "--quiet"],
+    "gait strides": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
+                     "--json"],
+    "gait floquet": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
+                     "--bootstrap", "50", "--json"],
+    "gait placement": ["{hof}", "--com", "com_x,com_z", "--foot", "left_x,left_z,right_x,right_z",
+                       "--json"],
 }
 
 #: Subcommands not fuzzed, and why.
@@ -77,7 +84,8 @@ EXCLUDED = {
 NOT_YET_HARDENED = {
     "standing bounds", "standing simulate", "standing region", "walking basin",
     "floquet estimate", "floquet study", "lyapunov model", "lyapunov series",
-    "walker floquet", "walker strides", "walker continue", "walker codegen",
+    "walker floquet", "walker strides", "walker continue", "walker codegen", "walker record",
+    "gait strides", "gait floquet", "gait placement",
 }
 
 TRIED: Counter[str] = Counter()
@@ -207,10 +215,43 @@ class Workspace:
         return out
 
 
+_HOF: list[Path] = []
+
+
+def _hof_recording(ws: Workspace) -> str:
+    """A copy of one synthetic Hof recording (made once per session, as `walker record` does)."""
+    import shutil
+    import tempfile
+
+    if not _HOF:
+        d = Path(tempfile.mkdtemp(prefix="symgait-fuzz-hof-")) / "rec"
+        assert main(["walker", "record", "--model", "hof", "--duration", "20", "--seed", "1",
+                     "--out", str(d), "--quiet"]) == 0
+        _HOF.append(d / "recording.csv")
+    ws.n += 1
+    target = ws.root / f"hof{ws.n}.csv"
+    shutil.copyfile(_HOF[0], target)
+    return str(target)
+
+
+def _package_data(name: str, ws: Workspace) -> str:
+    import shutil
+    from importlib.resources import files
+
+    ws.n += 1
+    target = ws.root / f"d{ws.n}_{name}"
+    shutil.copyfile(str(files("symgait.gait") / "data" / name), target)
+    return str(target)
+
+
 def _materialise(argv: list[str], ws: Workspace) -> list[str]:
     out = []
     for a in argv:
-        if a.startswith("{csv:"):
+        if a.startswith("{data:"):
+            out.append(_package_data(a[6:-1], ws))
+        elif a == "{hof}":
+            out.append(_hof_recording(ws))
+        elif a.startswith("{csv:"):
             out.append(ws.csv(a[5:-1].split(","), "good"))
         elif a == "{series}":
             out.append(ws.series("good"))

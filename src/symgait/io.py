@@ -58,6 +58,7 @@ __all__ = [
     "Table",
     "atomic_write_bytes",
     "atomic_write_text",
+    "csv_text",
     "csv_writer",
     "iter_csv",
     "output_directory",
@@ -641,6 +642,40 @@ def _csv_cell(s: str) -> str:
     if any(c in s for c in ',"\n\r'):
         return '"' + s.replace('"', '""') + '"'
     return s
+
+
+def csv_text(names: Sequence[str], data: Any, *, fmt: str | None = None) -> str:
+    """CSV text (header and rows) of a 2-D numeric array (vectorised, no per-row Python).
+
+    For files written inside :func:`output_directory`; a single file should
+    go through :func:`write_csv`.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Header row.
+    data : array_like
+        Shape ``(rows, len(names))`` (a 1-D array is one column).
+    fmt : str, optional
+        ``%``-format for floats (default: shortest round-trip).
+
+    Returns
+    -------
+    str
+        The text, ending in a newline.
+
+    Examples
+    --------
+    >>> csv_text(("a", "b"), [[1.0, 2.5]])
+    'a,b\\n1.0,2.5\\n'
+    """
+    a = np.asarray(data)
+    if a.ndim == 1:
+        a = a[:, None]
+    if a.ndim != 2 or a.shape[1] != len(names):
+        raise ValueError(f"data of shape {a.shape} does not match {len(names)} names")
+    head = ",".join(_csv_cell(n) for n in names) + "\n"
+    return head + _format_columns([a[:, j] for j in range(a.shape[1])], fmt)
 
 
 class CsvWriter:

@@ -58,7 +58,8 @@ def _prepare(args: argparse.Namespace) -> Any:
 
 def cmd_strides(args: argparse.Namespace) -> int:
     """``symgait gait strides``."""
-    from symgait.gait.compat import dumps, output_directory
+    from symgait.io import output_directory
+    from symgait.results import dumps
 
     sd = _prepare(args)
     out = sd.as_dict()
@@ -86,8 +87,8 @@ def cmd_strides(args: argparse.Namespace) -> int:
 
 def cmd_floquet(args: argparse.Namespace) -> int:
     """``symgait gait floquet``."""
-    from symgait.gait.compat import dumps
     from symgait.gait.phasewise import phase_multipliers
+    from symgait.results import dumps
 
     if args.plot and Path(args.plot).suffix.lower() != ".png":
         from symgait.errors import InputError
@@ -122,10 +123,10 @@ def cmd_floquet(args: argparse.Namespace) -> int:
 
 def cmd_placement(args: argparse.Namespace) -> int:
     """``symgait gait placement``."""
-    from symgait.gait.compat import dumps
     from symgait.gait.events import read_events
     from symgait.gait.placement import fit_recording
     from symgait.gait.recording import read_recording
+    from symgait.results import dumps
 
     rec = read_recording(args.file, args.time, argument="file")
     events = read_events(args.events, argument="events") if args.events else None

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from symgait.gait.compat import save_figure
+from symgait.io import save_figure
 
 
 def plot_max_modulus(res: Any, path: str | Path, *, truth: float | None = None,

@@ -46,8 +46,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from symgait.errors import InputError, require_choice
-from symgait.gait.compat import Result, require_finite_result, require_int, require_work
+from symgait.errors import (
+    InputError,
+    require_choice,
+    require_finite_result,
+    require_int,
+    require_work,
+)
+from symgait.results import Result
 
 METHODS = ("yw", "ls", "burg", "ahn", "vaah")
 KINDS = ("bias-corrected", "basic")

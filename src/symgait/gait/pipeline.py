@@ -20,8 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from symgait.errors import InputError
-from symgait.gait.compat import Result, csv_text
 from symgait.gait.strides import DEFAULT_PHASES, POLYORDER, PhaseStates, Strides
+from symgait.io import csv_text
+from symgait.results import Result
 
 
 @dataclass(frozen=True)

@@ -54,7 +54,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from symgait.errors import InputError, require_positive
-from symgait.gait.compat import Result
+from symgait.results import Result
 
 
 def xcom(position, velocity, omega0: float):

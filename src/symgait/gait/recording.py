@@ -180,7 +180,7 @@ def fill_gaps(rec: Recording, max_gap: int = MAX_GAP) -> Recording:
         Naming ``max_gap`` when a longer gap is found (channel, start time,
         length), or ``file`` when a channel has no values at all.
     """
-    from symgait.gait.compat import require_int
+    from symgait.errors import require_int
 
     max_gap = require_int("max_gap", max_gap, 0, 10**6)
     ok_rows = np.all(np.isfinite(rec.data), axis=1)

@@ -43,8 +43,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from symgait.errors import InputError
-from symgait.gait.compat import Result
 from symgait.gait.events import MIN_STRIDES
+from symgait.results import Result
 
 #: Default phases (percent of the stride): ``0:100:10``.
 DEFAULT_PHASES = "0:100:10"
@@ -269,7 +269,7 @@ def phase_states(rec, strides: Strides, phases: Sequence[float] | str = DEFAULT_
     >>> phase_states(rec, cut_strides([0, 1, 2, 3]), "50").states[0, :, 0]
     array([0.25, 2.25, 6.25])
     """
-    from symgait.gait.compat import require_int
+    from symgait.errors import require_int
     from symgait.gait.recording import uniform
 
     ph = parse_phases(phases) if not isinstance(phases, np.ndarray) else parse_phases(phases)

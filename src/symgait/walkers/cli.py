@@ -135,8 +135,7 @@ def cmd_record(args: argparse.Namespace) -> int:
     """``symgait walker record``: a continuous synthetic recording with known truth."""
     import numpy as np
 
-    from symgait.gait.compat import csv_text
-    from symgait.io import output_directory
+    from symgait.io import csv_text, output_directory
     from symgait.results import dumps
 
     if args.model == "hof":
