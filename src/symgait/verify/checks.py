@@ -134,21 +134,125 @@ def registered_checks(
     return [r for r in _REGISTRY if r.model in names and (full or not r.heavy)]
 
 
+def all_registered() -> list[_Registered]:
+    """Every registered check of every model, heavy ones included (imports the check modules).
+
+    Returns
+    -------
+    list
+        The registrations (``name``, ``model``, ``func``, ``heavy``).
+
+    Examples
+    --------
+    >>> any(r.model == "standing" for r in all_registered())
+    True
+    """
+    return registered_checks(None, full=True)
+
+
+_RESULTS: dict[str, list[CheckResult]] = {}
+
+
+def results_of(reg: _Registered) -> list[CheckResult]:
+    """The results of one registered check, computed once per process (see :func:`run_one`).
+
+    Parameters
+    ----------
+    reg : registration
+        An entry of :func:`registered_checks`.
+
+    Returns
+    -------
+    list of CheckResult
+        Its results.
+
+    Examples
+    --------
+    >>> reg = [r for r in all_registered() if r.model == "standing"][0]
+    >>> results_of(reg) is results_of(reg)
+    True
+    """
+    if reg.name not in _RESULTS:
+        _RESULTS[reg.name] = run_one(reg)
+    return _RESULTS[reg.name]
+
+
 def run_checks(
-    models: Iterable[str] | None = None, *, progress: bool = False, full: bool = False
+    models: Iterable[str] | None = None, *, progress: bool = False, full: bool = False,
+    jobs: int = 1,
 ) -> list[CheckResult]:
     """Run the registered checks of ``models`` and return all results.
 
     A check function that raises is reported as one failing result, so one
-    broken check never hides the others.
+    broken check never hides the others.  Results are kept for the rest of
+    the process (:func:`results_of`), so the report and the coverage table
+    do not run a check twice.
+
+    Parameters
+    ----------
+    models : iterable of str, optional
+        Model keys (default: all).
+    progress : bool
+        Show a progress bar.
+    full : bool
+        Include the heavy checks.
+    jobs : int
+        Worker processes (:func:`symgait.verify.parallel.run_parallel`); the
+        results do not depend on it (every check is seeded).
+
+    Returns
+    -------
+    list of CheckResult
+        Every result, in registration order.
+
+    Examples
+    --------
+    >>> rs = run_checks(["standing"])  # doctest: +SKIP
     """
     from tqdm.auto import tqdm
 
+    from symgait.verify.parallel import run_parallel
+
     regs = registered_checks(models, full=full)
+    todo = [r for r in regs if r.name not in _RESULTS]
+    with tqdm(total=len(regs), initial=len(regs) - len(todo), desc="checks",
+              disable=not progress, unit="check") as bar:
+        def done(i: int, out: list[CheckResult]) -> None:
+            _RESULTS[todo[i].name] = out
+            bar.update()
+
+        run_parallel([("symgait.verify.checks.run_named", (r.name,)) for r in todo],
+                     jobs=jobs, done=done)
     results: list[CheckResult] = []
-    for reg in tqdm(regs, desc="checks", disable=not progress, unit="check"):
-        results.extend(run_one(reg))
+    for reg in regs:
+        results.extend(_RESULTS[reg.name])
     return results
+
+
+def run_named(name: str) -> list[CheckResult]:
+    """Run the registered check function called ``name`` (for worker processes).
+
+    Parameters
+    ----------
+    name : str
+        ``module.function`` of the check.
+
+    Returns
+    -------
+    list of CheckResult
+        Its results (a failing result if it raised).
+
+    Examples
+    --------
+    >>> run_named("no.such")
+    Traceback (most recent call last):
+    ...
+    KeyError: 'no.such'
+    """
+    regs = {r.name: r for r in all_registered()}
+    if name not in regs:
+        raise KeyError(name)
+    return run_one(regs[name])
 
 
 def run_one(reg: _Registered) -> list[CheckResult]:
