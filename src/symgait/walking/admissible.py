@@ -256,19 +256,9 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
     sigma = np.abs(H) @ delta  # worst case of the disturbances on the outputs of step t
     history: list[int] = []
     for t in range(max_steps + 1):
-        off = C @ q + d
-        new = []
-        for j in range(C.shape[0]):
-            a = M[j]
-            lj, uj = lo[j] - off[j] + sigma[j], hi[j] - off[j] - sigma[j]
-            if float(np.max(np.abs(a), initial=0.0)) <= atol or not lj < uj:
-                if not (lj < 0.0 < uj):  # constant output outside the box, or no room left
-                    return AdmissibleSet([], t + 1, True, True, rows.lps, history)
-                continue
-            if np.isfinite(uj):
-                new.append((a, uj))
-            if np.isfinite(lj):
-                new.append((-a, -lj))
+        new = _step_rows(M, lo - (C @ q + d) + sigma, hi - (C @ q + d) - sigma, atol)
+        if new is None:  # a constant output outside the box, or no room left
+            return AdmissibleSet([], t + 1, True, True, rows.lps, history)
         kept = new if t == 0 else [(g, h) for g, h in new if rows.sup(g) > h + atol]
         history.append(len(kept))
         if t > 0 and not kept:
@@ -282,6 +272,26 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
         M = M @ A_obs
         q = A @ q + c
     return AdmissibleSet(_prune(rows, atol, V), None, False, False, rows.lps, history)
+
+
+def _step_rows(M: np.ndarray, lo: np.ndarray, hi: np.ndarray,  # noqa: N803
+               atol: float) -> list[tuple[np.ndarray, float]] | None:
+    """Half-spaces ``g.y <= h`` of one step's constraints ``lo < M y < hi``.
+
+    ``None`` when some constraint cannot hold: a row that no state moves (``|M_j|`` below
+    ``atol``) with 0 outside ``(lo_j, hi_j)``, or an empty interval ``lo_j >= hi_j``.
+    """
+    out = []
+    for a, lj, uj in zip(M, lo, hi, strict=True):
+        if float(np.max(np.abs(a), initial=0.0)) <= atol or not lj < uj:
+            if not (lj < 0.0 < uj):
+                return None
+            continue
+        if np.isfinite(uj):
+            out.append((a, uj))
+        if np.isfinite(lj):
+            out.append((-a, -lj))
+    return out
 
 
 def _prune(rows: _Rows, atol: float, V: np.ndarray) -> list[Inequality]:  # noqa: N803
