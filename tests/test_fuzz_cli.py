@@ -82,7 +82,7 @@ EXCLUDED = {
 
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
-    "standing bounds", "standing simulate", "standing region", "walking basin",
+    "standing simulate", "standing region",
     "floquet estimate", "floquet study", "lyapunov model", "lyapunov series",
     "walker floquet", "walker strides", "walker continue", "walker codegen", "walker record",
     "gait strides", "gait floquet", "gait placement",

@@ -50,7 +50,8 @@ def test_closed_form_matches_constraint_functions(case):
     for mine, ref in ((b["tau_lower"], lo), (b["tau_upper"], up)):
         fin = both & np.isfinite(ref)
         assert np.all(np.abs(mine[fin] - ref[fin]) <= 1e-8 * scale[fin])
-    for k, v in b.items():
+    for k in b.keys():
+        v = b[k]
         if isinstance(v, np.ndarray) and v.dtype.kind == "f":
             assert not np.isnan(v).any(), k
 

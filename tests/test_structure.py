@@ -36,8 +36,7 @@ PUBLIC = [
 ]
 
 #: Packages not yet brought into the documented shape (issue 12); emptied as they are.
-NOT_YET = {"symgait.walking", "symgait.floquet", "symgait.lyapunov", "symgait.walkers",
-           "symgait.standing", "symgait.gait"}
+NOT_YET = {"symgait.floquet", "symgait.lyapunov", "symgait.walkers", "symgait.gait"}
 
 #: Import cycles that exist today (issue 12 removes them); the test fails on any other.
 KNOWN_CYCLES: set[frozenset[str]] = {
@@ -248,9 +247,7 @@ KNOWN_LONG = {
     "symgait.floquet.derivation.derive", "symgait.lyapunov.controller.simulate",
     "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
     "symgait.lyapunov.timeseries.local_jacobians", "symgait.lyapunov.timeseries.series_spectrum",
-    "symgait.standing.derive.derive", "symgait.standing.printed.printed_forms",
-    "symgait.walkers.poincare.__init__", "symgait.walking.derive.derive",
-    "symgait.walking.errata.text_errata", "symgait.walking.printed.printed",
+    "symgait.walkers.poincare.__init__",
 }
 
 

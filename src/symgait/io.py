@@ -66,6 +66,7 @@ __all__ = [
     "read_csv",
     "read_csv_columns",
     "save_figure",
+    "text_writer",
     "write_bytes",
     "write_csv",
     "write_text",
@@ -619,16 +620,23 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     return write_bytes(path, data, argument="path", make_parents=True)
 
 
-def _format_columns(columns: Sequence[Any], fmt: str | None) -> str:
-    """CSV rows (no header) of equally long columns; floats in shortest round-trip form."""
+def _format_columns(columns: Sequence[Any], fmt: str | None, missing: str | None = None) -> str:
+    """CSV rows (no header) of equally long columns; floats in shortest round-trip form.
+
+    ``missing``: the text of a non-finite float (default: its repr, ``inf`` / ``nan``).
+    """
     texts = []
     for col in columns:
         a = np.asarray(col)
         if a.dtype.kind == "f":
-            if fmt is None:
-                texts.append(map(float.__repr__, a.astype(np.float64).tolist()))
-            else:
-                texts.append(map(fmt.__mod__, a.tolist()))
+            cells = (map(float.__repr__, a.astype(np.float64).tolist()) if fmt is None
+                     else map(fmt.__mod__, a.tolist()))
+            bad = np.flatnonzero(~np.isfinite(a)) if missing is not None else ()
+            if len(bad):
+                cells = list(cells)
+                for i in bad.tolist():
+                    cells[i] = missing
+            texts.append(cells)
         elif a.dtype.kind == "b":
             texts.append(map(str, a.tolist()))
         elif a.dtype.kind in "iu":
@@ -686,10 +694,12 @@ class CsvWriter:
     See :func:`csv_writer`.
     """
 
-    def __init__(self, fh: IO[bytes], names: Sequence[str], fmt: str | None) -> None:
+    def __init__(self, fh: IO[bytes], names: Sequence[str], fmt: str | None,
+                 missing: str | None = None) -> None:
         self._fh = fh
         self.names = tuple(names)
         self._fmt = fmt
+        self._missing = missing
         self.rows = 0
         fh.write((",".join(_csv_cell(n) for n in self.names) + "\n").encode())
 
@@ -714,13 +724,13 @@ class CsvWriter:
         n = {len(np.asarray(c)) for c in columns}
         if len(n) > 1:
             raise ValueError(f"columns of different lengths {sorted(n)}")
-        self._fh.write(_format_columns(columns, self._fmt).encode())
+        self._fh.write(_format_columns(columns, self._fmt, self._missing).encode())
         self.rows += n.pop() if n else 0
 
 
 @contextlib.contextmanager
 def csv_writer(path: str | os.PathLike[str], names: Sequence[str], *, argument: str = "out",
-               fmt: str | None = None) -> Iterator[CsvWriter]:
+               fmt: str | None = None, missing: str | None = None) -> Iterator[CsvWriter]:
     """Write a CSV in chunks; it appears at ``path`` only if the block completes.
 
     Parameters
@@ -733,6 +743,8 @@ def csv_writer(path: str | os.PathLike[str], names: Sequence[str], *, argument: 
         The parameter the path came from.
     fmt : str, optional
         ``%``-format for floats (default: shortest round-trip, like ``repr``).
+    missing : str, optional
+        Text of a non-finite float (default: its repr, ``inf``); e.g. ``""``.
 
     Yields
     ------
@@ -752,9 +764,45 @@ def csv_writer(path: str | os.PathLike[str], names: Sequence[str], *, argument: 
     """
     with _atomic(path, argument, False) as fh:
         buffered = io.BufferedWriter(_Unclosable(fh), buffer_size=1 << 20)
-        writer = CsvWriter(buffered, names, fmt)
+        writer = CsvWriter(buffered, names, fmt, missing)
         yield writer
         buffered.flush()
+
+
+@contextlib.contextmanager
+def text_writer(path: str | os.PathLike[str], *, argument: str = "out") -> Iterator[IO[str]]:
+    """Write UTF-8 text in pieces; it appears at ``path`` only if the block completes.
+
+    For output too big to build in memory (JSON of a long CSV input); the output policy of
+    :func:`write_bytes`.
+
+    Parameters
+    ----------
+    path : path-like
+        Destination.
+    argument : str
+        The parameter the path came from.
+
+    Yields
+    ------
+    io.TextIOBase
+        Call ``.write(text)``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> f = pathlib.Path(tempfile.mkdtemp()) / "o.json"
+    >>> with text_writer(f) as fh:
+    ...     _ = fh.write("[1,")
+    ...     _ = fh.write("2]")
+    >>> f.read_text()
+    '[1,2]'
+    """
+    with _atomic(path, argument, False) as fh:
+        text = io.TextIOWrapper(io.BufferedWriter(_Unclosable(fh), buffer_size=1 << 20),
+                                encoding="utf-8", newline="")
+        yield text
+        text.flush()
 
 
 class _Unclosable(io.RawIOBase):

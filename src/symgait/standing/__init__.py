@@ -1,31 +1,48 @@
 """Seed 001 (Yang 2007), chapter 3: an inverted pendulum on a free foot-link.
 
-The standing biped's ground reactions, centre of pressure, the torque bounds
-that keep the foot-link from lifting, slipping or tipping, the critical
-angles and angular velocities, and the controllable regions.
+The standing biped's ground reactions, centre of pressure, the torque bounds that keep
+the foot-link from lifting, slipping or tipping (derived in closed form and evaluated
+through generated C), the critical angles and angular velocities, and the controllable
+regions of Table 3.4.  The numeric referee (:func:`feasible_interval`) computes the same
+interval from the Newton-Euler mechanics without the closed forms.
+
+Nothing heavy is imported until a function is used.
 
 Examples
 --------
 >>> from symgait.standing import StandingParams, torque_bounds
 >>> b = torque_bounds(0.05, -0.1, StandingParams.table33())
->>> bool(b["controllable"][0]), str(b["binding_lower"][0]), str(b["binding_upper"][0])
+>>> bool(b.controllable[0]), str(b.binding_lower[0]), str(b.binding_upper[0])
 (True, 'cop_toe', 'cop_heel')
 """
 
 from __future__ import annotations
 
+import importlib
 from typing import Any
 
-__all__ = ["StandingParams", "torque_bounds"]
+#: Public name -> defining module.
+_WHERE = {
+    "StandingParams": "symgait.standing.params",
+    "torque_bounds": "symgait.standing.bounds",
+    "TorqueBounds": "symgait.standing.bounds",
+    "critical_values": "symgait.standing.bounds",
+    "CriticalValues": "symgait.standing.bounds",
+    "region_labels": "symgait.standing.regions",
+    "parameter_families": "symgait.standing.regions",
+    "phase_grid": "symgait.standing.regions",
+    "feasible_interval": "symgait.standing.referee",
+    "ground_reactions": "symgait.standing.dynamics",
+}
+
+__all__ = sorted(_WHERE)
 
 
 def __getattr__(name: str) -> Any:
-    if name == "StandingParams":
-        from symgait.standing.params import StandingParams
+    if name in _WHERE:
+        return getattr(importlib.import_module(_WHERE[name]), name)
+    raise AttributeError(f"module 'symgait.standing' has no attribute {name!r}")
 
-        return StandingParams
-    if name == "torque_bounds":
-        from symgait.standing.bounds import torque_bounds
 
-        return torque_bounds
-    raise AttributeError(name)
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

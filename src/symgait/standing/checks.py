@@ -96,8 +96,8 @@ def singular_states() -> list[CheckResult]:
                                ("-theta*", -p.theta_star, "slip_anterior")):
             th = np.full_like(td, th0)
             b = torque_bounds(th, td, p)
-            nan = sum(int(np.isnan(v).sum()) for k, v in b.items()
-                      if isinstance(v, np.ndarray) and v.dtype.kind == "f")
+            nan = sum(int(np.isnan(b[k]).sum()) for k in b.keys()
+                      if isinstance(b[k], np.ndarray) and b[k].dtype.kind == "f")
             # referee: the constraint value does not depend on tau here; its sign decides
             g = constraint_values(th, td, 0.0, p)[key]
             g1 = constraint_values(th, td, 1000.0, p)[key]

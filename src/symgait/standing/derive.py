@@ -102,6 +102,25 @@ def constraint_functions() -> dict[str, sp.Expr]:
 
 def derive() -> DerivationSet:
     """Derive every result of chapter 3 and appendix A (slow: cached by the caller)."""
+    from symgait.standing.printed import printed_forms
+
+    r = derived_results()
+    eqs = (_mechanics_equations(r) + _single_constraint_equations(r) + _combined_equations(r)
+           + table_3_2(r["bound"], r["theta_star"], r["cr1"]) + [_table_3_4(r["bound"])])
+    spec = bounds_function(r["bound"], r["values"], r["sides"], r["tau_lower"], r["tau_upper"],
+                           r["controllable"], r["cr1"], r["cr2"])
+    return DerivationSet(
+        model="standing",
+        title="Standing biped on a free foot-link (Yang 2007, chapter 3 and appendix A)",
+        equations=eqs,
+        printed=printed_forms(),
+        functions=[spec],
+        notes=NOTES,
+    )
+
+
+def derived_results() -> dict:
+    """The derivation's intermediate results by name (bounds, critical values, ...)."""
     pend = mechanics.pendulum_equations()
     stat = mechanics.foot_statics()
     grf = mechanics.ground_reactions()
@@ -155,7 +174,33 @@ def derive() -> DerivationSet:
     tau_lower, tau_upper, controllable, sides, values = combined_bounds(A, B, bound)
     lower_336 = sp.Max(bound["slip_anterior"], bound["cop_toe"], evaluate=False)
     upper_336 = sp.Min(bound["slip_posterior"], bound["cop_heel"], evaluate=False)
-    eqs = [
+    return {"pend": pend, "stat": stat, "grf": grf, "gfun": gfun, "A": A, "B": B, "delta": delta,
+            "bound": bound, "d_sp_sa": d_sp_sa, "d_heel_toe": d_heel_toe, "cr1_sq": cr1_sq,
+            "cr2_sq": cr2_sq, "cr1": cr1, "cr2": cr2, "theta_star": theta_star,
+            "theta_star_neg": theta_star_neg, "lift0_sq": lift0_sq, "sp_star_sq": sp_star_sq,
+            "sa_star_sq": sa_star_sq, "d_sa_lift": d_sa_lift, "d_sp_lift": d_sp_lift, "a1": a1,
+            "theta_tilde": theta_tilde, "tau_lower": tau_lower, "tau_upper": tau_upper,
+            "controllable": controllable, "sides": sides, "values": values, "lower_336": lower_336,
+            "upper_336": upper_336}
+
+
+def _table_3_4(bound: dict) -> Equation:
+    """Table 3.4 as the bound pairs of regions 1, 2, 3."""
+    return Equation(
+        f"{Y}:T3.4", "table_3_4",
+        sp.ImmutableMatrix([[bound["cop_toe"], bound["slip_posterior"]],
+                            [bound["cop_toe"], bound["cop_heel"]],
+                            [bound["slip_anterior"], bound["cop_heel"]]]),
+        "Table 3.4: (lower, upper) bound of controllable regions 1, 2, 3 (rows); a state is in "
+        "the region whose pair binds in D.tau_lower, D.tau_upper",
+        lhs=r"\mathrm{regions}_{1,2,3}", assumptions=("-theta* < theta < theta*",),
+        derived_from=(f"{Y}:3.36a",))
+
+
+def _mechanics_equations(r: dict) -> list[Equation]:
+    """(3.1)-(3.4): the pendulum, the foot-link statics, the ground reactions."""
+    grf, pend, stat = (r[k] for k in ('grf', 'pend', 'stat'))
+    return [
         Equation(f"{Y}:3.1a", "tau_eom", pend["tau"], "ankle torque from the pendulum's "
                  "equation of motion (Lagrange)", lhs=r"\tau",
                  assumptions=("ankle fixed (foot-link stationary)", "planar motion"),
@@ -185,6 +230,16 @@ def derive() -> DerivationSet:
                  "centre-of-pressure constraint"),
         Equation(f"{Y}:3.4d", "x_cop", stat["x_cop"], "centre of pressure", lhs="x_{cop}",
                  derived_from=(f"{Y}:3.2c",)),
+    ]
+
+
+def _single_constraint_equations(r: dict) -> list[Equation]:
+    """(3.5)-(3.23): each constraint's bound, critical angles and velocities."""
+    (bound, cr1, cr2, d_sp_sa, delta, lift0_sq, sa_star_sq, sp_star_sq, theta_star,
+     theta_star_neg) = (r[k] for k in (
+        ('bound', 'cr1', 'cr2', 'd_sp_sa', 'delta', 'lift0_sq', 'sa_star_sq', 'sp_star_sq',
+        'theta_star', 'theta_star_neg')))
+    return [
         Equation(f"{Y}:3.5b", "Delta_1", delta["lift"], "coefficient of tau in the no-lift "
                  "constraint, times M", lhs=r"\Delta_1", derived_from=(f"{Y}:3.3c", f"{Y}:3.4a")),
         Equation(f"{Y}:3.6", "thetadot_lift0_sq", lift0_sq, "no-lift condition on thetadot^2 at "
@@ -231,6 +286,16 @@ def derive() -> DerivationSet:
         Equation(f"{Y}:3.23b", "thetadot_cr2", cr2, "critical angular velocity of the COP "
                  "constraint (tau_cop_heel = tau_cop_toe)", lhs=r"\dot\theta_{cr2}",
                  derived_from=(f"{Y}:3.22b", f"{Y}:3.22c")),
+    ]
+
+
+def _combined_equations(r: dict) -> list[Equation]:
+    """(3.29)-(3.36), appendix A and the combined bounds for any angle."""
+    (a1, controllable, cr1, cr2, d_sa_lift, d_sp_lift, lower_336, tau_lower, tau_upper,
+     theta_tilde, upper_336) = (r[k] for k in (
+        ('a1', 'controllable', 'cr1', 'cr2', 'd_sa_lift', 'd_sp_lift', 'lower_336', 'tau_lower',
+        'tau_upper', 'theta_tilde', 'upper_336')))
+    return [
         Equation(f"{Y}:3.29", "diff_sa_lift", d_sa_lift, "tau_slip_anterior - tau_lift "
                  "(section 3.5.1)", lhs=r"\tau_{slip-anterior} - \tau_{lift}",
                  derived_from=(f"{Y}:3.7c", f"{Y}:3.12c")),
@@ -259,27 +324,6 @@ def derive() -> DerivationSet:
         Equation(f"{Y}:D.controllable", "controllable", controllable, "a torque meets all "
                  "three constraints", derived_from=(f"{Y}:D.tau_lower", f"{Y}:D.tau_upper")),
     ]
-    eqs += table_3_2(bound, theta_star, cr1)
-    eqs.append(Equation(
-        f"{Y}:T3.4", "table_3_4",
-        sp.ImmutableMatrix([[bound["cop_toe"], bound["slip_posterior"]],
-                            [bound["cop_toe"], bound["cop_heel"]],
-                            [bound["slip_anterior"], bound["cop_heel"]]]),
-        "Table 3.4: (lower, upper) bound of controllable regions 1, 2, 3 (rows); a state is in "
-        "the region whose pair binds in D.tau_lower, D.tau_upper",
-        lhs=r"\mathrm{regions}_{1,2,3}", assumptions=("-theta* < theta < theta*",),
-        derived_from=(f"{Y}:3.36a",)))
-    from symgait.standing.printed import printed_forms
-
-    spec = bounds_function(bound, values, sides, tau_lower, tau_upper, controllable, cr1, cr2)
-    return DerivationSet(
-        model="standing",
-        title="Standing biped on a free foot-link (Yang 2007, chapter 3 and appendix A)",
-        equations=eqs,
-        printed=printed_forms(),
-        functions=[spec],
-        notes=NOTES,
-    )
 
 
 def _pw(*args) -> sp.Piecewise:

@@ -42,6 +42,13 @@ def ground_reactions(theta, thetadot, tau, params: StandingParams):
         from the toe [m].  ``x_cop`` is NaN where ``F_gy <= 0`` (the foot
         lifts and there is no centre of pressure); use :func:`cop_moments`
         for a form that is always defined.
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> gx, gy, x = ground_reactions(0.0, 0.0, 0.0, StandingParams.table33())
+    >>> round(float(x), 4)  # at rest with no torque: near the ankle, L_f - a = 0.22 m
+    0.2175
     """
     F_gx, F_gy, moment = _reactions(theta, thetadot, tau, params)
     with np.errstate(divide="ignore", invalid="ignore"):

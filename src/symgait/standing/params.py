@@ -15,7 +15,7 @@ Examples
 >>> StandingParams.table33(mu=-1)
 Traceback (most recent call last):
 ...
-symgait.errors.InputError: mu = -1 is not allowed: must be > 0
+symgait.errors.InputError: mu = -1 is not allowed: must be in [0.001, 100.0] (a friction ...
 """
 
 from __future__ import annotations
@@ -25,14 +25,50 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from symgait.errors import InputError, require_positive
+from symgait.errors import InputError, require_positive, require_range
 from symgait.standing.printed import TABLE_3_3
 
 #: Parameter names in generated-code order (the thesis's symbols).
 PARAM_NAMES: tuple[str, ...] = ("m", "m_f", "g", "r", "I", "a", "b", "L_f", "mu", "c")
 
-def rod_inertia(m: float, L: float) -> float:
-    """Moment of inertia of a uniform rod of mass ``m``, length ``L`` about its centre."""
+#: Physical ranges of the parameters: name -> (low, high, unit and reason).  Beyond them the
+#: model is no standing biped, and its squared terms (m^2 r^2 g, M thetadot^2) leave the range
+#: in which the bounds keep their digits.
+RANGES: dict[str, tuple[float, float, str]] = {
+    "m": (1e-3, 1e5, "kg: a body between a gram and 100 tonnes"),
+    "m_f": (1e-4, 1e5, "kg: a foot between 0.1 g and 100 tonnes"),
+    "g": (1e-2, 1e3, "m/s^2: from a small asteroid to 100 g"),
+    "r": (1e-3, 1e2, "m: the ankle-to-centre-of-mass distance of a body of 1 mm to 100 m"),
+    "I": (1e-9, 1e9, "kg m^2"),
+    "b": (1e-4, 1e2, "m: the ankle height"),
+    "L_f": (1e-3, 1e2, "m: the foot length"),
+    "mu": (1e-3, 1e2, "a friction coefficient"),
+}
+#: The largest angular velocity accepted [rad/s]: over 1500 turns a second is no standing,
+#: and the squared velocity terms would swamp every other term of the bounds.
+THETADOT_MAX = 1e4
+
+
+def rod_inertia(m: float, L: float) -> float:  # noqa: N803
+    """Moment of inertia of a uniform rod of mass ``m``, length ``L`` about its centre.
+
+    Parameters
+    ----------
+    m : float
+        Mass [kg].
+    L : float
+        Length [m].
+
+    Returns
+    -------
+    float
+        ``m L^2 / 12`` [kg m^2].
+
+    Examples
+    --------
+    >>> rod_inertia(12.0, 1.0)
+    1.0
+    """
     return m * L**2 / 12.0
 
 
@@ -67,8 +103,17 @@ class StandingParams:
     Raises
     ------
     InputError
-        Non-positive masses, lengths, g or mu; ``a`` outside ``(0, L_f)``;
-        ``|c| >= L_f``.
+        A value outside its physical range (:data:`RANGES`, named as the parameter with
+        the range and the reason); ``a`` outside ``(0, L_f)``; ``|c| >= L_f``.
+
+    Examples
+    --------
+    >>> StandingParams(mu=0.3).mu
+    0.3
+    >>> StandingParams(m=1e308)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: m = 1e+308 is not allowed: must be in [0.001, 100000.0] (kg: ...
     """
 
     m: float = 77.68
@@ -83,15 +128,19 @@ class StandingParams:
     c: float | None = None
 
     def __post_init__(self) -> None:
-        for name in ("m", "m_f", "g", "r", "I", "b", "L_f", "mu"):
-            object.__setattr__(self, name, require_positive(name, getattr(self, name)))
-        a = float(self.a)
-        if not (np.isfinite(a) and 0.0 < a < self.L_f):
-            raise InputError("a", self.a, f"must be in (0, L_f) = (0, {self.L_f})")
+        for name, (lo, hi, why) in RANGES.items():
+            object.__setattr__(self, name, require_range(name, getattr(self, name), lo, hi,
+                                                         lower_open=False, upper_open=False,
+                                                         why=why))
+        a = require_range("a", self.a, 0.0, self.L_f,
+                          why=f"m: the ankle lies on the foot, 0 < a < L_f = {self.L_f}")
         object.__setattr__(self, "a", a)
-        c = self.L_f / 2 - a if self.c is None else float(self.c)
-        if not (np.isfinite(c) and abs(c) < self.L_f):
-            raise InputError("c", self.c, f"must be finite with |c| < L_f = {self.L_f}")
+        if self.c is None:
+            c = self.L_f / 2 - a
+        else:
+            c = require_range("c", self.c, -self.L_f, self.L_f,
+                              why=f"m: the foot's centre of mass lies on it, |c| < L_f = "
+                              f"{self.L_f}")
         object.__setattr__(self, "c", c)
 
     @classmethod
@@ -100,6 +149,21 @@ class StandingParams:
 
         ``c`` follows ``L_f/2 - a`` unless given, also when ``L_f`` or ``a``
         are overridden.
+
+        Parameters
+        ----------
+        **overrides : float
+            Parameters to change (``m m_f g r I a b L_f mu c``).
+
+        Returns
+        -------
+        StandingParams
+            The parameters.
+
+        Examples
+        --------
+        >>> StandingParams.table33(mu=0.15).theta_star > StandingParams.table33().theta_star
+        True
         """
         base = {k: TABLE_3_3[k] for k in ("m", "m_f", "g", "r", "a", "b", "L_f", "mu")}
         base["I"] = rod_inertia(TABLE_3_3["m"], TABLE_3_3["L"])
@@ -111,14 +175,29 @@ class StandingParams:
                        g: float = 9.80) -> StandingParams:
         """Table 3.3's fractions of body height and mass, unrounded.
 
+        Parameters
+        ----------
+        H : float
+            Body height [m].
+        mass : float
+            Body mass [kg].
+        mu, g : float
+            Friction coefficient and gravity.
+
+        Returns
+        -------
+        StandingParams
+            ``m_f = 2 * 0.0145 mass``, ``r = 0.575 H``, ``L_f = 0.152 H``, ``a = 0.19 L_f``,
+            ``b = 0.039 H``, ``I = m (H - b)^2 / 12``.
+
         Examples
         --------
         >>> p = StandingParams.anthropometric()
         >>> round(p.r, 4), round(p.L_f, 5)
         (1.0235, 0.27056)
         """
-        H = require_positive("H", H)
-        mass = require_positive("mass", mass)
+        H = require_positive("H", H, upper=1e2, why="m")
+        mass = require_positive("mass", mass, upper=1e5, why="kg")
         m_f = 2 * 0.0145 * mass
         m = mass - m_f
         L_f = 0.152 * H
@@ -127,7 +206,23 @@ class StandingParams:
                    b=b, L_f=L_f, mu=mu)
 
     def replace(self, **changes: float) -> StandingParams:
-        """A copy with some parameters changed (``c`` re-derived unless given)."""
+        """A copy with some parameters changed (``c`` re-derived unless given).
+
+        Parameters
+        ----------
+        **changes : float
+            New values by name.
+
+        Returns
+        -------
+        StandingParams
+            The copy.
+
+        Examples
+        --------
+        >>> StandingParams.table33().replace(L_f=0.3).c == 0.3 / 2 - 0.05
+        True
+        """
         data = dataclasses.asdict(self)
         if "c" not in changes and ("L_f" in changes or "a" in changes):
             data["c"] = None
@@ -135,11 +230,33 @@ class StandingParams:
         return StandingParams(**data)
 
     def vector(self) -> np.ndarray:
-        """Parameters in generated-code order ``m m_f g r I a b L_f mu c``."""
+        """Parameters in generated-code order ``m m_f g r I a b L_f mu c``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The values.
+
+        Examples
+        --------
+        >>> StandingParams.table33().vector()[:3].tolist()
+        [77.68, 2.32, 9.8]
+        """
         return np.array([getattr(self, n) for n in PARAM_NAMES], dtype=float)
 
     def as_dict(self) -> dict[str, float]:
-        """Parameters by thesis symbol."""
+        """Parameters by thesis symbol.
+
+        Returns
+        -------
+        dict
+            ``name -> value``.
+
+        Examples
+        --------
+        >>> StandingParams.table33().as_dict()["mu"]
+        0.5
+        """
         return {n: float(getattr(self, n)) for n in PARAM_NAMES}
 
     @property
@@ -175,20 +292,43 @@ def random_params(rng: np.random.Generator, n: int) -> list[StandingParams]:
 def parse_param_overrides(items: list[str] | None) -> dict[str, float]:
     """Parse ``NAME=VALUE`` strings (``--param``) into a dict.
 
+    Parameters
+    ----------
+    items : list of str or None
+        The strings; each name at most once.
+
+    Returns
+    -------
+    dict
+        ``name -> value``.
+
+    Raises
+    ------
+    InputError
+        Naming ``param``: a string that is not ``NAME=VALUE`` with a known name, a value
+        that is not a number, or a name given twice (the second would silently win).
+
     Examples
     --------
     >>> parse_param_overrides(["mu=0.3", "L_f=0.25"])
     {'mu': 0.3, 'L_f': 0.25}
+    >>> parse_param_overrides(["mu=0.3", "mu=0.4"])
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: param = 'mu=0.4' is not allowed: mu is given twice ...
     """
     out: dict[str, float] = {}
     for item in items or []:
         name, sep, value = item.partition("=")
         name = name.strip()
         if not sep or name not in PARAM_NAMES:
-            raise InputError("--param", item, "must be NAME=VALUE with NAME in "
+            raise InputError("param", item, "must be NAME=VALUE with NAME in "
                              + " ".join(PARAM_NAMES))
+        if name in out:
+            raise InputError("param", item, f"{name} is given twice (as {out[name]:g} and "
+                             f"{value.strip()}); give each parameter once")
         try:
             out[name] = float(value)
         except ValueError:
-            raise InputError(f"--param {name}", value, "must be a real number") from None
+            raise InputError("param", item, f"{name} must be a real number") from None
     return out

@@ -175,7 +175,7 @@ NOTE_313 = (
 )
 
 
-def printed_forms() -> list:
+def printed_forms() -> list:  # long: one entry per printed formula, a table of data
     """Every printed formula of chapter 3 and appendix A that has a derived counterpart."""
     import sympy as sp
 

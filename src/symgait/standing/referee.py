@@ -32,9 +32,30 @@ def feasible_interval(theta, thetadot, params: StandingParams, rel_tol: float = 
     """Feasible torque interval ``(lower, upper, feasible)`` from the constraint lines.
 
     A constraint whose slope is below ``rel_tol`` times its natural scale
-    does not involve tau: it is met or violated whatever the torque.  With
-    ``binding=True`` two more arrays name the constraint that sets each side
-    (``"none"`` where that side is unbounded).
+    does not involve tau: it is met or violated whatever the torque.
+
+    Parameters
+    ----------
+    theta, thetadot : array_like
+        States [rad, rad/s].
+    params : StandingParams
+        The parameters.
+    rel_tol : float
+        Relative slope below which a constraint is tau-free.
+    binding : bool
+        Also return the constraint that sets each side (``"none"`` where unbounded).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(lower, upper, feasible)`` (and ``binding_lower, binding_upper``).
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> lo, up, ok = feasible_interval(0.0, 0.0, StandingParams.table33())
+    >>> bool(ok), round(float(up), 2)
+    (True, 38.97)
     """
     A, B = constraint_lines(theta, thetadot, params)
     p = params

@@ -32,7 +32,22 @@ def parameter_families(dense: bool = False) -> dict[str, list[tuple[float, Stand
     everything else at Table 3.3; the end points 0 are degenerate (no foot,
     no lever arm), so the smallest members here are L_f/H = 0.01 and
     r/H = 0.05.  ``a = 0.19 L_f`` and ``c = L_f/2 - a`` follow L_f, as Table
-    3.3 defines them.  ``dense=True`` adds intermediate members.
+    3.3 defines them.
+
+    Parameters
+    ----------
+    dense : bool
+        Add intermediate members (five per family instead of the thesis's three).
+
+    Returns
+    -------
+    dict
+        ``"mu"``, ``"L_f"``, ``"r"`` -> list of ``(value, StandingParams)``.
+
+    Examples
+    --------
+    >>> [v for v, _ in parameter_families(dense=True)["r"]]
+    [0.05, 0.25, 0.5, 0.575, 0.958]
     """
     H = TABLE_3_3["H"]
     mus = [0.15, 0.3, 0.5, 0.75, 1.0] if dense else [0.15, 0.5, 1.0]
@@ -48,7 +63,28 @@ def parameter_families(dense: bool = False) -> dict[str, list[tuple[float, Stand
 
 def phase_grid(params: StandingParams, n_theta: int = 400, n_thetadot: int = 400,
                thetadot_max: float = 4.0) -> tuple[np.ndarray, np.ndarray]:
-    """A grid on ``[-theta*, theta*] x [-thetadot_max, thetadot_max]`` (the thesis's window)."""
+    """A grid on ``[-theta*, theta*] x [-thetadot_max, thetadot_max]`` (the thesis's window).
+
+    Parameters
+    ----------
+    params : StandingParams
+        Sets ``theta* = atan(1/mu)``.
+    n_theta, n_thetadot : int
+        Points per axis.
+    thetadot_max : float
+        Half-height of the window [rad/s].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``meshgrid`` arrays ``(theta, thetadot)``.
+
+    Examples
+    --------
+    >>> T, TD = phase_grid(StandingParams.table33(), 3, 2)
+    >>> T.shape, float(TD.max())
+    ((2, 3), 4.0)
+    """
     ts = params.theta_star
     th = np.linspace(-ts, ts, n_theta)
     td = np.linspace(-thetadot_max, thetadot_max, n_thetadot)
@@ -57,7 +93,24 @@ def phase_grid(params: StandingParams, n_theta: int = 400, n_thetadot: int = 400
 
 
 def region_labels(bounds: dict[str, np.ndarray]) -> np.ndarray:
-    """Region number (Table 3.4) per state: 0 uncontrollable, 1-3, 4 any other pair."""
+    """Region number (Table 3.4) per state: 0 uncontrollable, 1-3, 4 any other pair.
+
+    Parameters
+    ----------
+    bounds : TorqueBounds or dict
+        Output of :func:`symgait.standing.bounds.torque_bounds`.
+
+    Returns
+    -------
+    numpy.ndarray
+        One int per state.
+
+    Examples
+    --------
+    >>> from symgait.standing.bounds import torque_bounds
+    >>> region_labels(torque_bounds([0.0, 0.0], [0.0, 10.0])).tolist()
+    [2, 0]
+    """
     lab = np.zeros(len(bounds["controllable"]), dtype=int)
     for (lo, up), k in REGIONS.items():
         lab[(bounds["binding_lower"] == lo) & (bounds["binding_upper"] == up)] = k

@@ -38,42 +38,124 @@ from typing import Any
 
 import numpy as np
 
+from symgait.results import Result
 from symgait.walking.params import WalkingParams
 
 
 @dataclass(frozen=True)
-class Inequality:
-    """``lower < a.x < upper`` (a side may be infinite)."""
+class Inequality(Result):
+    """``lower < a.x < upper`` (a side may be infinite).
+
+    Attributes
+    ----------
+    a : numpy.ndarray
+        Coefficients (leading one 1).
+    lower, upper : float
+        Open bounds (``-inf`` / ``inf`` for none).
+
+    Examples
+    --------
+    >>> q = Inequality(np.array([1.0, 0.5]), 0.0, 1.0)
+    >>> q.holds(np.array([[0.2, 0.2], [2.0, 0.0]])).tolist(), q.as_dict()["upper"]
+    ([True, False], 1.0)
+    """
 
     a: np.ndarray
     lower: float
     upper: float
 
     def as_dict(self) -> dict:
-        """JSON form ``{"a": [...], "lower": l, "upper": u}`` (``None`` for an infinite side)."""
+        """JSON form ``{"a": [...], "lower": l, "upper": u}`` (``None`` for an infinite side).
+
+        Returns
+        -------
+        dict
+            ``a``, ``lower``, ``upper``.
+
+        Examples
+        --------
+        >>> Inequality(np.array([1.0]), -np.inf, 2.0).as_dict()
+        {'a': [1.0], 'lower': None, 'upper': 2.0}
+        """
         return {"a": [float(v) for v in self.a],
                 "lower": None if math.isinf(self.lower) else float(self.lower),
                 "upper": None if math.isinf(self.upper) else float(self.upper)}
 
-    def holds(self, X: np.ndarray) -> np.ndarray:
-        """Boolean per row of ``X``."""
+    def holds(self, X: np.ndarray) -> np.ndarray:  # noqa: N803
+        """Boolean per row of ``X``.
+
+        Parameters
+        ----------
+        X : array_like
+            States, one per row.
+
+        Returns
+        -------
+        numpy.ndarray
+            Whether the strict inequality holds.
+
+        Examples
+        --------
+        >>> Inequality(np.array([1.0]), 0.0, 1.0).holds(np.array([[0.5]])).tolist()
+        [True]
+        """
         v = np.asarray(X) @ self.a
         return (v > self.lower) & (v < self.upper)
 
 
-@dataclass
-class AdmissibleSet:
-    """The result of :func:`maximal_admissible_set`."""
+@dataclass(frozen=True)
+class AdmissibleSet(Result):
+    """The result of :func:`maximal_admissible_set`.
 
-    inequalities: list[Inequality]
+    Attributes
+    ----------
+    inequalities : tuple of Inequality
+        Non-redundant, parallel rows merged.
+    steps : int or None
+        Steps whose constraints shape the set (when empty: after which it is empty);
+        ``None`` if not finitely determined within ``max_steps``.
+    empty : bool
+        Whether no state qualifies.
+    finitely_determined : bool
+        Whether Gilbert and Tan's test ended the iteration.
+    lp_count : int
+        Linear programmes solved.
+    history : tuple of int
+        New non-redundant rows per step.
+
+    Examples
+    --------
+    >>> s = maximal_admissible_set(np.array([[0.5]]), np.zeros(1), np.eye(1), np.zeros(1),
+    ...                            np.array([-1.0]), np.array([1.0]))
+    >>> s.contains(np.array([[0.5], [1.5]])).tolist()
+    [True, False]
+    """
+
+    inequalities: tuple
     steps: int | None
     empty: bool
     finitely_determined: bool
     lp_count: int = 0
-    history: list[int] = field(default_factory=list)
+    history: tuple = field(default_factory=tuple)
 
-    def contains(self, X: np.ndarray) -> np.ndarray:
-        """Boolean per row of ``X`` (all strict inequalities hold)."""
+    def contains(self, X: np.ndarray) -> np.ndarray:  # noqa: N803
+        """Boolean per row of ``X`` (all strict inequalities hold).
+
+        Parameters
+        ----------
+        X : array_like
+            States, one per row.
+
+        Returns
+        -------
+        numpy.ndarray
+            Membership.
+
+        Examples
+        --------
+        >>> AdmissibleSet((), 1, True, True).contains(np.zeros((2, 1))).tolist()
+        [False, False]
+        """
         X = np.atleast_2d(np.asarray(X, dtype=float))
         out = np.full(X.shape[0], not self.empty)
         for q in self.inequalities:
@@ -236,10 +318,17 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
     AdmissibleSet
         Non-redundant inequalities on the initial state, ``steps``,
         ``empty`` and ``finitely_determined``.
+
+    Examples
+    --------
+    >>> s = maximal_admissible_set(np.array([[0.5]]), np.zeros(1), np.eye(1), np.zeros(1),
+    ...                            np.array([-1.0]), np.array([1.0]), G=np.ones((1, 1)),
+    ...                            H=np.ones((1, 1)), delta=np.array([0.1]))
+    >>> s.steps, round(s.inequalities[0].upper, 6)
+    (1, 0.9)
     """
-    A, c, C, d = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (A, c, C, d))
-    C = np.atleast_2d(C)
-    A = np.atleast_2d(A)
+    A, C = np.atleast_2d(np.asarray(A, dtype=float)), np.atleast_2d(np.asarray(C, dtype=float))
+    c, d = np.atleast_1d(np.asarray(c, dtype=float)), np.atleast_1d(np.asarray(d, dtype=float))
     lo, hi = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
     n = A.shape[0]
     if delta is None:
@@ -258,20 +347,21 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
     for t in range(max_steps + 1):
         new = _step_rows(M, lo - (C @ q + d) + sigma, hi - (C @ q + d) - sigma, atol)
         if new is None:  # a constant output outside the box, or no room left
-            return AdmissibleSet([], t + 1, True, True, rows.lps, history)
+            return AdmissibleSet((), t + 1, True, True, rows.lps, tuple(history))
         kept = new if t == 0 else [(g, h) for g, h in new if rows.sup(g) > h + atol]
         history.append(len(kept))
         if t > 0 and not kept:
             ineq = _prune(rows, atol, V)
-            return AdmissibleSet(ineq, t, False, True, rows.lps, history)
+            return AdmissibleSet(tuple(ineq), t, False, True, rows.lps, tuple(history))
         for g, h in kept:
             rows.add(g, h)
         if rows.interior_radius() <= atol:
-            return AdmissibleSet([], t + 1, True, True, rows.lps, history)
+            return AdmissibleSet((), t + 1, True, True, rows.lps, tuple(history))
         sigma = sigma + np.abs(M @ G_obs) @ delta
         M = M @ A_obs
         q = A @ q + c
-    return AdmissibleSet(_prune(rows, atol, V), None, False, False, rows.lps, history)
+    return AdmissibleSet(tuple(_prune(rows, atol, V)), None, False, False, rows.lps,
+                         tuple(history))
 
 
 def _step_rows(M: np.ndarray, lo: np.ndarray, hi: np.ndarray,  # noqa: N803
@@ -347,9 +437,23 @@ def step_admissible(controller: str, p: WalkingParams, *, l_max: float | None = 
                     max_steps: int = 200) -> AdmissibleSet:
     """The admissible set of a walking step map with 0 < width < w_max.
 
-    With ``l_max`` the step length is also limited, 0 < length < l_max
-    (controllers with a sagittal state).  With ``delta`` (``delta_x``) > 0, the robust set
-    under lateral (sagittal) foot-placement errors bounded by it at every step.
+    Parameters
+    ----------
+    controller : str
+        One of :data:`symgait.walking.maps.CONTROLLERS`.
+    p : WalkingParams
+        The parameters.
+    l_max : float, optional
+        Also limit the step length, 0 < length < l_max (controllers with a sagittal state).
+    delta, delta_x : float
+        Bounds on the lateral (sagittal) foot-placement error of every step: the robust set.
+    max_steps : int
+        Give up after this many steps.
+
+    Returns
+    -------
+    AdmissibleSet
+        The (robust) maximal output admissible set.
 
     Examples
     --------

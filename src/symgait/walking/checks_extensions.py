@@ -57,8 +57,8 @@ def extended_basins() -> list[CheckResult]:
         lo, hi = np.array([0.0, 0.0]), np.array([lm, p.w_max])
         if kind == "offset_x":  # the 4-D map with the width unconstrained
             X[:, 2:] = m.fixed_point()[2:]
-            hi[1] = 1e6
-            ad = step_admissible("offset", WalkingParams(w_max=1e6), l_max=lm)
+            hi[1] = 1e3
+            ad = step_admissible("offset", WalkingParams(w_max=1e3), l_max=lm)
             closed = extended_recoverable(kind, p, lm, X[:, :2])
         else:
             ad = step_admissible(ctrl, p, l_max=lm)

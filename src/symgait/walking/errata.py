@@ -25,6 +25,7 @@ import sympy as sp
 from symgait.symbolic import Erratum, compare_printed
 from symgait.walking import mechanics as mech
 from symgait.walking import symbols as S
+from symgait.walking.params import B_Z, OMEGA, STEP_TIME, WalkingParams
 
 SEED = "002_26688ff494ff2a84.txt"
 
@@ -100,15 +101,32 @@ def _num(expr: sp.Basic, **vals: float) -> float:
 
 
 def text_errata(ds: Any) -> list[Erratum]:
-    """Errata of the running text, with numbers (units, thresholds, step counts)."""
-    from symgait.walking.admissible import positional_admissible
-    from symgait.walking.params import B_Z, OMEGA, STEP_TIME, WalkingParams
+    """Errata of the running text, with numbers (units, thresholds, step counts).
 
+    Parameters
+    ----------
+    ds : DerivationSet
+        The walking derivation (unused: every number is recomputed numerically).
+
+    Returns
+    -------
+    list of Erratum
+        One per finding.
+
+    Examples
+    --------
+    >>> [e.equation for e in text_errata(None)][:2]
+    ['corvino2024:F.3.1-3.5.units', 'corvino2024:3.35b']
+    """
+    return [f() for f in (_erratum_units, _erratum_dm_zero, _erratum_e3_pole, _erratum_omega_t,
+                          _erratum_r3)]
+
+
+def _erratum_units() -> Erratum:
+    """Erratum: omega in "Hz"."""
     e = math.exp(OMEGA * STEP_TIME)
-    out = []
-    # 1. omega in "Hz"
     om_hz = 2 * math.pi * OMEGA
-    out.append(Erratum(
+    return Erratum(
         equation="corvino2024:F.3.1-3.5.units",
         printed="omega = 4.952 Hz",
         derived="omega = 4.952 1/s (rad/s)",
@@ -119,11 +137,17 @@ def text_errata(ds: Any) -> list[Erratum]:
              "omega = sqrt(g/L) in Hz.  It is an angular rate in 1/s: read as 4.952 Hz "
              "(omega = 31.1 rad/s) the steady width b_z(e^{omega T} + 1) of (2.17b) would be "
              "kilometres instead of the 0.1 m the captions state; with 1/s it is 0.1006 m.",
-        extra={"seed": SEED}))
-    # 2. (3.35) divides by D_m = 0 at D* = 0
+        extra={"seed": SEED})
+
+
+def _erratum_dm_zero() -> Erratum:
+    """Erratum: (3.35) divides by D_m = 0 at D* = 0."""
+    from symgait.walking.admissible import positional_admissible
+
+    e = math.exp(OMEGA * STEP_TIME)
     k0 = 1.0 / (e - 1.0)
     ad = positional_admissible(WalkingParams(k=k0))
-    out.append(Erratum(
+    return Erratum(
         equation="corvino2024:3.35b",
         printed="G_{m+1} = ((F_m - 1) b_z + G_m) / D_m",
         derived="at D* = 0 the m >= 1 bound is state independent: 0 < w* < w_max; R^inf = R^2",
@@ -137,8 +161,12 @@ def text_errata(ds: Any) -> list[Erratum]:
              "thesis's case analysis (D* > 0 or D* < 0) says nothing.  There the pulled-back "
              "bound is state independent (the width is w* from the second step on), and the "
              "basin is R^2 when w* < w_max.",
-        extra={"seed": SEED}))
-    # 3. (3.12) e3 has a pole at k = e^{-omega T}
+        extra={"seed": SEED})
+
+
+def _erratum_e3_pole() -> Erratum:
+    """Erratum: (3.12) e3 has a pole at k = e^{-omega T}."""
+    e = math.exp(OMEGA * STEP_TIME)
     kp = 1.0 / e
     a = np.array([[kp * math.cosh(OMEGA * STEP_TIME) + (kp + 1) * math.sinh(OMEGA * STEP_TIME),
                    ((kp + 1) * math.cosh(OMEGA * STEP_TIME) + kp * math.sinh(OMEGA * STEP_TIME))
@@ -147,7 +175,7 @@ def text_errata(ds: Any) -> list[Erratum]:
                   [(kp + 1) * e, (kp + 1) * e / OMEGA, -(kp + 1)]])
     lam3 = kp * (e - 1) - 1
     rank = int(np.linalg.matrix_rank(a - lam3 * np.eye(3), tol=1e-9))
-    out.append(Erratum(
+    return Erratum(
         equation="corvino2024:3.12",
         printed="e_3 = [k(e + 2ke - 1), -k omega (e + 1), 2(ke - 1)(k + 1)] / (2(ke - 1)(k + 1))",
         derived=f"at k = e^(-omega T): lambda_3 = lambda_2 = -e^(-omega T), "
@@ -160,9 +188,12 @@ def text_errata(ds: Any) -> list[Erratum]:
              "there lambda_3 = k(e^{omega T} - 1) - 1 equals lambda_2 = -e^{-omega T} and A is "
              "defective (one eigenvector for the double eigenvalue), which the thesis does "
              "not mention; the eigenvalues and the stability result are unaffected.",
-        extra={"seed": SEED}))
-    # 4. omega T >= 0 in section 3.1
-    out.append(Erratum(
+        extra={"seed": SEED})
+
+
+def _erratum_omega_t() -> Erratum:
+    """Erratum: omega T >= 0 in section 3.1."""
+    return Erratum(
         equation="corvino2024:3.7",
         printed="omega T >= 0 implies lambda^2 <= 1, the constant offset map is stable",
         derived="omega T > 0 implies lambda^2 < 1 (asymptotically stable)",
@@ -172,13 +203,19 @@ def text_errata(ds: Any) -> list[Erratum]:
         note="Section 3.1 concludes stability from omega T >= 0 (lambda^2 <= 1), and calls the "
              "constant step map a saddle for omega T >= 0; both need the strict omega T > 0 "
              "(at omega T = 0 the eigenvalues are +-1).  symgait requires omega, T > 0.",
-        extra={"seed": SEED}))
-    # 5. "R^inf = R^3 in all cases"
+        extra={"seed": SEED})
+
+
+def _erratum_r3() -> Erratum:
+    """Erratum: "R^inf = R^3 in all cases"."""
+    from symgait.walking.admissible import positional_admissible
+
+    e = math.exp(OMEGA * STEP_TIME)
     kk = 0.17
     p = WalkingParams(k=kk, w_max=1.3)
     ad = positional_admissible(p)
     w_star = 2 * B_Z * (e + 1) / (2 - kk * (e - 1))
-    out.append(Erratum(
+    return Erratum(
         equation="corvino2024:D.steps_positional",
         printed="R_n^inf = R_n^3 in all cases",
         derived="for D* > 0 and w_max < w*, R^m is non-empty for m < 2 + "
@@ -192,8 +229,7 @@ def text_errata(ds: Any) -> list[Erratum]:
              "widths approach w* geometrically, so R^3 still holds states and the set only "
              "empties after the number of steps printed here (Gilbert-Tan and the closed form "
              "agree).  For non-empty basins R^inf = R^2 (D* >= 0) or R^3 (D* < 0) is right.",
-        extra={"seed": SEED}))
-    return out
+        extra={"seed": SEED})
 
 
 def errata(ds: Any) -> list[Erratum]:

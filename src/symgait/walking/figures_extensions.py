@@ -33,7 +33,7 @@ def extended_table() -> list[str]:
     out = ["| basin | l_max | w_max | k | l* | w* | empty | steps (closed form / LP) | "
            "LP inequalities (lower < a.x < upper) |", "|---|---|---|---|---|---|---|---|---|"]
     for kind, ctrl, lm, p in EXTENDED_CASES:
-        wm = 1e6 if kind == "offset_x" else p.w_max
+        wm = 1e3 if kind == "offset_x" else p.w_max
         ad = step_admissible(ctrl, WalkingParams(w_max=wm, k=p.k), l_max=lm)
         l_star = p.b_x * (p.E - 1)
         w_star = (p.b_z * (p.E + 1) if ctrl == "offset"
@@ -66,7 +66,7 @@ def fig_extended(outdir: Path, n: int) -> tuple[str, dict]:
     for lm, color in ((1.0, "Blues"), (0.7, "Greens"), (0.55, "Oranges")):
         S = np.column_stack([Xg.ravel(), XDg.ravel(), np.zeros((Xg.size, 2))
                              + m.fixed_point()[2:]])
-        sim = viable_mask(m, S, np.array([0.0, 0.0]), np.array([lm, 1e6]), 50)
+        sim = viable_mask(m, S, np.array([0.0, 0.0]), np.array([lm, 1e3]), 50)
         cf = extended_recoverable("offset_x", p, lm, S[:, :2])
         stats[f"l_max={lm:g}"] = int(np.sum(sim != cf))
         ax[0].contour(Xg, XDg, sim.reshape(Xg.shape).astype(float), [0.5], cmap=color)

@@ -64,10 +64,26 @@ _INPUTS = {
 
 
 @functools.lru_cache(maxsize=4096)
-def stance_flow(omega: float, T: float) -> np.ndarray:
+def stance_flow(omega: float, T: float) -> np.ndarray:  # noqa: N803
     """exp(A_c T) of the linear inverted pendulum x'' = omega^2 x, by ``scipy.linalg.expm``.
 
-    Memoised per ``(omega, T)``; the array returned is read-only.
+    Parameters
+    ----------
+    omega : float
+        Natural frequency [1/s].
+    T : float
+        Duration [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The 2x2 flow ``(x, xdot)(0) -> (x, xdot)(T)``; memoised per ``(omega, T)`` and
+        read-only.
+
+    Examples
+    --------
+    >>> stance_flow(1.0, 0.0).tolist()
+    [[1.0, 0.0], [0.0, 1.0]]
     """
     from scipy.linalg import expm
 
@@ -117,6 +133,28 @@ class AffineMap:
 
     ``B`` maps the offsets (``input_names``) into ``c``: ``c = B b`` (and
     ``d = D b``), for python-control.
+
+    Attributes
+    ----------
+    controller : str
+        The foot-placement rule.
+    A, c : numpy.ndarray
+        The affine map.
+    C, d : numpy.ndarray
+        The step outputs.
+    B, D : numpy.ndarray
+        The offsets' columns in ``c`` and ``d``.
+    T : float
+        Step time (the sampling time of :meth:`control_system`).
+    state_names, output_names, input_names : tuple of str
+        Names.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> m = step_map("positional", WalkingParams())
+    >>> m.state_names, m.input_names
+    (('z', 'zdot', 'z_c'), ('b_z',))
     """
 
     controller: str
@@ -181,7 +219,28 @@ class AffineMap:
 
 def step_map(controller: str, p: WalkingParams, *, L_step: float = STEP_LENGTH,  # noqa: N803
              W_step: float = STEP_WIDTH) -> AffineMap:  # noqa: N803
-    """Compose the numeric step map of ``controller`` at parameters ``p``."""
+    """Compose the numeric step map of ``controller`` at parameters ``p``.
+
+    Parameters
+    ----------
+    controller : str
+        One of :data:`CONTROLLERS` (see the module docstring).
+    p : WalkingParams
+        The parameters.
+    L_step, W_step : float
+        Step length and width of the constant-step controller [m].
+
+    Returns
+    -------
+    AffineMap
+        ``x+ = A x + c`` with outputs ``y = C x + d`` (step length, width).
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> step_map("offset_z", WalkingParams()).output_names
+    ('width',)
+    """
     require_choice("controller", controller, CONTROLLERS)
     phi = stance_flow(p.omega, p.T)
     dim = len(_STATES[controller])
@@ -217,11 +276,25 @@ def compose_step(controller: str, p: WalkingParams, X: np.ndarray,
                  offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """One step composed from first principles, with per-row placement offsets.
 
-    ``offsets`` (``(n, len(input_names))`` or broadcastable: ``(b_x, b_z)``, ``(b_z,)`` or
-    ``(L_step, W_step)``) replaces the controller's constant offsets row by row (e.g.
-    ``b_z + d_n`` for a foot-placement error ``d_n``);
-    returns the next states and the step outputs, both ``(n, .)``.  The reference of
-    :meth:`AffineMap.step` under disturbances.
+    The reference of :meth:`AffineMap.step` under disturbances.
+
+    Parameters
+    ----------
+    controller : str
+        One of :data:`CONTROLLERS`.
+    p : WalkingParams
+        The parameters (``omega``, ``T``, ``k``).
+    X : array_like
+        States ``(n, dim)``.
+    offsets : array_like
+        ``(n, len(input_names))`` or broadcastable: ``(b_x, b_z)``, ``(b_z,)`` or
+        ``(L_step, W_step)`` per row, replacing the controller's constant offsets (e.g.
+        ``b_z + d_n`` for a foot-placement error ``d_n``).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The next states ``(n, dim)`` and the step outputs ``(n, outputs)``.
 
     Examples
     --------

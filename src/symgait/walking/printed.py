@@ -117,7 +117,7 @@ def _positional_bits() -> dict[str, sp.Expr]:
     return {"g1": g1, "h1": h1, "g_star": g_star, "d_star": d_star}
 
 
-def printed() -> list[Printed]:
+def printed() -> list[Printed]:  # long: one entry per printed formula, a table of data
     """Every transcribed formula of chapters 2 and 3 (in thesis order)."""
     zm, zdm = _phi(T) * sp.Matrix([z, zdot])
     e3d = 2 * (k * E - 1) * (k + 1)
