@@ -40,6 +40,67 @@ def row(name: str, ours_s: float, baseline: str, baseline_s: float, **extra: Any
     return out
 
 
+def measure_process(argv: list[str]) -> tuple[float, float]:
+    """Wall time [s] and peak resident memory [MB] of the command ``argv``.
+
+    The command runs in a grandchild so that the peak is its own (``RUSAGE_CHILDREN``);
+    standard output is discarded.
+
+    Parameters
+    ----------
+    argv : list of str
+        The command and its arguments.
+
+    Returns
+    -------
+    tuple of float
+        ``(seconds, megabytes)``.
+
+    Examples
+    --------
+    >>> import sys
+    >>> t, mb = measure_process([sys.executable, "-c", "pass"])
+    >>> t > 0 and mb > 1
+    True
+    """
+    import subprocess
+    import sys
+
+    code = ("import resource, subprocess, sys, time; t = time.perf_counter(); "
+            "r = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL); "
+            "print(time.perf_counter() - t, "
+            "resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, r.returncode)")
+    out = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True,
+                         check=True).stdout.split()
+    if out[2] != "0":
+        raise RuntimeError(f"{' '.join(argv)} exited {out[2]}")
+    return float(out[0]), float(out[1]) / 1024.0
+
+
+def measure_command(args: list[str]) -> tuple[float, float]:
+    """:func:`measure_process` of ``symgait ARGS`` (a fresh interpreter).
+
+    Parameters
+    ----------
+    args : list of str
+        The command line after ``symgait``.
+
+    Returns
+    -------
+    tuple of float
+        ``(seconds, megabytes)``.
+
+    Examples
+    --------
+    >>> t, mb = measure_command(["--version"])
+    >>> t > 0 and mb > 1
+    True
+    """
+    import sys
+
+    return measure_process([sys.executable, "-m", "symgait.cli", *args])
+
+
 def bench_modules() -> list[str]:
     """Names of the benchmark modules shipped in :mod:`symgait.benchmarks`.
 

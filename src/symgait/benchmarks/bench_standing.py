@@ -6,7 +6,11 @@
 - the same compiled function called through CasADi's own evaluator with DM conversion
   (what a CasADi user would do without the generated batch loop);
 - cold derivation of the model (fresh cache, a subprocess) against the warm cache load;
-- warm ``import symgait`` in a subprocess against ``import sympy``.
+- warm ``import symgait`` in a subprocess against ``import sympy``;
+- ``symgait standing bounds --states`` on 10^6 rows (10^5 quick), streamed in chunks: wall
+  time and peak memory of the command, against the per-row records and CSV formatting of
+  symgait 0.1 (timed on a tenth of the rows and scaled; 0.1 took 78 s and 3.3 GB on 10^6 rows
+  on the issue's machine, 55 s and 3.4 GB measured here before the change).
 """
 
 from __future__ import annotations
@@ -92,9 +96,43 @@ def run(quick: bool) -> list[dict]:
     rows.append(row("standing derivation from the disk cache (subprocess)", warm,
                     "cold SymPy derivation, empty cache (subprocess)", cold,
                     goal_cold_s=30.0))
+    rows.append(_streamed_states(quick))
     imp = _subprocess_time("import symgait", repeats=5)
     sym = _subprocess_time("import sympy", repeats=5)
     rows.append(row("warm `import symgait` (subprocess, incl. interpreter start)", imp,
                     "`import sympy` (subprocess, incl. interpreter start)", sym,
                     goal_s=0.5))
     return rows
+
+
+def _per_row_csv(b) -> str:  # noqa: ANN001 - a TorqueBounds
+    """CSV text as symgait 0.1 made it: one record dict per state, one str() per cell."""
+    from symgait.standing.bounds import CSV_COLUMNS, bounds_records
+
+    lines = [",".join(CSV_COLUMNS)]
+    for r in bounds_records(b):
+        lines.append(",".join("" if r[c] is None else str(r[c]) for c in CSV_COLUMNS))
+    return "\n".join(lines) + "\n"
+
+
+def _streamed_states(quick: bool) -> dict:
+    """``standing bounds --states`` on 10^6 rows: time and peak memory, and the old way."""
+    from symgait.bench import measure_command
+    from symgait.standing.bounds import torque_bounds
+
+    n = 100_000 if quick else 1_000_000
+    rng = np.random.default_rng(1)
+    th, td = rng.uniform(-1.0, 1.0, n), rng.uniform(-3.0, 3.0, n)
+    with tempfile.TemporaryDirectory() as tmp:
+        src = os.path.join(tmp, "states.csv")
+        with open(src, "w") as fh:
+            fh.write("theta,thetadot\n")
+            np.savetxt(fh, np.column_stack([th, td]), delimiter=",", fmt="%.17g")
+        ours, peak = measure_command(["standing", "bounds", "--states", src, "--out",
+                                      os.path.join(tmp, "out.csv")])
+    m = n // 10
+    old = median_time(lambda: _per_row_csv(torque_bounds(th[:m], td[:m])), 1) * (n / m)
+    return row(f"standing bounds --states, {n} rows (CLI: read, compute, write CSV in chunks)",
+               ours, f"per-row records and str() formatting of symgait 0.1 (on {m} rows, "
+               "scaled; bounds and reading excluded)", old, peak_mb=peak, rows=n,
+               goal_peak_mb=500.0)

@@ -6,7 +6,10 @@
 - Gilbert-Tan admissible set of the positional controller (goal < 1 s) against the
   brute-force basin on a 10^6-point grid;
 - the generated C ``walking_is_recoverable_positional`` on 10^6 states against the
-  lambdified SymPy predicate.
+  lambdified SymPy predicate;
+- ``symgait walking basin --points`` on 10^6 rows (10^5 quick), read in chunks through the
+  generated C predicate: wall time and peak memory, against symgait 0.1's way (the whole
+  file at once through the lambdified predicate; 9.5 s and 200 MB measured here).
 """
 
 from __future__ import annotations
@@ -51,4 +54,41 @@ def run(quick: bool) -> list[dict]:
     t_py = median_time(lambda: recoverable_sympy("positional", p, X), reps)
     rows.append(row(f"walking is_recoverable C ({f.backend}) {n} states", t_c,
                     "sympy.lambdify numpy predicate", t_py))
+    rows.append(_streamed_points(quick))
     return rows
+
+
+def _streamed_points(quick: bool) -> dict:
+    """``walking basin --points`` on 10^6 rows: time and peak memory, and the 0.1 way."""
+    import os
+    import sys
+    import tempfile
+
+    from symgait.bench import measure_command, measure_process
+
+    n = 100_000 if quick else 1_000_000
+    rng = np.random.default_rng(2)
+    X = np.column_stack([rng.uniform(-0.1, 0.2, n), rng.uniform(-1, 1, n),
+                         rng.uniform(-0.5, 0.5, n)])
+    with tempfile.TemporaryDirectory() as tmp:
+        src = os.path.join(tmp, "points.csv")
+        with open(src, "w") as fh:
+            fh.write("z,zdot,zc\n")
+            np.savetxt(fh, X, delimiter=",", fmt="%.17g")
+        ours, peak = measure_command(["walking", "basin", "--controller", "positional",
+                                      "--points", src, "--json", "--out",
+                                      os.path.join(tmp, "out.json")])
+
+        # symgait 0.1: the whole file at once, the lambdified predicate, a JSON list
+        code = ("import json, sys; from symgait.io import read_csv; "
+                "from symgait.walking.basins import basin, recoverable_sympy; "
+                "from symgait.walking.params import WalkingParams; p = WalkingParams(); "
+                "x = read_csv(sys.argv[1], ('z', 'zdot', 'zc'), argument='points').data; "
+                "r = basin('positional', p).as_dict(); "
+                "r['recoverable'] = [bool(v) for v in recoverable_sympy('positional', p, x)]; "
+                "print(json.dumps(r, indent=1))")
+        base, base_peak = measure_process([sys.executable, "-c", code, src])
+    return row(f"walking basin --points, {n} rows (CLI, chunks, generated C predicate)", ours,
+               "symgait 0.1's way: the whole file at once through the lambdified predicate "
+               "(a fresh interpreter too)", base, peak_mb=peak, baseline_peak_mb=base_peak,
+               rows=n, goal_peak_mb=500.0)

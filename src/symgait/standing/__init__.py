@@ -6,14 +6,12 @@ through generated C), the critical angles and angular velocities, and the contro
 regions of Table 3.4.  The numeric referee (:func:`feasible_interval`) computes the same
 interval from the Newton-Euler mechanics without the closed forms.
 
-Nothing heavy is imported until a function is used.
+Nothing heavy is imported until a function is used.  For instance::
 
-Examples
---------
->>> from symgait.standing import StandingParams, torque_bounds
->>> b = torque_bounds(0.05, -0.1, StandingParams.table33())
->>> bool(b.controllable[0]), str(b.binding_lower[0]), str(b.binding_upper[0])
-(True, 'cop_toe', 'cop_heel')
+    >>> from symgait.standing import StandingParams, torque_bounds
+    >>> b = torque_bounds(0.05, -0.1, StandingParams.table33())
+    >>> bool(b.controllable[0]), str(b.binding_lower[0]), str(b.binding_upper[0])
+    (True, 'cop_toe', 'cop_heel')
 """
 
 from __future__ import annotations

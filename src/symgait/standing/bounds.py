@@ -17,6 +17,7 @@ True
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from dataclasses import dataclass, field
 from typing import Any
@@ -148,10 +149,15 @@ class TorqueBounds(Result):
     def __getitem__(self, key: str) -> Any:
         if key.startswith("jac_") and key in self.jacobians:
             return self.jacobians[key]
-        return super().__getitem__(key)
+        if key in _BOUNDS_FIELDS:
+            return getattr(self, key)
+        raise KeyError(key)
 
     def __len__(self) -> int:
         return len(self.theta)
+
+
+_BOUNDS_FIELDS = frozenset(f.name for f in dataclasses.fields(TorqueBounds))
 
 
 def torque_bounds(theta, thetadot, params: StandingParams | None = None, *,  # noqa: ANN001

@@ -7,16 +7,14 @@ eigen-structure, stability bound and the recovery basins (every later step width
 simulation and Gilbert-Tan linear programming.  Beyond the thesis: basins with a
 step-length limit (4-D, 5-D maps) and under bounded foot-placement errors.
 
-Nothing heavy is imported until a function is used.
+Nothing heavy is imported until a function is used.  For instance::
 
-Examples
---------
->>> import symgait.walking as w
->>> b = w.basin("positional", w.WalkingParams(k=0.101))
->>> b.stable, b.steps, len(b.inequalities)
-(True, 2, 2)
->>> w.recoverable("offset", None, [[0.0, 0.1]]).tolist()
-[True]
+    >>> import symgait.walking as w
+    >>> b = w.basin("positional", w.WalkingParams(k=0.101))
+    >>> b.stable, b.steps, len(b.inequalities)
+    (True, 2, 2)
+    >>> w.recoverable("offset", None, [[0.0, 0.1]]).tolist()
+    [True]
 """
 
 from __future__ import annotations
