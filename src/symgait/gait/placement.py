@@ -263,7 +263,7 @@ class PlacementFit(Result):
                 "mos_ap_mean": float(self.mos_ap.mean()),
                 "offset": self.offset.as_dict(), "positional": self.positional.as_dict(),
                 "p_value_k0": self.p_value, "better": self.better, "criterion": self.criterion,
-                "basin": b if isinstance(b, dict) and "stable" in b else None,
+                "basin": b if b is not None and "stable" in b else None,
                 "basins": self.basins, "recoverable_fraction": self.recoverable_fraction,
                 "warnings": list(self.warnings)}
 
