@@ -272,3 +272,68 @@ def leading_order(expr: sp.Expr) -> sp.Expr:
 def thesis_adjustment_expr() -> sp.Expr:
     """The adjustment of (3.6)/(3.7): ``(lambda^3 - lambda^(2M+1)) / ((M-1)(1-lambda^2))``."""
     return (lam ** 3 - lam ** (2 * M + 1)) / ((M - 1) * (1 - lam ** 2))
+
+
+# ----------------------------------------------------------------------------- coloured noise
+rho = sp.Symbol("rho", real=True)
+q = sp.Symbol("q", positive=True)
+
+
+def stationary_gamma(A: sp.Matrix, W: sp.Matrix) -> sp.Matrix:
+    """Symbolic stationary covariance ``Gamma = A Gamma A^T + W`` (solved for symmetric Gamma)."""
+    n_ = A.shape[0]
+    g = sp.symbols(f"g0:{n_ * (n_ + 1) // 2}")
+    G = sp.zeros(n_, n_)
+    c = 0
+    for r in range(n_):
+        for s in range(r, n_):
+            G[r, s] = G[s, r] = g[c]
+            c += 1
+    sol = sp.solve(list(G - A * G * A.T - W), g, dict=True)[0]
+    return G.subs(sol).applyfunc(sp.factor)
+
+
+def lag1_plim(A: sp.Matrix, W: sp.Matrix, C: sp.Matrix) -> sp.Expr:
+    """Probability limit ``E[y_{k+1} y_k] / E[y_k^2]`` of the lag-one regression on ``y = C z``.
+
+    ``z_{k+1} = A z_k + w_{k+1}``, ``Cov(w) = W``, stationary.  Every estimator
+    of (3.1), (3.3), (S1) converges to it (their denominators differ by O(1)
+    terms, their means by O(1/M)).
+    """
+    G = stationary_gamma(A, W)
+    return sp.factor(sp.simplify((C * A * G * C.T)[0, 0] / (C * G * C.T)[0, 0]))
+
+
+def plim_process_ar1() -> sp.Expr:
+    """AR(1) noise added each cycle: ``x_{k+1} = lambda x_k + u_{k+1}``, ``u_{k+1} = rho u_k + e``.
+
+    State ``z = (x, u)``: ``A = [[lambda, rho], [0, rho]]``, both rows driven by ``e``.
+    """
+    A = sp.Matrix([[lam, rho], [0, rho]])
+    return lag1_plim(A, sigma ** 2 * sp.ones(2, 2), sp.Matrix([[1, 0]]))
+
+
+def plim_measurement_ar1() -> sp.Expr:
+    """AR(1) measurement noise: ``y_k = x_k + v_k``, ``v_{k+1} = rho v_k + w``.
+
+    ``Var w = q sigma^2`` with ``sigma^2`` the variance of the map's noise.
+    """
+    A = sp.diag(lam, rho)
+    return lag1_plim(A, sp.diag(sigma ** 2, q * sigma ** 2), sp.Matrix([[1, 1]]))
+
+
+# ----------------------------------------------------------------------------- 2x2 eigen-quantities
+def eigen_2x2(sign: int) -> tuple[sp.Expr, sp.Expr, tuple[sp.Symbol, ...]]:
+    """Eigenvalue and eigenvector direction angle of ``J = [[a, b], [c, d]]``, ``+-`` root.
+
+    The eigenvector ``(b, lambda - a)`` has the angle ``atan((lambda - a)/b)``
+    to the first axis (defined modulo pi; real eigenvalues, ``b != 0``).
+    """
+    a, b, c, d = sp.symbols("J_11 J_12 J_21 J_22", real=True)
+    ev = (a + d + sign * sp.sqrt((a - d) ** 2 + 4 * b * c)) / 2
+    return ev, sp.atan((ev - a) / b), (a, b, c, d)
+
+
+# ----------------------------------------------------------------------------- (3.7), (3.14)
+lam_yw = sp.Symbol("lambda_YW", real=True)
+lam_burg = sp.Symbol("lambda_Burg", real=True)

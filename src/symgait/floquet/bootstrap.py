@@ -46,26 +46,54 @@ KINDS = ("bias-corrected", "basic")
 
 def resample_series(x: np.ndarray, J: np.ndarray, n_boot: int, rng: np.random.Generator,
                     known_mean: bool = False) -> np.ndarray:
-    """``n_boot`` residual-bootstrap series ``(n_boot, M, d)`` of one series ``(M, d)``."""
+    """``n_boot`` residual-bootstrap series ``(n_boot, M, d)`` of one series ``(M, d)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.array([1.0, 0.4, 0.3, -0.2, 0.1])
+    >>> resample_series(x, np.array([[0.5]]), 3, np.random.default_rng(0)).shape
+    (3, 5, 1)
+    """
     X = as_series(x)
-    mu = np.zeros(X.shape[-1]) if known_mean else X.mean(axis=0)
+    J = np.asarray(J, dtype=float)
+    return resample_batch(X[None], J[None], n_boot, [rng], known_mean)[0]
+
+
+def resample_batch(X: np.ndarray, J: np.ndarray, n_boot: int, rngs: list[np.random.Generator],
+                   known_mean: bool = False) -> np.ndarray:
+    """Residual-bootstrap series ``(B, n_boot, M, d)`` of ``B`` series ``(B, M, d)``.
+
+    Series ``b`` is driven by centred residuals of its fit ``J[b]`` drawn with
+    ``rngs[b]`` (one generator per series, so a series' resamples do not
+    depend on the others in the batch), started from its observed first stride.
+    """
+    B, M, d = X.shape
+    mu = np.zeros((B, 1, d)) if known_mean else X.mean(axis=1, keepdims=True)
     Z = X - mu
-    E = Z[1:] - Z[:-1] @ J.T
-    E = E - E.mean(axis=0)
-    idx = rng.integers(0, E.shape[0], size=(n_boot, X.shape[0] - 1))
-    Eb = E[idx]
-    out = np.empty((n_boot,) + X.shape)
-    out[:, 0] = Z[0]
-    for k in range(1, X.shape[0]):
-        out[:, k] = out[:, k - 1] @ J.T + Eb[:, k - 1]
-    return out + mu
+    JT = np.swapaxes(J, -1, -2)
+    E = Z[:, 1:] - np.einsum("bnj,bij->bni", Z[:, :-1], J)
+    E = E - E.mean(axis=1, keepdims=True)
+    idx = np.stack([g.integers(0, M - 1, size=(n_boot, M - 1)) for g in rngs])
+    Eb = E[np.arange(B)[None, :, None], idx.transpose(2, 0, 1)]   # (M-1, B, n_boot, d)
+    out = np.empty((M, B, n_boot, d))                               # time-major: contiguous steps
+    out[0] = Z[:, None, 0]
+    cols = [JT[:, None, j, :] for j in range(d)]                    # row j of J^T, (B, 1, d)
+    for k in range(1, M):
+        prev, nxt = out[k - 1], out[k]
+        np.multiply(prev[..., :1], cols[0], out=nxt)
+        for j in range(1, d):
+            nxt += prev[..., j:j + 1] * cols[j]
+        nxt += Eb[k - 1]
+    return out.transpose(1, 2, 0, 3) + mu[:, None]
 
 
 def corrected_fit(x: np.ndarray, known_mean: bool = False) -> np.ndarray:
-    """Stable first-order bias-corrected Jacobian ``J_YW - delta b``, ``(d, d)``.
+    """Stable first-order bias-corrected Jacobian ``J_YW - delta b``, ``(..., d, d)``.
 
     ``delta = 1`` unless that leaves the spectral radius >= 1; then ``delta``
-    is reduced in steps of 0.01 (Kilian 1998) until it is stable.
+    is reduced in steps of 0.01 (Kilian 1998) until it is stable (``J_YW``
+    when no step is).  Vectorised over leading axes of ``x``.
 
     Examples
     --------
@@ -77,11 +105,52 @@ def corrected_fit(x: np.ndarray, known_mean: bool = False) -> np.ndarray:
     X = as_series(x)
     Jy = estimate_jacobian(X, "yw", known_mean=known_mean)
     b = Jy - estimate_jacobian(X, "vaah", known_mean=known_mean, correction="first-order")
-    for delta in np.linspace(1.0, 0.0, 101):
-        Jc = Jy - delta * b
-        if np.max(np.abs(np.linalg.eigvals(Jc))) < 1:
-            return Jc
-    return Jy
+    deltas = np.linspace(1.0, 0.0, 101)
+    cand = Jy[..., None, :, :] - deltas[:, None, None] * b[..., None, :, :]
+    stable = np.max(np.abs(np.linalg.eigvals(cand)), axis=-1) < 1       # (..., 101)
+    first = np.argmax(stable, axis=-1)
+    Jc = np.take_along_axis(cand, first[..., None, None, None], axis=-3)[..., 0, :, :]
+    return np.where(stable.any(axis=-1)[..., None, None], Jc, Jy)
+
+
+def _check_boot(n_boot: int, level: float, kind: str) -> None:
+    if int(n_boot) != n_boot or n_boot < 20:
+        raise InputError("--bootstrap", n_boot, "must be an integer >= 20")
+    if not 0 < level < 1:
+        raise InputError("level", level, "must be in (0, 1)")
+    require_choice("kind", kind, KINDS)
+
+
+def interval_batch(X: np.ndarray, method: str, n_boot: int, seeds: list, *, level: float,
+                   known_mean: bool, correction: str, kind: str
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Bootstrap intervals of ``B`` series ``(B, M, d)`` at once, series ``b`` seeded ``seeds[b]``.
+
+    Returns ``(lo, hi)``, each ``(B, d + 1)``: one column per multiplier
+    modulus (decreasing), then the largest modulus.
+    """
+    rngs = [np.random.default_rng(s) for s in seeds]
+    B, M, d = X.shape
+    a = (1 - level) / 2
+    if kind == "bias-corrected":
+        Xb = resample_batch(X, corrected_fit(X, known_mean), n_boot, rngs, known_mean)
+        tb = np.abs(estimate_multipliers(Xb.reshape(B * n_boot, M, d), "vaah",
+                                         known_mean=known_mean, correction="first-order"))
+        tb = tb.reshape(B, n_boot, d)
+        tb = np.concatenate([tb, tb.max(axis=-1, keepdims=True)], axis=-1)
+        lo, hi = np.quantile(tb, [a, 1 - a], axis=1)
+    else:
+        kw = {"known_mean": known_mean, "correction": correction}
+        J = np.asarray(estimate_jacobian(X, method, **kw))
+        t = np.abs(estimate_multipliers(X, method, **kw))
+        t = np.concatenate([t, t.max(axis=-1, keepdims=True)], axis=-1)
+        Xb = resample_batch(X, J, n_boot, rngs, known_mean)
+        tb = np.abs(estimate_multipliers(Xb.reshape(B * n_boot, M, d), method, **kw))
+        tb = tb.reshape(B, n_boot, d)
+        tb = np.concatenate([tb, tb.max(axis=-1, keepdims=True)], axis=-1)
+        q_lo, q_hi = np.quantile(tb, [a, 1 - a], axis=1)
+        lo, hi = 2 * t - q_hi, 2 * t - q_lo
+    return np.maximum(lo, 0.0), hi
 
 
 def bootstrap_intervals(x: np.ndarray, method: str = "vaah", *, n_boot: int = 1000,
@@ -102,40 +171,24 @@ def bootstrap_intervals(x: np.ndarray, method: str = "vaah", *, n_boot: int = 10
         ``[lo, hi]``, one per multiplier in decreasing modulus) and
         ``max_abs`` (``[lo, hi]``).
     """
-    if int(n_boot) != n_boot or n_boot < 20:
-        raise InputError("--bootstrap", n_boot, "must be an integer >= 20")
-    if not 0 < level < 1:
-        raise InputError("level", level, "must be in (0, 1)")
-    require_choice("kind", kind, KINDS)
+    _check_boot(n_boot, level, kind)
     X = as_series(x)
-    rng = np.random.default_rng(seed)
-    a = (1 - level) / 2
-    if kind == "bias-corrected":
-        Xb = resample_series(X, corrected_fit(X, known_mean), int(n_boot), rng, known_mean)
-        tb = np.abs(estimate_multipliers(Xb, "vaah", known_mean=known_mean,
-                                         correction="first-order"))
-        lo, hi = np.quantile(tb, [a, 1 - a], axis=0)
-        m_lo, m_hi = np.quantile(tb.max(axis=-1), [a, 1 - a])
-    else:
-        kw = {"known_mean": known_mean, "correction": correction}
-        J = np.asarray(estimate_jacobian(X, method, **kw))
-        t = np.abs(estimate_multipliers(X, method, **kw))
-        Xb = resample_series(X, J, int(n_boot), rng, known_mean)
-        tb = np.abs(estimate_multipliers(Xb, method, **kw))
-        q_lo, q_hi = np.quantile(tb, [a, 1 - a], axis=0)
-        lo, hi = 2 * t - q_hi, 2 * t - q_lo
-        q_lo, q_hi = np.quantile(tb.max(axis=-1), [a, 1 - a])
-        m_lo, m_hi = 2 * t.max() - q_hi, 2 * t.max() - q_lo
-    lo = np.maximum(lo, 0.0)
+    lo, hi = interval_batch(X[None], method, int(n_boot), [seed], level=level,
+                            known_mean=known_mean, correction=correction, kind=kind)
+    lo, hi = lo[0], hi[0]
     return {"level": level, "n_boot": int(n_boot), "kind": kind,
-            "multipliers_abs": [[float(u), float(v)] for u, v in zip(lo, hi, strict=True)],
-            "max_abs": [float(max(m_lo, 0.0)), float(m_hi)]}
+            "multipliers_abs": [[float(u), float(v)] for u, v in zip(lo[:-1], hi[:-1],
+                                                                      strict=True)],
+            "max_abs": [float(lo[-1]), float(hi[-1])]}
 
 
 def coverage(J: float | np.ndarray, M: int, datasets: int, n_boot: int, method: str = "yw", *,
              level: float = 0.90, noise: str = "normal", known_mean: bool = False,
              kind: str = "bias-corrected", seed: int = 0) -> float:
     """Fraction of simulated datasets whose ``max_abs`` interval covers the true largest modulus.
+
+    Datasets are bootstrapped in vectorised batches; dataset ``r`` uses seed
+    ``seed * 100003 + r`` as :func:`bootstrap_intervals` would.
 
     Examples
     --------
@@ -144,11 +197,16 @@ def coverage(J: float | np.ndarray, M: int, datasets: int, n_boot: int, method: 
     """
     from symgait.floquet.montecarlo import simulate, true_multipliers
 
+    _check_boot(n_boot, level, kind)
     truth = float(np.max(np.abs(true_multipliers(J))))
     X = simulate(J, M, datasets, noise=noise, start="stationary", seed=[seed, 1])
+    d = X.shape[-1]
+    chunk = max(1, int(4e6 // (n_boot * M * d)))
     hits = 0
-    for r in range(datasets):
-        ci = bootstrap_intervals(X[r], method, n_boot=n_boot, level=level, kind=kind,
-                                 known_mean=known_mean, seed=seed * 100_003 + r)
-        hits += ci["max_abs"][0] <= truth <= ci["max_abs"][1]
+    for s in range(0, datasets, chunk):
+        rows = range(s, min(s + chunk, datasets))
+        lo, hi = interval_batch(X[s:s + len(rows)], method, int(n_boot),
+                                [seed * 100_003 + r for r in rows], level=level,
+                                known_mean=known_mean, correction="thesis", kind=kind)
+        hits += int(np.sum((lo[:, -1] <= truth) & (truth <= hi[:, -1])))
     return hits / datasets

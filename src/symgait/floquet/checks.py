@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from symgait.floquet.tables import J_2D
+from symgait.floquet.printed import J_2D
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "floquet"
@@ -28,8 +28,11 @@ def _num(expr, **vals) -> float:
 
     from symgait.floquet import bias as B
 
-    syms = {"lam": B.lam, "M": B.M, "n": B.n, "N": B.N, "sigma": B.sigma}
-    return float(sp.N(expr.subs({syms[k]: v for k, v in vals.items()})))
+    syms = {"lam": B.lam, "M": B.M, "n": B.n, "N": B.N, "sigma": B.sigma, "rho": B.rho,
+            "q": B.q}
+    at = {syms[k]: sp.Integer(v) if isinstance(v, int) else sp.Float(v, 30)
+          for k, v in vals.items()}
+    return float(sp.N(expr.xreplace(at)))
 
 
 def _mc(lamb: float, M: int, stat, *, start: str = "stationary", reps: int = REPS,
@@ -133,34 +136,65 @@ def what_s11_s16_are() -> list[CheckResult]:
     return out
 
 
+def control_variate_1d(X: np.ndarray, lamb: float) -> np.ndarray:
+    """``U / (N gamma_0)``, ``U = sum x_i delta_{i+1}``: mean exactly zero, and the leading term
+    of every estimator's error (stationary start), so subtracting it leaves the mean unchanged
+    and removes most of the Monte Carlo variance."""
+    x = X[..., 0]
+    U = (x[:, :-1] * (x[:, 1:] - lamb * x[:, :-1])).sum(axis=1)
+    return U * (1 - lamb ** 2) / (x.shape[1] - 1)
+
+
+def control_variate(X: np.ndarray, J: np.ndarray, G: np.ndarray) -> np.ndarray:
+    """Matrix control variate ``(sum Delta_{k+1} X_k^T) Gamma_0^{-1} / N``, ``(reps, d, d)``.
+
+    The 2-D analogue of :func:`control_variate_1d`: the leading term of ``J_hat - J``.
+    """
+    from symgait.floquet.montecarlo import times_transpose
+    from symgait.floquet.var_bias import stationary_covariance
+
+    P = X[:, :-1]
+    D = X[:, 1:] - times_transpose(P, J)
+    U = np.swapaxes(D, -1, -2) @ P
+    return U @ np.linalg.inv(stationary_covariance(J, G)) / (X.shape[1] - 1)
+
+
+#: replications of the 1-D control-variate checks (M = 400): the variance left after the control
+#: variate is 6-85x smaller than the raw one, so the standard errors are about half those of the
+#: former 1e5 raw replications at M = 200 for the same work, and the O(N^-2) remainder is 4x
+#: smaller (at M = 200 it is about 17/N^2 for lambda = 0.8 with the mean removed)
+CV_REPS = 15_000
+
+
 @check(MODEL)
 def first_order_biases() -> list[CheckResult]:
-    """Derived first-order biases against Monte Carlo at 1e5 replications (stationary start)."""
+    """Derived first-order biases against Monte Carlo (stationary start, control variate)."""
     from symgait.floquet.estimators import burg, least_squares, yule_walker
+    from symgait.floquet.montecarlo import chunked_mean, simulate
 
     ds = _ds()
     out = []
-    M = 200
+    M = 400
     cases = [
         ("yw_known_mean", "D.yw_bias_first_order", lambda x: yule_walker(x, known_mean=True)),
         ("burg_known_mean", "D.yw_bias_first_order", lambda x: burg(x, known_mean=True)),
         ("ls_mean_removed", "D.ls_bias_first_order", lambda x: least_squares(x)),
         ("yw_mean_removed", "D.ls_bias_first_order", lambda x: yule_walker(x)),
     ]
-    from symgait.floquet.montecarlo import chunked_mean, simulate
-
     for s, lamb in enumerate((0.2, 0.5, 0.8)):
         def draw(rng, k, lamb=lamb):
             X = simulate(lamb, M, k, start="stationary", rng=rng)
-            return np.stack([est(X)[:, 0, 0] for _, _, est in cases], axis=1)
+            cv = control_variate_1d(X, lamb)
+            return np.stack([est(X)[:, 0, 0] - cv for _, _, est in cases], axis=1)
 
-        m, se = chunked_mean(draw, REPS, seed=10 + s)
+        m, se = chunked_mean(draw, CV_REPS, seed=10 + s)
         for q, (name, eq, _) in enumerate(cases):
             cf = _num(ds.expr(K + eq), lam=lamb, M=M)
             # allowance for the O(N^-2) remainder: 6/N^2
             err = max(abs(m[q] - lamb - cf) - 6.0 / (M - 1) ** 2, 0.0) / se[q]
             out.append(CheckResult(f"floquet.bias.{name}.l{lamb}", MODEL,
-                                   f"first-order bias vs simulated, lambda={lamb}, M={M} "
+                                   f"first-order bias vs simulated, lambda={lamb}, M={M}, "
+                                   f"{CV_REPS} replications with a control variate "
                                    "(error in SE beyond 6/N^2)", cf, m[q] - lamb, err, 4.0))
     return out
 
@@ -191,8 +225,13 @@ def corrected_estimators() -> list[CheckResult]:
 
 @check(MODEL)
 def vector_bias() -> list[CheckResult]:
-    """Nicholls-Pope first-order VAR bias with dlyap's Gamma_0 against 2-D Monte Carlo."""
-    from symgait.floquet import bias as B
+    """VAR(1) first-order biases (matrix, eigenvalue moduli, eigenvector angles) vs 2-D Monte Carlo.
+
+    One simulation of (3.15) at M = 400 (stationary start, control variate)
+    feeds the Nicholls-Pope matrix bias (with dlyap's Gamma_0) and the
+    delta-method biases of the moduli and eigenvector directions.
+    """
+    from symgait.floquet.eigvec import eigen_first_order, eigen_quantities, wrap_angle
     from symgait.floquet.estimators import least_squares, yule_walker
     from symgait.floquet.montecarlo import chunked_mean, simulate
     from symgait.floquet.var_bias import (
@@ -210,35 +249,77 @@ def vector_bias() -> list[CheckResult]:
                            "Gamma_0 by Kronecker solve vs python-control dlyap (3.15), max rel",
                            float(g_k[0, 0]), float(g_ref[0, 0]),
                            float(np.abs(g_k - g_ref).max() / np.abs(g_ref).max()), 1e-12))
-    M = 200
+    M, reps = 400, 12_000
+    N = M - 1
     cases = (("known_mean", True, lambda x: yule_walker(x, known_mean=True)),
              ("mean_removed", False, least_squares))
+    delta = {known: eigen_first_order(J, G, N, known_mean=known) for _, known, _ in cases}
+    truth = eigen_quantities(J)
 
     def draw(rng, k):
-        # one set of series for both estimators (as the 1-D checks do)
+        # one set of series for both estimators and all quantities
         X = simulate(J, M, k, cov=G, start="stationary", rng=rng)
-        return np.concatenate([est(X).reshape(k, 4) for _, _, est in cases], axis=1)
+        cv = control_variate(X, J, G)
+        cols = []
+        for _, known, est in cases:
+            Jh = est(X)
+            e = eigen_quantities(Jh) - truth
+            e[:, :2] = wrap_angle(e[:, :2])
+            cols += [(Jh - J - cv).reshape(k, 4), e - cv.reshape(k, 4) @ delta[known].gradient]
+        return np.concatenate(cols, axis=1)
 
-    m_all, se_all = chunked_mean(draw, REPS, chunk=5000, seed=31)
+    m_all, se_all = chunked_mean(draw, reps, chunk=5000, seed=31)
     for q, (name, known, _) in enumerate(cases):
-        m, se = m_all[4 * q:4 * q + 4], se_all[4 * q:4 * q + 4]
-        cf = first_order_bias(J, G, M - 1, known_mean=known).ravel()
-        err = float(np.max(np.maximum(np.abs(m - J.ravel() - cf) - 30.0 / (M - 1) ** 2, 0) / se))
+        m, se = m_all[8 * q:8 * q + 4], se_all[8 * q:8 * q + 4]
+        cf = first_order_bias(J, G, N, known_mean=known).ravel()
+        err = float(np.max(np.maximum(np.abs(m - cf) - 30.0 / N ** 2, 0) / se))
         out.append(CheckResult(f"floquet.var.first_order_{name}", MODEL,
-                               f"VAR(1) first-order bias matrix (3.15), M={M}, vs simulated, max "
-                               "over entries (error in SE beyond 30/N^2)", float(cf[3]),
-                               float(m[3] - J[1, 1]), err, 4.0))
+                               f"VAR(1) first-order bias matrix (3.15), M={M}, {reps} "
+                               "replications with a control variate, max over entries (error "
+                               "in SE beyond 30/N^2)", float(cf[3]), float(m[3]), err, 4.0))
+        m, se = m_all[8 * q + 4:8 * q + 8], se_all[8 * q + 4:8 * q + 8]
+        pred = delta[known].bias
+        # the O(N^-2) remainder: 25/N of the first-order term (measured 10-25/N at M = 200-800)
+        err = float(np.max(np.maximum(np.abs(m - pred) - 25.0 * np.abs(pred) / N, 0) / se))
+        out.append(CheckResult(f"floquet.eigvec.first_order_{name}", MODEL,
+                               "delta-method first-order bias of the eigenvector angles and "
+                               f"moduli of (3.15), M={M}, vs simulated, max over the four "
+                               "(error in SE beyond 25/N of the prediction)",
+                               float(pred[0]), float(m[0]), err, 4.0))
     ds = _ds()
     err = 0.0
     for lamb in (-0.7, 0.1, 0.55, 0.9):
         for known, eq in ((True, "D.yw_bias_first_order"), (False, "D.ls_bias_first_order")):
             v = first_order_bias(np.array([[lamb]]), np.array([[1.0]]), 19, known_mean=known)
-            err = max(err, abs(float(v[0, 0]) - float(ds.expr(K + eq).subs(
-                {B.lam: lamb, B.M: 20}).evalf())))
+            err = max(err, abs(float(v[0, 0]) - _num(ds.expr(K + eq), lam=lamb, M=20)))
     out.append(CheckResult("floquet.var.reduces_to_1d", MODEL,
                            "matrix first-order bias with d = 1 vs the SymPy-derived 1-D forms",
                            "matrix", "sympy", err, 1e-12))
+    out.append(_eigen_derivatives(ds, J))
     return out
+
+
+def _eigen_derivatives(ds, J: np.ndarray) -> CheckResult:
+    """Finite-difference gradient/Hessian of the angles vs SymPy's of D.eigvec_angle_*."""
+    import sympy as sp
+
+    from symgait.floquet.eigvec import derivatives, direction_angles
+
+    grad, hess = derivatives(lambda A: np.radians(direction_angles(A)), J)
+    err = 0.0
+    for col, tag in ((0, "plus"), (1, "minus")):    # 0.856 is the + root, 0.194 the - root
+        expr = ds.expr(K + f"D.eigvec_angle_{tag}")
+        syms = sorted(expr.free_symbols, key=lambda v: v.name)       # J_11, J_12, J_21, J_22
+        f = sp.lambdify(syms, [sp.diff(expr, a) for a in syms]
+                        + [sp.diff(expr, a, b) for a in syms for b in syms], "math")
+        vals = np.array(f(*J.ravel()))
+        g, H = vals[:4], vals[4:].reshape(4, 4)
+        err = max(err, float(np.abs(g - grad[:, col]).max() / np.abs(g).max()),
+                  float(np.abs(H - hess[:, :, col]).max() / np.abs(H).max()))
+    return CheckResult("floquet.eigvec.derivatives", MODEL,
+                       "eigenvector-angle gradient and Hessian at (3.15): central differences "
+                       "(used by the delta method) vs SymPy derivatives of D.eigvec_angle_*, "
+                       "max relative", "sympy", "differences", err, 1e-5)
 
 
 @check(MODEL)
@@ -282,6 +363,93 @@ def moduli_and_vaah_edge_cases() -> list[CheckResult]:
                            "VAAH at Jordan blocks (Riesz cluster projectors): J + tI, continuity "
                            "at a 1e-6 split, eigenvalues w + t and commuting with J (3x3), max",
                            "cluster", "exact", max(e1, e2, e3, e4), 1e-5))
+    return out
+
+
+@check(MODEL)
+def noise_level() -> list[CheckResult]:
+    """Section 4.2 on the linear maps: the level does not matter, the shape of the noise does."""
+    from symgait.floquet.eigvec import eigen_first_order
+    from symgait.floquet.estimators import yule_walker
+    from symgait.floquet.montecarlo import chunked_mean, simulate
+    from symgait.floquet.noise_level import level_study, scale_invariance
+
+    out = [CheckResult("floquet.noise_level.scale_invariance", MODEL,
+                       "section 4.2: every estimate of every method (1-D lambda = 0.2, 0.4, 0.8 "
+                       "and (3.15)) from the same draws at noise variances 0.01, 2, 4, 100, max "
+                       "abs change", 0.0, "simulated", scale_invariance(), 1e-10)]
+    rows = level_study(Ms=(10, 30), reps=1000, seed=4242)
+    worst = max(rows, key=lambda r: abs(r.z))
+    out.append(CheckResult("floquet.noise_level.variances_2_and_4", MODEL,
+                           "section 4.2 design (variance 2 vs 4, normal, 1000 replications, "
+                           "M = 10, 30, independent streams): largest bias difference of any "
+                           f"method and multiplier in SE of the difference ({worst.system}, "
+                           f"{worst.method}, M = {worst.M})", 0.0, worst.z, abs(worst.z), 4.0))
+    # the shape of G matters: first-order bias of the moduli under G = diag(9, 1)
+    J, G, M, reps = np.array(J_2D), np.diag([9.0, 1.0]), 400, 8_000
+    N = M - 1
+    pred = eigen_first_order(J, G, N, known_mean=True)
+    ref = eigen_first_order(J, 4 * np.eye(2), N, known_mean=True)
+    truth = np.abs(np.linalg.eigvals(J))[::-1]           # decreasing: 0.856, 0.194
+
+    def draw(rng, k):
+        X = simulate(J, M, k, cov=G, start="stationary", rng=rng)
+        w = np.sort(np.abs(np.linalg.eigvals(yule_walker(X, known_mean=True))), axis=-1)[:, ::-1]
+        return w - truth - control_variate(X, J, G).reshape(k, 4) @ pred.gradient[:, 2:]
+
+    m, se = chunked_mean(draw, reps, chunk=5000, seed=77)
+    err = float(np.max(np.maximum(np.abs(m - pred.bias[2:]) - 25 * np.abs(pred.bias[2:]) / N,
+                                  0) / se))
+    out.append(CheckResult("floquet.noise_level.shape", MODEL,
+                           f"bias of |lambda_2| of (3.15) under G = diag(9, 1): first order "
+                           f"{pred.bias[3]:.2e} (with G = 4 I: {ref.bias[3]:.2e}) vs simulated, "
+                           f"both moduli, M = {M}, {reps} replications with a control variate "
+                           "(error in SE beyond 25/N of the prediction)",
+                           float(pred.bias[3]), float(m[1]), err, 4.0))
+    return out
+
+
+@check(MODEL)
+def coloured_noise() -> list[CheckResult]:
+    """Section 4.3: probability limits under AR(1) process and measurement noise vs simulation."""
+    from symgait.floquet.coloured import plim, simulate_coloured
+    from symgait.floquet.estimators import burg, least_squares, yule_walker
+
+    ds = _ds()
+    out = []
+    err = 0.0
+    for lamb, rho, q in ((0.5, 0.5, 1.0), (-0.3, 0.7, 0.5), (0.9, -0.4, 2.0)):
+        for kind, eq in (("process", "D.plim_coloured_process"),
+                         ("measurement", "D.plim_coloured_measurement")):
+            num = plim(lamb, 1.0, rho=rho, kind=kind, ratio=q)[0, 0]
+            err = max(err, abs(num - _num(ds.expr(K + eq), lam=lamb, rho=rho, q=q)))
+    out.append(CheckResult("floquet.coloured.plim_1d_sympy", MODEL,
+                           "probability limit by the augmented Lyapunov equation (d = 1) vs the "
+                           "SymPy-derived D.plim_coloured_process/measurement, 3 parameter sets, "
+                           "max abs", "lyapunov", "sympy", err, 1e-12))
+    M = 10_000
+    ests = (("yw", lambda X: yule_walker(X, known_mean=True)),
+            ("burg", lambda X: burg(X, known_mean=True)), ("ls", least_squares))
+    cases = ((0.5, 1.0, 0.5, "process", 1.0, 200), (0.8, 1.0, 0.6, "measurement", 0.5, 200),
+             (np.array(J_2D), 4.0, 0.4, "process", 1.0, 60),
+             (np.array(J_2D), 4.0, -0.5, "measurement", 0.5, 60))
+    for s, (J, cov, rho, kind, ratio, reps) in enumerate(cases):
+        Y = simulate_coloured(J, M, reps, rho=rho, kind=kind, ratio=ratio, cov=cov, seed=[90, s])
+        P = plim(J, cov, rho=rho, kind=kind, ratio=ratio)
+        worst = 0.0
+        for _, est in ests:
+            E = est(Y)
+            m, se = E.mean(axis=0), E.std(axis=0, ddof=1) / np.sqrt(reps)
+            # allowance for the finite-sample bias, about (1 + 3 |plim|)/M <= 4/M: 5/M
+            worst = max(worst, float(np.max(np.maximum(np.abs(m - P) - 5.0 / M, 0) / se)))
+        dim = "1-D" if np.ndim(J) == 0 else "2-D (3.15)"
+        shift = float(np.max(np.abs(P - np.atleast_2d(J))))
+        out.append(CheckResult(f"floquet.coloured.plim_{kind}_{'1d' if np.ndim(J) == 0 else '2d'}",
+                               MODEL,
+                               f"{dim} {kind} AR(1) noise rho = {rho}: YW, Burg, LS at M = {M} "
+                               f"({reps} series) vs the probability limit (shift from J "
+                               f"{shift:.3f}), max over estimators and entries (error in SE "
+                               "beyond 5/M)", float(np.ravel(P)[0]), "simulated", worst, 4.0))
     return out
 
 

@@ -10,7 +10,8 @@ from __future__ import annotations
 import sympy as sp
 
 from symgait.floquet import bias as B
-from symgait.floquet.printed import M_SCALAR, M_VECTOR, lam_burg, lam_yw, printed_forms
+from symgait.floquet.bias import lam_burg, lam_yw
+from symgait.floquet.printed import M_SCALAR, M_VECTOR, printed_forms
 from symgait.symbolic.derivation import DerivationSet
 from symgait.symbolic.equation import Equation
 
@@ -195,6 +196,9 @@ def derive() -> DerivationSet:
                         "python-control dlyap)", assumptions=("all |lambda_k| < 1",),
                         derived_from=(K + "2.8",)))
 
+    eqs += _coloured_equations()
+    eqs += _eigen_equations()
+
     # ---- (3.15)/(3.16)
     J2 = sp.Matrix([[sp.Rational(1, 5), sp.Rational(1, 100)], [sp.Rational(2, 5),
                                                                sp.Rational(17, 20)]])
@@ -212,3 +216,69 @@ def derive() -> DerivationSet:
         "Cov(U,B)/E[B]^2 + O(N^-2).  Equations labelled `D.` are ours.")
     return DerivationSet("floquet", "Floquet multipliers from noisy stride data",
                          eqs, printed=printed_forms(), notes=notes)
+
+
+def _coloured_equations() -> list[Equation]:
+    """Section 4.3: probability limits under AR(1) process or measurement noise."""
+    lam, rho, q, sigma = B.lam, B.rho, B.q, B.sigma
+    out = []
+    proc = B.plim_process_ar1()
+    # independent route: x is AR(2) with roots lambda, rho; r1 = phi1 / (1 - phi2)
+    phi1, phi2 = lam + rho, -lam * rho
+    _same(proc, phi1 / (1 - phi2), "process AR(1) plim vs AR(2) Yule-Walker equations")
+    out.append(Equation(
+        K + "D.plim_coloured_process", "plim_coloured_process", proc,
+        "probability limit of (3.1), (3.3), (S1), (3.7) when the noise added each cycle is "
+        "AR(1), u_{k+1} = rho u_k + e_{k+1}: the lag-one autocorrelation of an AR(2) with roots "
+        "lambda and rho, not lambda (the adjustment of (3.7) is O(1/M) and cannot remove it)",
+        lhs=r"\operatorname{plim} \hat{\lambda}",
+        assumptions=("|lambda| < 1, |rho| < 1", "stationary", "e independent, zero mean",
+                     "checked against the AR(2) Yule-Walker equations"),
+        derived_from=(K + "2.6",)))
+    meas = B.plim_measurement_ar1()
+    gx, gv = sigma ** 2 / (1 - lam ** 2), q * sigma ** 2 / (1 - rho ** 2)
+    _same(meas, (lam * gx + rho * gv) / (gx + gv), "measurement AR(1) plim vs direct moments")
+    out.append(Equation(
+        K + "D.plim_coloured_measurement", "plim_coloured_measurement", meas,
+        "probability limit of (3.1), (3.3), (S1), (3.7) when AR(1) measurement noise v "
+        "(v_{k+1} = rho v_k + w, Var w = q sigma^2, sigma^2 = Var delta) is added to the "
+        "strides: (lambda gamma_x + rho gamma_v)/(gamma_x + gamma_v); rho = 0 is the classical "
+        "attenuation lambda gamma_x/(gamma_x + gamma_v)",
+        lhs=r"\operatorname{plim} \hat{\lambda}",
+        assumptions=("|lambda| < 1, |rho| < 1", "stationary", "v independent of delta",
+                     "checked against the direct moment ratio"),
+        derived_from=(K + "2.6",)))
+    return out
+
+
+def _eigen_equations() -> list[Equation]:
+    """Section 5.2: eigenvalues and eigenvector directions of a 2 x 2 Jacobian."""
+    out = []
+    for sign, tag in ((1, "plus"), (-1, "minus")):
+        ev, angle, (a, b, c, d) = B.eigen_2x2(sign)
+        J = sp.Matrix([[a, b], [c, d]])
+        v = sp.Matrix([b, ev - a])
+        _same(J * v, ev * v, f"eigenvector of the {tag} root")
+        out.append(Equation(
+            K + f"D.eigvec_angle_{tag}", f"eigvec_angle_{tag}", angle,
+            f"direction angle of the eigenvector (b, lambda - a) of J = [[a, b], [c, d]] for the "
+            f"{'+' if sign > 0 else '-'} root (modulo pi); its gradient and Hessian give the "
+            "first-order (delta-method) bias of the estimated direction",
+            lhs=r"\theta_" + ("+" if sign > 0 else "-"),
+            assumptions=("real distinct eigenvalues", "J_12 != 0", "checked: J v = lambda v"),
+            derived_from=(K + "3.2",)))
+    G, Gam = (sp.MatrixSymbol(s_, 4, 4) for s_ in ("H_f", "Sigma"))
+    grad = sp.MatrixSymbol("g_f", 4, 1)
+    bvec = sp.MatrixSymbol("b", 4, 1)
+    Nn = B.N
+    out.append(Equation(
+        K + "D.delta_method_bias", "delta_method_bias",
+        (sp.Trace(sp.MatMul(grad.T, bvec)) + sp.Trace(sp.MatMul(G, Gam)) / 2) / Nn,
+        "first-order bias of a smooth function f(J_hat) (an eigenvalue modulus or eigenvector "
+        "angle) with gradient g_f and Hessian H_f: b = N (E J_hat - J) is the Nicholls-Pope "
+        "bias matrix and Sigma = G kron "
+        "Gamma_0^{-1} the asymptotic covariance of N^{1/2} vec(J_hat) (row-major vec)",
+        lhs=r"E f(\hat J) - f(J)",
+        assumptions=("|lambda_k| < 1", "f twice differentiable at J", "error O(N^-2)"),
+        derived_from=(K + "D.lyapunov",)))
+    return out

@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from symgait.floquet import bias as B
-from symgait.floquet.printed import M_SCALAR, M_VECTOR, SEED, lam_burg, lam_yw
-from symgait.floquet.tables import J_2D
+from symgait.floquet.bias import lam_burg, lam_yw
+from symgait.floquet.printed import J_2D, M_SCALAR, M_VECTOR, SEED
 from symgait.symbolic.derivation import DerivationSet
 from symgait.symbolic.errata import Erratum, compare_printed
 

@@ -69,8 +69,13 @@ def as_series(x: np.ndarray) -> np.ndarray:
     return a
 
 
+def stride_mean(X: np.ndarray) -> np.ndarray:
+    """Mean over the stride axis of ``(..., M, d)``, keeping it (einsum: faster than ``mean``)."""
+    return np.einsum("...md->...d", X)[..., None, :] / X.shape[-2]
+
+
 def _center(X: np.ndarray, known_mean: bool) -> np.ndarray:
-    return X if known_mean else X - X.mean(axis=-2, keepdims=True)
+    return X if known_mean else X - stride_mean(X)
 
 
 def _outer_sum(A: np.ndarray, B: np.ndarray) -> np.ndarray:
@@ -138,8 +143,8 @@ def least_squares(x: np.ndarray, *, known_mean: bool = False) -> np.ndarray:
     X = as_series(x)
     if known_mean:
         return yule_walker(X, known_mean=True)
-    P = X[..., :-1, :] - X[..., :-1, :].mean(axis=-2, keepdims=True)
-    Y = X[..., 1:, :] - X[..., 1:, :].mean(axis=-2, keepdims=True)
+    P = X[..., :-1, :] - stride_mean(X[..., :-1, :])
+    Y = X[..., 1:, :] - stride_mean(X[..., 1:, :])
     return _right_divide(_outer_sum(Y, P), _outer_sum(P, P))
 
 
@@ -369,13 +374,16 @@ def vaah(x: np.ndarray, *, known_mean: bool = False, correction: str = "thesis")
 
 def _first_order_matrix(X: np.ndarray, known_mean: bool) -> np.ndarray:
     """``J_YW`` minus the first-order VAR bias evaluated at (stabilised) ``J_Burg``."""
-    from symgait.floquet.var_bias import first_order_bias, residual_covariance, shrink_to_stable
+    from symgait.floquet.var_bias import first_order_bias, shrink_to_stable
 
-    Z = _center(X, known_mean)
-    Jy = yule_walker(Z, known_mean=True)
-    Jb = shrink_to_stable(burg(Z, known_mean=True))
-    G = residual_covariance(Z, Jy)
-    return Jy - first_order_bias(Jb, G, X.shape[-2] - 1, known_mean=known_mean)
+    C1, Sf, Sb, _ = moments(X, known_mean)
+    Jy = _right_divide(C1, Sf)
+    Jb = shrink_to_stable(_right_divide(C1, 0.5 * (Sf + Sb)))
+    N = X.shape[-2] - 1
+    # residual covariance of the YW fit from the moments: sum e e^T = S_b - J_YW C1^T
+    G = (Sb - Jy @ np.swapaxes(C1, -1, -2)) / N
+    G = 0.5 * (G + np.swapaxes(G, -1, -2))
+    return Jy - first_order_bias(Jb, G, N, known_mean=known_mean)
 
 
 def _right_divide_general(D: np.ndarray, V: np.ndarray) -> np.ndarray:

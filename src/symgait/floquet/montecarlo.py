@@ -13,9 +13,11 @@ covariance ``cov`` and independent standardised components drawn from
     (the thesis does not give the shape; skewness 6.2).
 
 ``start="zero"`` starts at ``X_1 = Delta_1`` (the thesis's appendix,
-(S9)); ``start="stationary"`` runs the map for a burn-in long enough that
-``rho(J)^burn < 1e-12`` first.  All the estimators are invariant to the
-scale of the data, so the noise level does not change any bias.
+(S9)); ``start="stationary"`` starts in the stationary law: drawn exactly
+from ``N(0, Gamma_0)`` (``Gamma_0 = J Gamma_0 J^T + cov``) for normal noise,
+after a burn-in long enough that ``rho(J)^burn < 1e-12`` for the others.
+All the estimators are invariant to the scale of the data, so the noise
+level does not change any bias.
 
 Examples
 --------
@@ -105,24 +107,61 @@ def simulate(J: float | Sequence, M: int, reps: int, *, noise: str = "normal",
     except np.linalg.LinAlgError:
         raise InputError("cov", cov, "must be a symmetric positive definite matrix") from None
     rng = rng if rng is not None else np.random.default_rng(seed)
+    exact = start == "stationary" and noise == "normal"
     burn = 0
     if start == "stationary":
         rho = float(np.max(np.abs(np.linalg.eigvals(Jm))))
         if rho >= 1:
             raise InputError("start", start, "needs a stable map (all |multipliers| < 1)")
-        burn = min(5000, int(math.ceil(math.log(1e-12) / math.log(max(rho, 1e-3)))))
-    Z = standard_noise(noise, (reps, M + burn, d), rng) @ L.T
-    if d == 1:
+        if not exact:
+            burn = min(5000, int(math.ceil(math.log(1e-12) / math.log(max(rho, 1e-3)))))
+    Z = standard_noise(noise, (reps, M + burn, d), rng)
+    first = None
+    if exact:
+        # Gaussian VAR(1): the stationary law is N(0, Gamma_0), drawn exactly (no burn-in)
+        from symgait.floquet.var_bias import stationary_covariance_batch
+
+        first = times_transpose(Z[:, 0], np.linalg.cholesky(stationary_covariance_batch(Jm, C)))
+    Z = scale_noise(Z, L)
+    if first is not None:
+        Z[:, 0] = first
+    return recursion(Jm, Z)[:, burn:]
+
+
+def times_transpose(X: np.ndarray, A: np.ndarray) -> np.ndarray:
+    """``X @ A.T`` for stacked rows ``X`` (``(..., d)``) and one small ``A`` (``(d, d)``).
+
+    By ``einsum``: a BLAS product of a tall, two-column matrix is up to 50x
+    slower when its threads compete for busy cores.
+    """
+    return np.einsum("...j,ij->...i", X, A)
+
+
+def scale_noise(Z: np.ndarray, L: np.ndarray) -> np.ndarray:
+    """``Z @ L.T`` for standardised draws ``Z`` (in place and elementwise for diagonal ``L``)."""
+    if np.count_nonzero(L - np.diag(np.diag(L))) == 0:
+        Z *= np.diag(L)
+        return Z
+    return times_transpose(Z, L)
+
+
+def recursion(J: np.ndarray, Z: np.ndarray) -> np.ndarray:
+    """``X_1 = Z_1``, ``X_{k+1} = J X_k + Z_{k+1}`` along axis 1 of ``(reps, T, d)``."""
+    if J.shape[0] == 1:
         from scipy.signal import lfilter
 
-        X = lfilter([1.0], [1.0, -Jm[0, 0]], Z[..., 0], axis=1)[..., None]
-        return X[:, burn:]
-    X = np.empty((reps, M + burn, d))
-    X[:, 0] = Z[:, 0]
-    JT = Jm.T
-    for k in range(1, M + burn):
-        X[:, k] = X[:, k - 1] @ JT + Z[:, k]
-    return X[:, burn:]
+        return lfilter([1.0], [1.0, -J[0, 0]], Z[..., 0], axis=1)[..., None]
+    Zt = np.ascontiguousarray(Z.transpose(1, 0, 2))     # time-major: contiguous steps
+    X = np.empty_like(Zt)
+    X[0] = Zt[0]
+    d = J.shape[0]
+    for k in range(1, Zt.shape[0]):
+        prev, nxt = X[k - 1], X[k]
+        np.multiply(prev[:, :1], J[:, 0], out=nxt)
+        for j in range(1, d):
+            nxt += prev[:, j:j + 1] * J[:, j]
+        nxt += Zt[k]
+    return np.ascontiguousarray(X.transpose(1, 0, 2))
 
 
 def chunked_mean(stat, reps: int, chunk: int = 20_000, seed: int = 0) -> tuple[np.ndarray,

@@ -11,7 +11,7 @@ from pathlib import Path
 
 
 def _table_md(rows: list, table: int) -> list[str]:
-    from symgait.floquet.tables import M_GRID
+    from symgait.floquet.printed import M_GRID
 
     sel = [r for r in rows if r.table == table]
     head = "| FM | method | " + " | ".join(f"M={m}" for m in M_GRID) + " |"
@@ -33,8 +33,8 @@ def _table_md(rows: list, table: int) -> list[str]:
 def report_section(outdir: Path, full: bool) -> str:
     """Markdown for the report; figures are written into ``outdir``."""
     from symgait.floquet.figures import plot_table_estimates
+    from symgait.floquet.printed import THESIS_TABLES
     from symgait.floquet.reproduction import reproduce_tables, verdict_counts
-    from symgait.floquet.tables import THESIS_TABLES
 
     rows = reproduce_tables()
     counts = verdict_counts(rows)

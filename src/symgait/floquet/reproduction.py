@@ -36,7 +36,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 from symgait.floquet.montecarlo import NOISES, bias_study
-from symgait.floquet.tables import (
+from symgait.floquet.printed import (
     COV_2D,
     J_2D,
     LAMBDAS_1D,

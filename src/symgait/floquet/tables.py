@@ -1,14 +1,7 @@
-"""Tables 1-9 of Khazenifard (2017) as data (seed ``000_a4ab134156a9ec65.txt``).
+"""Tables 1-9 of Khazenifard (2017): the transcriptions now live in :mod:`symgait.floquet.printed`.
 
-Each printed table gives, per Floquet multiplier ("FM") and method, the bias
-``|mean(lambda_hat) - lambda|`` over 1000 replications for ``M = 10, 20, ...,
-100`` strides, multiplied by 10000.  Values are transcribed exactly as
-printed (``16.12`` and ``6.70`` in Table 6 included) and stored here
-unscaled (divided by 10000).  Table 3's caption says "uniform" but its header
-and the text say lognormal; it is stored as lognormal.  The multiplier
-``0.8631`` of Tables 4-6 is the printed (3.16); the eigenvalue of (3.15) is
-0.8561 (see the errata).  Tables 7-9 (the five-link walker) are transcribed
-for completeness; the walker itself is not part of this package.
+Kept so that ``symgait.floquet.tables.THESIS_TABLES`` and the other names keep
+working; new code imports from :mod:`symgait.floquet.printed`.
 
 Examples
 --------
@@ -19,86 +12,16 @@ Examples
 
 from __future__ import annotations
 
-M_GRID: tuple[int, ...] = (10, 20, 30, 40, 50, 60, 70, 80, 90, 100)
-SCALE = 1e-4
+from symgait.floquet.printed import (
+    COV_2D,
+    J_2D,
+    LAMBDAS_1D,
+    M_GRID,
+    PRINTED_MODULI_2D,
+    REPLICATIONS,
+    SCALE,
+    THESIS_TABLES,
+)
 
-
-def _t(*vals: float) -> list[float]:
-    return [round(v * SCALE, 10) for v in vals]
-
-
-#: ``{table number: {"noise", "dimension", "system", "rows": {(FM, method): [10 values]}}}``
-THESIS_TABLES: dict[int, dict] = {
-    1: {"noise": "normal", "dimension": 1, "system": "ar1", "rows": {
-        (0.2, "yw"): _t(517.6, 508.1, 432.3, 390.8, 331.5, 231.4, 122.8, 81.9, 31.2, 19.5),
-        (0.2, "burg"): _t(515.8, 522.4, 428.4, 414.1, 319.2, 215.1, 112.7, 68.5, 52.6, 15.2),
-        (0.2, "ahn"): _t(26.5, 22.1, 16.8, 13.2, 11.2, 7.7, 4.7, 4.2, 3.5, 2.7),
-    }},
-    2: {"noise": "uniform", "dimension": 1, "system": "ar1", "rows": {
-        (0.2, "yw"): _t(539.7, 521.1, 437.4, 425.8, 337.5, 235.1, 129.7, 89.5, 39.7, 29.5),
-        (0.2, "burg"): _t(525.8, 521.4, 429.4, 424.1, 329.2, 225.1, 111.7, 65.5, 39.6, 29.2),
-        (0.2, "ahn"): _t(24.5, 20.1, 14.8, 12.2, 10.2, 8.1, 6.4, 4.1, 3.4, 2.3),
-    }},
-    3: {"noise": "lognormal", "dimension": 1, "system": "ar1", "rows": {
-        (0.2, "yw"): _t(547.7, 519.1, 434.1, 429.7, 338.5, 232.4, 122.7, 87.5, 31.7, 20.5),
-        (0.2, "burg"): _t(527.8, 515.4, 420.4, 382.1, 321.2, 228.1, 119.7, 69.5, 49.6, 19.2),
-        (0.2, "ahn"): _t(26.5, 22.1, 19.8, 12.8, 11.2, 9.9, 6.7, 3.2, 2.8, 2.1),
-    }},
-    4: {"noise": "normal", "dimension": 2, "system": "var2", "rows": {
-        (0.1939, "yw"): _t(527.7, 509.1, 439.4, 429.8, 339.5, 239.4, 129.7, 89.5, 39.7, 29.5),
-        (0.1939, "burg"): _t(525.8, 521.4, 429.4, 424.1, 329.2, 225.1, 111.7, 65.5, 39.6, 29.2),
-        (0.1939, "vaah"): _t(24.5, 20.1, 14.8, 12.2, 10.2, 7.7, 6.7, 4.2, 3.8, 1.7),
-        (0.8631, "yw"): _t(519.3, 318.5, 316.5, 313.8, 241.7, 131.5, 121.5, 111.9, 51.1, 21.2),
-        (0.8631, "burg"): _t(517.1, 511.5, 416.7, 401.2, 231.7, 121.8, 111.1, 101.8, 21.9, 16.4),
-        (0.8631, "vaah"): _t(21.4, 16.1, 14.2, 12.5, 10.8, 6.8, 4.5, 3.6, 2.7, 1.8),
-    }},
-    5: {"noise": "uniform", "dimension": 2, "system": "var2", "rows": {
-        (0.1939, "yw"): _t(627.8, 524.7, 519.5, 514.4, 439.5, 339.4, 139.9, 85.3, 69.1, 39.2),
-        (0.1939, "burg"): _t(521.5, 419.2, 414.6, 409.9, 404.4, 323.4, 224.1, 129.9, 58.2, 19.1),
-        (0.1939, "vaah"): _t(29.2, 25.5, 19.6, 15.2, 13.2, 10.7, 9.7, 8.4, 6.2, 3.2),
-        (0.8631, "yw"): _t(519.1, 418.3, 416.5, 331.8, 221.4, 131.6, 121.1, 111.2, 61.7, 21.5),
-        (0.8631, "burg"): _t(417.6, 318.5, 316.2, 221.4, 216.2, 131.1, 123.7, 111.5, 46.1, 19.7),
-        (0.8631, "vaah"): _t(26.4, 21.2, 19.7, 17.8, 15.2, 11.3, 10.7, 8.9, 5.2, 2.8),
-    }},
-    6: {"noise": "lognormal", "dimension": 2, "system": "var2", "rows": {
-        (0.1939, "yw"): _t(627.2, 621.4, 524.6, 434.7, 430.9, 331.4, 227.2, 120.1, 89.3, 53.1),
-        (0.1939, "burg"): _t(439.1, 424.5, 359.7, 329.8, 259.4, 229.5, 189.9, 124.7, 39.7, 27.1),
-        (0.1939, "vaah"): _t(24.1, 20.7, 18.0, 16.12, 15.1, 6.70, 6.2, 5.1, 4.1, 3.7),
-        (0.8631, "yw"): _t(517.1, 511.5, 418.6, 331.8, 317.1, 131.8, 118.7, 113.6, 91.1, 63.2),
-        (0.8631, "burg"): _t(519.7, 419.9, 319.5, 213.1, 211.3, 131.4, 121.7, 111.9, 71.2, 41.0),
-        (0.8631, "vaah"): _t(31.1, 25.3, 24.1, 20.1, 18.1, 15.1, 14.1, 7.7, 6.4, 1.8),
-    }},
-    7: {"noise": "normal", "dimension": 10, "system": "walker", "rows": {
-        (0.3061, "yw"): _t(551.2, 541.8, 451.4, 443.7, 346.1, 148.3, 61.0, 51.1, 41.7, 26.9),
-        (0.3061, "burg"): _t(491.4, 481.4, 471.9, 466.2, 181.1, 131.7, 56.1, 41.0, 29.7, 11.6),
-        (0.3061, "vaah"): _t(46.1, 43.2, 40.1, 26.7, 23.5, 21.6, 16.2, 11.7, 9.7, 4.8),
-        (0.8436, "yw"): _t(556.7, 326.5, 316.1, 306.0, 295.5, 116.7, 64.4, 41.8, 31.9, 20.7),
-        (0.8436, "burg"): _t(436.0, 426.2, 419.6, 221.7, 218.2, 126.4, 121.5, 119.8, 56.5, 16.6),
-        (0.8436, "vaah"): _t(38.7, 26.5, 24.2, 21.7, 18.1, 11.7, 6.5, 4.1, 3.1, 1.9),
-    }},
-    8: {"noise": "uniform", "dimension": 10, "system": "walker", "rows": {
-        (0.3061, "yw"): _t(541.2, 534.7, 533.5, 449.9, 348.9, 247.1, 91.0, 51.1, 31.0, 26.8),
-        (0.3061, "burg"): _t(531.4, 523.5, 526.8, 443.4, 343.1, 231.6, 81.2, 43.7, 26.2, 11.4),
-        (0.3061, "vaah"): _t(48.8, 41.1, 42.1, 24.7, 25.5, 19.6, 18.4, 9.2, 6.3, 2.2),
-        (0.8436, "yw"): _t(436.1, 426.5, 326.7, 221.9, 223.1, 222.0, 212.2, 177.5, 16.2, 6.5),
-        (0.8436, "burg"): _t(336.2, 306.1, 304.5, 206.7, 201.6, 126.1, 16.1, 6.1, 4.8, 1.9),
-        (0.8436, "vaah"): _t(40.1, 24.0, 22.4, 19.7, 20.8, 9.0, 8.3, 6.5, 5.9, 3.7),
-    }},
-    9: {"noise": "lognormal", "dimension": 10, "system": "walker", "rows": {
-        (0.3061, "yw"): _t(551.1, 446.0, 343.7, 243.8, 146.9, 91.6, 51.4, 41.2, 36.1, 21.0),
-        (0.3061, "burg"): _t(546.1, 441.5, 341.1, 231.2, 131.0, 71.8, 46.4, 39.5, 21.6, 17.5),
-        (0.3061, "vaah"): _t(49.5, 40.0, 43.0, 23.1, 26.5, 18.7, 19.2, 8.7, 12.2, 2.9),
-        (0.8436, "yw"): _t(466.2, 426.5, 321.4, 218.1, 121.2, 18.7, 26.5, 18.9, 16.8, 11.0),
-        (0.8436, "burg"): _t(446.4, 418.9, 316.9, 211.5, 106.6, 103.8, 98.2, 97.1, 24.4, 8.9),
-        (0.8436, "vaah"): _t(41.5, 23.0, 27.8, 18.9, 19.4, 8.6, 7.3, 4.4, 2.3, 1.8),
-    }},
-}
-
-#: The two-dimensional map (3.15): Jacobian and noise covariance.
-J_2D: tuple[tuple[float, float], tuple[float, float]] = ((0.2, 0.01), (0.4, 0.85))
-COV_2D: tuple[tuple[float, float], tuple[float, float]] = ((4.0, 0.0), (0.0, 4.0))
-#: The moduli printed as (3.16).
-PRINTED_MODULI_2D: tuple[float, float] = (0.1939, 0.8631)
-#: The 1-D multipliers of the design (section 3.2.1); Tables 1-3 print only 0.2.
-LAMBDAS_1D: tuple[float, ...] = (0.2, 0.4, 0.8)
-REPLICATIONS = 1000
+__all__ = ["COV_2D", "J_2D", "LAMBDAS_1D", "M_GRID", "PRINTED_MODULI_2D", "REPLICATIONS",
+           "SCALE", "THESIS_TABLES"]

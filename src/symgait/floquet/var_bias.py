@@ -70,7 +70,7 @@ def first_order_bias(J: np.ndarray, G: np.ndarray, N: int | np.ndarray, *, known
 
 def residual_covariance(X: np.ndarray, J: np.ndarray) -> np.ndarray:
     """Residual covariance ``sum e e^T / N`` of stride data ``(..., M, d)`` under ``J``."""
-    E = X[..., 1:, :] - X[..., :-1, :] @ np.swapaxes(J, -1, -2)
+    E = X[..., 1:, :] - np.einsum("...nj,...ij->...ni", X[..., :-1, :], J)
     return np.einsum("...ni,...nj->...ij", E, E) / E.shape[-2]
 
 
