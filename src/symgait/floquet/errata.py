@@ -146,9 +146,9 @@ def simulation_errata(ds: DerivationSet, reps: int = 100_000) -> list[Erratum]:
 
 def table_errata() -> list[Erratum]:
     """Tables 1-6 against our seeded Monte Carlo of the same design."""
-    from symgait.floquet.reproduction import reproduce_tables, verdict_counts
+    from symgait.floquet.reproduction import stated_design, verdict_counts
 
-    rows = reproduce_tables()
+    rows = stated_design()[0]
     counts = verdict_counts(rows)
     red = [r for r in rows if r.method in ("ahn", "vaah") and r.thesis is not None]
     ex = max(red, key=lambda r: abs(r.z or 0.0))
@@ -192,6 +192,81 @@ def table_errata() -> list[Erratum]:
     ]
 
 
+def numbering_errata() -> list[Erratum]:
+    """The figure numbering and the citation of (3.2) for Burg's method."""
+    from symgait.floquet.estimators import burg, yule_walker
+    from symgait.floquet.numbering import numbering_facts
+    from symgait.floquet.printed import CROSS_REFERENCES, LIST_OF_FIGURES, THESIS_TABLES
+
+    f = numbering_facts()
+    caps = {n: c for n, c, _ in LIST_OF_FIGURES}
+    xr = {tuple(x["cited"]): x for x in f["cross_references"]}
+    out = [Erratum(
+        K + "figures.numbering", "List of figures: Figure 11 = 'Ahn' method estimation using "
+        "noise from lognormal distribution' (p. 19)",
+        "body caption of the same figure: Figure 12",
+        {"body_numbers_missing": f["body_numbers_missing"],
+         "body_numbers_repeated": f["body_numbers_repeated"],
+         "list_numbers_with_another_body_number": f["list_numbers_with_other_body_number"],
+         "list_captions_repeated": [list(p) for p in f["list_repeated_captions"]],
+         "list_without_body_caption": f["list_without_body_caption"],
+         "cross_references": {" ".join(map(str, k)): v["follows"] for k, v in xr.items()},
+         "tables_missing_from_list": f["tables_missing_from_list"]},
+        "The list of figures and the body captions number the figures differently: the body "
+        "skips 11 (the lognormal Ahn figure is captioned 12), so from there to the walking model "
+        "the body runs one ahead of the list; it repeats 27 and 30, has no 29 or 41 and "
+        "numbers the chapter-4 figures one behind (36-40 for the list's 37-41).  The list "
+        f"itself repeats the captions of Figs 18/19 ({caps[19][-48:]!r}) and 20/21, where the "
+        "sequence needs normal/second and uniform/first, and omits Table 7.  The text follows "
+        "the list ('Figure 9, 10 and 11', 'figures 12 and 13') except 'Fig. 18' for the "
+        "walking model (list 24, body 25) and 'Fig. 25, 26 and 27' for the Yule-Walker/Ahn "
+        "comparison (list 37-39, body 36-38).  Not extraction damage: the extraction keeps the "
+        "digits, and the skipped and repeated numbers and the references that fit neither "
+        "numbering are in the text.  The report and the coverage registry use the list's "
+        "numbering.", extra={"seed": SEED})]
+    # (3.2) cited for Burg: (3.2) with d = 1 is (3.1), whose denominator has no end values
+    x = np.array([1.0, 0.5, 0.3, 0.1])
+    yw, bg = float(yule_walker(x, known_mean=True)[0, 0]), float(burg(x, known_mean=True)[0, 0])
+    rows = [THESIS_TABLES[t]["rows"] for t in (1, 2, 3)]
+    same = sum(a == b for r in rows for a, b in zip(r[(0.2, "yw")], r[(0.2, "burg")],
+                                                     strict=True))
+    cite = next(c for c in CROSS_REFERENCES if "Eq. (3.2)" in c.cites)
+    out.append(Erratum(
+        K + "3.2.burg_citation", f"section {cite.section}: {cite.text!r}",
+        "the Burg estimator with x(1)^2/2 and x(M)^2/2 in the denominator is (3.3) (matrix "
+        "form (3.4))",
+        {"parameters": {"x": x.tolist()}, "printed_value": _r(yw), "derived_value": _r(bg),
+         "tables_1_3_cells_where_burg_equals_yw": same, "cells": 30},
+        "(3.2) is the matrix Yule-Walker estimate; with d = 1 it is (3.1), whose denominator "
+        "sum_{i<M} x_i^2 has no initial or final terms.  On x = (1, 0.5, 0.3, 0.1) it gives "
+        f"{yw:.4f} where the estimator the sentence describes, (3.3), gives {bg:.4f}.  The "
+        "Burg simulations of Figs 5-8 are one-dimensional and Tables 1-3 print Burg rows "
+        f"different from the Yule-Walker rows in {30 - same} of 30 cells, so they did not use "
+        "(3.2): a wrong cross reference for (3.3).", extra={"seed": SEED}))
+    return out
+
+
+def claim_errata() -> list[Erratum]:
+    """Claims of the text that our Monte Carlo of the stated design contradicts."""
+    from symgait.floquet.claims import evaluate
+    from symgait.floquet.printed import CLAIMS
+
+    verdicts = evaluate()
+    out = []
+    for c in CLAIMS:
+        v = verdicts.get(c.label)
+        if v is None or v.verdict != "differs":
+            continue
+        slug = "".join(ch if ch.isalnum() else "_" for ch in c.label.lower()).strip("_")
+        out.append(Erratum(
+            K + f"claim.{slug}", f"section {c.section}: {c.text!r}", v.finding,
+            {"figures": list(c.figures), "detail": v.detail},
+            f"Contradicted by our Monte Carlo of the stated design (1000 replications, seed "
+            f"2017; list-of-figures numbering): {v.detail}.", extra={"seed": SEED}))
+    return out
+
+
 def all_errata(ds: DerivationSet) -> list[Erratum]:
     """Every floquet erratum, formulas first."""
-    return formula_errata(ds) + simulation_errata(ds) + table_errata()
+    return (formula_errata(ds) + simulation_errata(ds) + table_errata() + numbering_errata()
+            + claim_errata())

@@ -24,6 +24,7 @@ NAME = "floquet"
 DERIVATION_MODULES = ("symgait.floquet.bias", "symgait.floquet.printed",
                       "symgait.floquet.derivation")
 CHECK_MODULES = ("symgait.floquet.checks",)
+COVERAGE_MODULE = "symgait.floquet.coverage"
 
 
 def derive() -> DerivationSet:
@@ -41,7 +42,7 @@ def errata(ds: DerivationSet) -> list[Erratum]:
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Tables 1-6 beside the thesis's with verdicts, and figures, as Markdown."""
+    """Tables 1-6 and Figures 1-23, 37-39 beside the thesis's, claims, studies, as Markdown."""
     from symgait.floquet.report import report_section as _section
 
     return _section(Path(outdir), full)

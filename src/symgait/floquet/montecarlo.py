@@ -240,12 +240,15 @@ def cell_seed(seed: int, *keys: int) -> list[int]:
 def bias_study(J: float | Sequence, Ms: Iterable[int], reps: int, methods: Sequence[str], *,
                noise: str = "normal", cov: float | Sequence | None = None,
                known_mean: bool = True, start: str = "zero", correction: str = "thesis",
-               seed: int = 0, key: int = 0, progress: bool = False) -> list[Cell]:
+               seed: int = 0, key: int = 0, progress: bool = False,
+               samples: dict | None = None) -> list[Cell]:
     """Bias, spread and RMSE of each method's multipliers against ``M``.
 
     One set of ``reps`` series per ``M`` is shared by all methods (as in the
     thesis, which reused its series for Ahn's method).  ``key`` separates
-    the random streams of different studies with the same ``seed``.
+    the random streams of different studies with the same ``seed``.  With
+    ``samples`` (a dict), the per-replication summaries ``(reps, d)`` are kept
+    in it under ``(method, M)`` (for paired comparisons of methods).
 
     Examples
     --------
@@ -269,6 +272,8 @@ def bias_study(J: float | Sequence, Ms: Iterable[int], reps: int, methods: Seque
         for method in methods:
             W = estimate_multipliers(X, method, known_mean=known_mean, correction=correction)
             E = summary_estimates(W, d)
+            if samples is not None:
+                samples[(method, int(M))] = E
             mean = E.mean(axis=0)
             sd = E.std(axis=0, ddof=1) if reps > 1 else np.zeros(d)
             for k in range(E.shape[-1]):

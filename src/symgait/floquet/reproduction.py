@@ -65,6 +65,12 @@ class TableRow:
     se: float
     rmse: float
     thesis: float | None
+    reps: int = REPLICATIONS
+
+    @property
+    def sd(self) -> float:
+        """Standard deviation of the estimates."""
+        return self.se * self.reps ** 0.5
 
     @property
     def z(self) -> float | None:
@@ -90,11 +96,14 @@ class TableRow:
 
 def reproduce_tables(reps: int = REPLICATIONS, Ms: tuple[int, ...] = M_GRID, *,
                      seed: int = SEED, known_mean: bool = True, start: str = "zero",
-                     vaah_correction: str = "thesis", progress: bool = False) -> list[TableRow]:
+                     vaah_correction: str = "thesis", progress: bool = False,
+                     samples: dict | None = None) -> list[TableRow]:
     """All cells of Tables 1-6 (all three lambdas in 1-D), vectorised over replications.
 
     The defaults are the thesis's stated design (module notes); ``known_mean``,
     ``start`` and ``vaah_correction`` (of the 2-D VAAH rows) select variants.
+    ``samples`` (a dict) receives the per-replication summaries under
+    ``(table, lambda or None, method, M)``.
     """
     from tqdm.auto import tqdm
 
@@ -103,14 +112,15 @@ def reproduce_tables(reps: int = REPLICATIONS, Ms: tuple[int, ...] = M_GRID, *,
     for t, lamb in tqdm(jobs, desc="Tables 1-6", unit="study", disable=not progress):
         spec = THESIS_TABLES[t]
         noise = spec["noise"]
+        kept: dict | None = {} if samples is not None else None
         if lamb is not None:
             cells = bias_study(lamb, Ms, reps, METHODS_1D, noise=noise, known_mean=known_mean,
-                               start=start, seed=seed, key=int(round(lamb * 10)))
+                               start=start, seed=seed, key=int(round(lamb * 10)), samples=kept)
             labels = {0: lamb}
         else:
             cells = bias_study(J_2D, Ms, reps, METHODS_2D, noise=noise, cov=COV_2D,
                                known_mean=known_mean, start=start, seed=seed, key=99,
-                               correction=vaah_correction)
+                               correction=vaah_correction, samples=kept)
             # cells are ordered by decreasing modulus: k = 0 is 0.8561 (printed 0.8631)
             labels = {0: PRINTED_MODULI_2D[1], 1: PRINTED_MODULI_2D[0]}
         for c in cells:
@@ -118,9 +128,30 @@ def reproduce_tables(reps: int = REPLICATIONS, Ms: tuple[int, ...] = M_GRID, *,
             vals = spec["rows"].get((fm, c.method))
             thesis = vals[M_GRID.index(c.M)] if vals is not None and c.M in M_GRID else None
             rows.append(TableRow(t, noise, fm, c.true, c.method, c.M, c.bias, c.se, c.rmse,
-                                 thesis))
+                                 thesis, c.reps))
+        if samples is not None and kept is not None:
+            samples.update({(t, lamb, m, M): E for (m, M), E in kept.items()})
     assert all(r.noise in NOISES for r in rows)
     return rows
+
+
+_DEFAULT: dict[str, object] = {}
+
+
+def stated_design() -> tuple[list[TableRow], dict]:
+    """Rows and per-replication samples of the stated design, computed once per process.
+
+    The report, the errata and the coverage verdicts share them.
+
+    Examples
+    --------
+    >>> rows, samples = stated_design()       # doctest: +SKIP
+    """
+    if not _DEFAULT:
+        samples: dict = {}
+        _DEFAULT["rows"] = reproduce_tables(samples=samples)
+        _DEFAULT["samples"] = samples
+    return _DEFAULT["rows"], _DEFAULT["samples"]  # type: ignore[return-value]
 
 
 def verdict_counts(rows: list[TableRow], se_factor: float = 1.0) -> dict[str, dict[str, int]]:
