@@ -24,8 +24,8 @@ def _baseline(X1: list[np.ndarray], X2: list[np.ndarray]) -> None:
 def run(quick: bool) -> list[dict]:
     from symgait.floquet.estimators import estimate_multipliers
     from symgait.floquet.montecarlo import simulate
+    from symgait.floquet.printed import J_2D, M_GRID
     from symgait.floquet.reproduction import reproduce_tables
-    from symgait.floquet.tables import J_2D, M_GRID
 
     reps = 100 if quick else 1000
     Ms = M_GRID[::3] if quick else M_GRID

@@ -160,3 +160,119 @@ def test_printed_3_14_sign_variant():
     np.testing.assert_allclose(E.ahn_hogan(x, known_mean=True, correction="printed-3.14"),
                                E.yule_walker(x, known_mean=True)
                                + (b ** 3 + b ** 61) / (29 * (1 - b ** 2)), atol=1e-12)
+
+
+# ----------------------------------------------------------------------------- new studies
+@settings(max_examples=40, deadline=None)
+@given(st.floats(-0.95, 0.95), st.floats(-0.95, 0.95), st.floats(0.05, 20.0))
+def test_coloured_plim_matches_closed_forms(lam, rho, q):
+    """The augmented-Lyapunov limit against the 1-D closed forms written out by hand."""
+    from symgait.floquet.coloured import plim
+
+    assert plim(lam, 1.0, rho=rho)[0, 0] == pytest.approx((lam + rho) / (1 + lam * rho),
+                                                          abs=1e-10)
+    gx, gv = 1 / (1 - lam ** 2), q / (1 - rho ** 2)
+    assert plim(lam, 1.0, rho=rho, kind="measurement", ratio=q)[0, 0] == pytest.approx(
+        (lam * gx + rho * gv) / (gx + gv), abs=1e-10)
+
+
+def test_coloured_process_innovations_are_white():
+    """Undo the two filters of the process model: the innovations are white with covariance G."""
+    from symgait.floquet.coloured import simulate_coloured
+
+    J, rho, G = np.array([[0.5, 0.2], [-0.1, 0.3]]), 0.6, np.array([[2.0, 0.5], [0.5, 1.0]])
+    X = simulate_coloured(J, 400, 200, rho=rho, cov=G, seed=3)
+    U = X[:, 1:] - X[:, :-1] @ J.T                     # u_{k+1}
+    E = (U[:, 1:] - rho * U[:, :-1]).reshape(-1, 2)    # e_{k+1}
+    np.testing.assert_allclose(np.cov(E.T), G, atol=0.03)
+    lag = (E[:-1] * E[1:]).mean(axis=0) / E.var(axis=0)
+    assert np.all(np.abs(lag) < 0.01)
+
+
+def test_stationary_start_has_the_lyapunov_covariance():
+    from symgait.floquet.montecarlo import simulate
+    from symgait.floquet.var_bias import stationary_covariance
+
+    J, G = np.array([[0.2, 0.01], [0.4, 0.85]]), np.array([[4.0, 1.0], [1.0, 2.0]])
+    X = simulate(J, 3, 100_000, cov=G, start="stationary", seed=8)
+    ref = stationary_covariance(J, G)                  # python-control dlyap
+    for k in range(3):
+        np.testing.assert_allclose(np.cov(X[:, k].T), ref, rtol=0.03)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 10_000), st.integers(12, 60))
+def test_vaah_keeps_the_yule_walker_eigenvectors(seed, M):
+    from symgait.floquet.eigvec import direction_angles
+
+    X = simulate([[0.2, 0.01], [0.4, 0.85]], M, 1, cov=4, seed=seed)[0]
+    a, b = direction_angles(E.yule_walker(X)), direction_angles(E.vaah(X))
+    real = np.isfinite(a)
+    np.testing.assert_allclose(a[real], b[real], atol=1e-6)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.floats(-80.0, 80.0), st.floats(0.1, 0.9), st.floats(-0.9, -0.1))
+def test_direction_angles_turn_with_a_rotation(theta, l1, l2):
+    """Rotating the eigenvectors by theta turns their directions by theta (modulo 180)."""
+    from symgait.floquet.eigvec import direction_angles, wrap_angle
+
+    c, s = np.cos(np.radians(theta)), np.sin(np.radians(theta))
+    R = np.array([[c, -s], [s, c]])
+    V = np.array([[1.0, 0.3], [0.2, 1.0]])
+    J = V @ np.diag([l1, l2]) @ np.linalg.inv(V)
+    turned = direction_angles(R @ J @ R.T)
+    np.testing.assert_allclose(wrap_angle(turned - direction_angles(J) - theta), 0, atol=1e-8)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.floats(-0.9, 0.9), st.integers(5, 500), st.booleans())
+def test_delta_method_reduces_to_the_1d_laws(lam, N, known):
+    from symgait.floquet.eigvec import delta_method_bias
+
+    d = delta_method_bias(lambda J: np.array([J[0, 0]]), np.array([[lam]]), 1.0, N,
+                          known_mean=known)
+    assert d.bias[0] == pytest.approx((-2 * lam if known else -(1 + 3 * lam)) / N, abs=1e-9)
+
+
+def test_figure_numbering_follows_the_thesis():
+    """List numbers vs body captions, as the thesis text has them (section 3.2.1 onwards)."""
+    from symgait.floquet.numbering import body_number, numbering_facts
+
+    assert [body_number(n) for n in range(1, 11)] == list(range(1, 11))
+    assert [body_number(n) for n in range(11, 25)] == list(range(12, 26))   # Fig 12 = Ahn lognormal
+    assert [body_number(n) for n in (37, 38, 39)] == [36, 37, 38]
+    f = numbering_facts()
+    assert f["body_numbers_missing"][0] == 11 and f["tables_missing_from_list"] == [7]
+
+
+def test_coverage_lists_every_linear_item_once():
+    from symgait.floquet.coverage import claim_items, figure_items, table_items
+
+    its = table_items() + figure_items() + claim_items()   # study items rest on the checks
+    names = [i.item for i in its]
+    want = [f"Table {t}" for t in range(1, 7)] + [f"Figure {n}" for n in
+                                                  (*range(1, 24), 37, 38, 39)]
+    assert all(names.count(w) == 1 for w in want)
+    assert all(i.seed == "000_a4ab134156a9ec65.txt" and i.detail for i in its)
+    assert {i.verdict for i in its} <= {"agrees", "differs", "not reproducible", "reproduced"}
+    assert not any(n.startswith("Figure") and int(n.split()[1]) in range(24, 37) for n in names)
+
+
+def test_bootstrap_batch_equals_single_series():
+    from symgait.floquet.bootstrap import bootstrap_intervals, corrected_fit, interval_batch
+
+    X = simulate([[0.2, 0.01], [0.4, 0.85]], 25, 6, cov=4, start="stationary", seed=11)
+    for kind in ("bias-corrected", "basic"):
+        lo, hi = interval_batch(X, "vaah", 60, list(range(6)), level=0.9, known_mean=False,
+                                correction="thesis", kind=kind)
+        for r in range(6):
+            ci = bootstrap_intervals(X[r], "vaah", n_boot=60, level=0.9, kind=kind, seed=r)
+            np.testing.assert_allclose([lo[r, -1], hi[r, -1]], ci["max_abs"], atol=1e-12)
+    # vectorised corrected_fit against the loop it replaces
+    for r in range(6):
+        Jy = E.yule_walker(X[r])
+        b = Jy - E.vaah(X[r], correction="first-order")
+        ref = next((Jy - dl * b for dl in np.linspace(1, 0, 101)
+                    if np.max(np.abs(np.linalg.eigvals(Jy - dl * b))) < 1), Jy)
+        np.testing.assert_allclose(corrected_fit(X[r]), ref, atol=1e-12)

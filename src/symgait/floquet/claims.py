@@ -141,8 +141,8 @@ def ahn_reduces(D: Design) -> Verdict:
         parts.append(f"lambda = {lam}: removes {100 * (1 - ahn / yw):.0f}% of |bias| summed over "
                      f"M (paired, pooled {z:.1f} SE)")
     return Verdict("agrees" if ok else "differs",
-                   "Ahn (3.7) against YW (3.1), normal noise (agrees: removes at least half of "
-                   "YW's bias at every multiplier, as Tables 1-3 print): " + "; ".join(parts)
+                   "Ahn (3.7) against YW (3.1), normal noise (criterion: at least half of YW's "
+                   "bias removed at every multiplier, as Tables 1-3 print): " + "; ".join(parts)
                    + ".  The (3.6) adjustment matches the first-order bias 2 lambda/(M-1) only "
                      "near lambda = 0.816 (erratum khazenifard2017:3.6)",
                    "Ahn's method removes most of the bias only near lambda = 0.8: " +
@@ -257,8 +257,8 @@ def ahn_sd_smaller(D: Design) -> Verdict:
                    f"{r.max():.3f}.  Ahn adds the increasing function T_M(lambda_Burg) of an "
                    "estimate that moves with YW's, so its spread is larger.  The sentence cites "
                    "Figs 25, 26 and 27 (walker figures); the comparison is in Figs 37-39",
-                   f"Ahn's SD is larger than YW's in all but {int(np.sum(r < 1))} of 90 cells "
-                   f"(ratio {r.min():.3f} to {r.max():.3f})")
+                   f"Ahn's SD is larger than YW's in {int(np.sum(r >= 1))} of 90 cells (ratio "
+                   f"{r.min():.3f} to {r.max():.3f})")
 
 
 #: claim label -> verdict function (labels of :data:`symgait.floquet.printed.CLAIMS`)

@@ -260,9 +260,10 @@ def claim_errata() -> list[Erratum]:
         slug = "".join(ch if ch.isalnum() else "_" for ch in c.label.lower()).strip("_")
         out.append(Erratum(
             K + f"claim.{slug}", f"section {c.section}: {c.text!r}", v.finding,
-            {"figures": list(c.figures), "detail": v.detail},
+            {"figures": list(c.figures), "numbers": v.detail},
             f"Contradicted by our Monte Carlo of the stated design (1000 replications, seed "
-            f"2017; list-of-figures numbering): {v.detail}.", extra={"seed": SEED}))
+            f"2017; figures in the list-of-figures numbering): {v.finding}.",
+            extra={"seed": SEED}))
     return out
 
 
