@@ -19,7 +19,8 @@ modulus of each multiplier (decreasing order) and for the largest modulus:
     reverse-percentile ``[2 t - q_hi, 2 t - q_lo]`` around ``method``'s own
     estimate, resampled from its own fit.  It under-covers: the O(1/M) bias
     of the AR estimators is carried into the interval at the biased value
-    (simulated 90% coverage 0.86 in 1-D, 0.81 for the 2-D map at M = 60).
+    (simulated 90% coverage 0.83 in 1-D at M = 30, lambda = 0.8, and 0.79 for
+    the 2-D map (3.15) at M = 30; docs/floquet.md).
 
 Simulated coverage of both is a registered check (``floquet.bootstrap.*``).
 

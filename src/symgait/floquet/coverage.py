@@ -16,39 +16,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-try:
-    from symgait.verify.coverage import CoverageItem, from_checks
-except ImportError:  # pragma: no cover - stand-in until the core registry is on main
-    @dataclass(frozen=True)
-    class CoverageItem:  # type: ignore[no-redef]
-        """One item of a thesis with its verdict (the core's interface)."""
-
-        seed: str
-        item: str
-        verdict: str
-        detail: str
-        where: str
-
-        def as_dict(self) -> dict:
-            """Plain-JSON form."""
-            return {k: getattr(self, k) for k in ("seed", "item", "verdict", "detail", "where")}
-
-    _RESULTS: dict = {}
-
-    def from_checks(check_ids):  # type: ignore[no-redef]
-        """Results of the registered floquet checks with these ids (each function run once)."""
-        from symgait.verify.checks import registered_checks, run_one
-
-        for reg in registered_checks(["floquet"], full=True):
-            if all(i in _RESULTS for i in check_ids):
-                break
-            if reg.name not in _RESULTS:
-                _RESULTS[reg.name] = True
-                _RESULTS.update({r.id: r for r in run_one(reg)})
-        return [_RESULTS[i] for i in check_ids if i in _RESULTS]
-
+from symgait.verify.coverage import CoverageItem, from_checks
 
 SEED_FILE = "000_a4ab134156a9ec65.txt"
 FIGURE_FILE = "floquet_fig{:02d}.png"
@@ -130,26 +98,24 @@ def study_items() -> list[CoverageItem]:
     specs = (
         ("Sec. 4.2: independent of the noise level",
          ["floquet.noise_level.scale_invariance", "floquet.noise_level.variances_2_and_4"],
-         "agrees", f"{SECTION}, noise level"),
+         "agrees", "differs", f"{SECTION}, noise level"),
         ("Sec. 4.2: the shape of the noise covariance",
-         ["floquet.noise_level.shape"], "reproduced", f"{SECTION}, noise level"),
+         ["floquet.noise_level.shape"], "reproduced", "not reproducible",
+         f"{SECTION}, noise level"),
         ("Sec. 4.3: correlated noise needs precaution",
          ["floquet.coloured.plim_1d_sympy", "floquet.coloured.plim_process_1d",
           "floquet.coloured.plim_measurement_1d", "floquet.coloured.plim_process_2d",
-          "floquet.coloured.plim_measurement_2d"], "agrees", f"{SECTION}, correlated noise"),
+          "floquet.coloured.plim_measurement_2d"], "agrees", "differs",
+         f"{SECTION}, correlated noise"),
         ("Sec. 5.2: bias of the eigenvector directions",
          ["floquet.eigvec.derivatives", "floquet.eigvec.first_order_known_mean",
-          "floquet.eigvec.first_order_mean_removed"], "reproduced",
+          "floquet.eigvec.first_order_mean_removed"], "reproduced", "not reproducible",
          f"{SECTION}, eigenvector bias"),
     )
     out = []
-    for label, ids, verdict, where in specs:
-        results = from_checks(ids)
-        ok = all(r.status == "pass" for r in results) and len(results) == len(ids)
-        detail = "; ".join(f"{r.id}: {r.description} (error {r.error:.3g}, tolerance "
-                           f"{r.tolerance:.3g}, {r.status})" for r in results)
-        out.append(_item(label, verdict if ok else "not reproducible", detail,
-                         where + "; checks " + ", ".join(ids)))
+    for label, ids, agree, disagree, where in specs:
+        verdict, detail = from_checks(ids, agree=agree, disagree=disagree)
+        out.append(_item(label, verdict, detail, where + "; checks " + ", ".join(ids)))
     return out
 
 
