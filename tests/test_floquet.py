@@ -121,7 +121,8 @@ def test_cli_from_the_command_line(tmp_path):
     ("a,b\n1,2\n1,3\n1,4\n1,5\n1,6\n", "column 'a' is constant"),
     ("a\n1\n2\n", "needs at least"),
     ("a,b\n1,2\n2,4\n3,6\n4,8\n5,10\n6,12\n", "collinear"),
-    ("", "must contain stride rows"),
+    ("", "is empty"),
+    ("a,b\n1,2\n3,inf\n4,5\n", "row 3, column 'b'"),
 ])
 def test_cli_bad_data(tmp_path, capsys, text, fragment):
     assert main(["floquet", "estimate", _write(tmp_path, text)]) == 2
@@ -167,7 +168,7 @@ def test_printed_3_14_sign_variant():
 @given(st.floats(-0.95, 0.95), st.floats(-0.95, 0.95), st.floats(0.05, 20.0))
 def test_coloured_plim_matches_closed_forms(lam, rho, q):
     """The augmented-Lyapunov limit against the 1-D closed forms written out by hand."""
-    from symgait.floquet.coloured import plim
+    from symgait.floquet.coloured import coloured_plim as plim
 
     assert plim(lam, 1.0, rho=rho)[0, 0] == pytest.approx((lam + rho) / (1 + lam * rho),
                                                           abs=1e-10)
@@ -276,3 +277,83 @@ def test_bootstrap_batch_equals_single_series():
         ref = next((Jy - dl * b for dl in np.linspace(1, 0, 101)
                     if np.max(np.abs(np.linalg.eigvals(Jy - dl * b))) < 1), Jy)
         np.testing.assert_allclose(corrected_fit(X[r]), ref, atol=1e-12)
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["--seed", "-1", "--bootstrap", "50"], "--seed"),
+    (["--seed", "4294967296"], "--seed"),
+    (["--bootstrap", "0"], "--bootstrap"),
+    (["--bootstrap", "-1"], "--bootstrap"),
+    (["--bootstrap", "19"], "--bootstrap"),
+    (["--bootstrap", "1000000000"], "--bootstrap"),
+])
+def test_cli_estimate_hostile_flags(tmp_path, capsys, argv, flag):
+    """Bad flags exit 2 naming the flag (0 resamples is refused like -1: no interval)."""
+    x = simulate(0.6, 40, 1, seed=3)[0, :, 0]
+    path = _write(tmp_path, "\n".join(f"{v}" for v in x) + "\n")
+    assert main(["floquet", "estimate", path, *argv]) == 2
+    err = capsys.readouterr().err
+    assert f"error: {flag} = " in err and "Traceback" not in err
+
+
+def test_cli_estimate_bom_and_crlf(tmp_path, capsys):
+    x = simulate(0.6, 30, 1, seed=4)[0, :, 0]
+    p = tmp_path / "bom.csv"
+    p.write_bytes(("\ufeffx\r\n" + "\r\n".join(f"{v}" for v in x) + "\r\n").encode())
+    assert main(["floquet", "estimate", str(p), "--json", "--method", "yw"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["n_strides"] == 30
+    assert res["multipliers"][0]["re"] == pytest.approx(E.yule_walker(x)[0, 0], rel=1e-12)
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["--multiplier", "nan"], "--multiplier"),
+    (["--multiplier", "inf"], "--multiplier"),
+    (["--multiplier", "1.0"], "--multiplier"),
+    (["--jacobian", "0.5,0.1,0.2"], "--jacobian"),
+    (["--jacobian", "0.5,nan,0.2,0.1"], "--jacobian"),
+    (["--M", "3"], "--M"),
+    (["--M", "10,x"], "--M"),
+    (["--reps", "5"], "--reps"),
+    (["--reps", "1000000", "--M", "100000"], "--reps"),
+    (["--methods", "yw,foo"], "--methods"),
+    (["--methods", "ahn", "--jacobian", "0.5,0,0,0.2"], "--methods"),
+    (["--target-rmse", "nan"], "--target-rmse"),
+    (["--target-rmse", "-1"], "--target-rmse"),
+    (["--seed", "-1"], "--seed"),
+])
+def test_cli_study_hostile_flags(tmp_path, capsys, argv, flag):
+    out = tmp_path / "st"
+    assert main(["floquet", "study", "--M", "10", "--reps", "20", *argv, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert f"error: {flag} = " in err and "Traceback" not in err
+    assert not out.exists()                          # nothing written on failure
+
+
+def test_study_refuses_to_replace_a_file(tmp_path, capsys):
+    f = tmp_path / "keep.txt"
+    f.write_text("mine")
+    assert main(["floquet", "study", "--M", "10", "--reps", "20", "--out", str(f)]) == 2
+    assert f.read_text() == "mine" and "--out" in capsys.readouterr().err
+
+
+def test_library_errors_name_python_parameters():
+    from symgait.errors import InputError
+    from symgait.floquet import estimate, study
+
+    x = simulate(0.5, 30, 1, seed=2)[0]
+    with pytest.raises(InputError) as e:
+        estimate(x, seed=-1)
+    assert e.value.argument == "seed"
+    with pytest.raises(InputError) as e:
+        estimate(x, bootstrap=0)
+    assert e.value.argument == "bootstrap"
+    with pytest.raises(InputError) as e:
+        estimate(np.array([[1.0, np.nan], [2.0, 1.0], [0.5, 0.1], [0.2, 0.3]]))
+    assert e.value.argument == "strides" and "nan" in str(e.value)
+    with pytest.raises(InputError) as e:
+        study(multiplier=float("nan"))
+    assert e.value.argument == "multiplier"
+    with pytest.raises(InputError) as e:
+        study(multiplier=0.5, M=[100_000], reps=10 ** 6)
+    assert e.value.argument in ("reps", "M")

@@ -52,7 +52,7 @@ BASE: dict[str, list[str]] = {
     "standing region": ["--dtheta", "0.2", "--dthetadot", "0.5", "--duration", "0.2",
                         "--workers", "1", "--json"],
     "walking basin": ["--controller", "positional", "--points", "{csv:z,zdot,zc}", "--json"],
-    "floquet estimate": ["{csv:x,y}", "--json"],
+    "floquet estimate": ["{csv:x}", "--json"],   # the "good" x, y columns are collinear
     "floquet study": ["--multiplier", "0.5", "--M", "20", "--reps", "20", "--out", "{out}"],
     "lyapunov model": ["--theta0", "0.05", "--thetadot0", "0", "--duration", "0.5", "--json"],
     "lyapunov series": ["{series}", "--json"],
@@ -76,7 +76,7 @@ EXCLUDED = {
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
     "standing bounds", "standing simulate", "standing region", "walking basin",
-    "floquet estimate", "floquet study", "lyapunov model", "lyapunov series",
+    "lyapunov model", "lyapunov series",
     "walker floquet", "walker strides", "walker continue", "walker codegen",
 }
 

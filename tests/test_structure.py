@@ -35,7 +35,7 @@ PUBLIC = [
 ]
 
 #: Packages not yet brought into the documented shape (issue 12); emptied as they are.
-NOT_YET = {"symgait.walking", "symgait.floquet", "symgait.lyapunov", "symgait.walkers",
+NOT_YET = {"symgait.walking", "symgait.lyapunov", "symgait.walkers",
            "symgait.standing"}
 
 #: Import cycles that exist today (issue 12 removes them); the test fails on any other.
@@ -47,7 +47,6 @@ KNOWN_CYCLES: set[frozenset[str]] = {
 
 #: Private names imported across modules today (issue 12 removes them).
 KNOWN_PRIVATE = {
-    "symgait.floquet.checks: from symgait.floquet.estimators import _cluster_adjust",
     "symgait.walkers.gaitopt: from symgait.walkers.poincare import _newton",
     "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _complex_step_jac",
     "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _jacobian_checks",
@@ -243,7 +242,7 @@ def test_import_is_light(pkg):
 #: Functions over 80 lines today (issue 12 splits them); emptied as they are. A function may stay
 #: long with a reason: a comment ``# long: <why>`` on its ``def`` line.
 KNOWN_LONG = {
-    "symgait.floquet.derivation.derive", "symgait.lyapunov.controller.simulate",
+    "symgait.lyapunov.controller.simulate",
     "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
     "symgait.lyapunov.timeseries.local_jacobians", "symgait.lyapunov.timeseries.series_spectrum",
     "symgait.standing.derive.derive", "symgait.standing.printed.printed_forms",

@@ -30,17 +30,34 @@ Examples
 >>> from symgait.floquet.montecarlo import simulate
 >>> x = simulate(0.6, 80, 1, seed=4)[0]
 >>> ci = bootstrap_intervals(x, "yw", n_boot=200, seed=1)
->>> lo, hi = ci["max_abs"]
->>> bool(lo < hi), ci["kind"]
+>>> lo, hi = ci.max_abs
+>>> bool(lo < hi), ci.kind
 (True, 'bias-corrected')
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from symgait.errors import InputError, require_choice
-from symgait.floquet.estimators import as_series, estimate_jacobian, estimate_multipliers
+from symgait.errors import (
+    InputError,
+    require_array,
+    require_choice,
+    require_int,
+    require_range,
+    require_seed,
+    require_work,
+)
+from symgait.floquet.estimators import (
+    CORRECTIONS,
+    METHODS,
+    as_series,
+    estimate_jacobian,
+    estimate_multipliers,
+)
+from symgait.results import Result
 
 KINDS = ("bias-corrected", "basic")
 
@@ -114,12 +131,44 @@ def corrected_fit(x: np.ndarray, known_mean: bool = False) -> np.ndarray:
     return np.where(stable.any(axis=-1)[..., None, None], Jc, Jy)
 
 
-def _check_boot(n_boot: int, level: float, kind: str) -> None:
-    if int(n_boot) != n_boot or n_boot < 20:
-        raise InputError("--bootstrap", n_boot, "must be an integer >= 20")
-    if not 0 < level < 1:
-        raise InputError("level", level, "must be in (0, 1)")
-    require_choice("kind", kind, KINDS)
+#: Most resamples and resampled stride values one call may ask for (bounded work).
+MAX_BOOT = 1_000_000
+MAX_BOOT_WORK = 5e8
+#: Resampled stride values held in memory at once (resamples are drawn in chunks).
+CHUNK_VALUES = 4_000_000
+
+
+def check_boot_work(name: str, n_boot: object, M: int, d: int) -> int:
+    """``n_boot`` as an int in [20, 1e6] whose resamples of ``M`` strides are bounded work.
+
+    Parameters
+    ----------
+    name : str
+        The parameter name to report (``"n_boot"``, ``"bootstrap"``).
+    n_boot : object
+        The number of resamples asked for.
+    M, d : int
+        Strides and state variables of the record.
+
+    Returns
+    -------
+    int
+        ``n_boot``.
+
+    Examples
+    --------
+    >>> check_boot_work("n_boot", 200, 50, 2)
+    200
+    >>> check_boot_work("n_boot", 0, 50, 2)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: n_boot = 0 is not allowed: must be an integer in [20, 1000000] ...
+    """
+    n = require_int(name, n_boot, 20, MAX_BOOT,
+                    why="fewer than 20 resamples cannot place the interval's quantiles; ask for "
+                        "no intervals by leaving it out")
+    require_work(name, float(n) * M * d, MAX_BOOT_WORK, "resampled stride values", value=n)
+    return n
 
 
 def interval_batch(X: np.ndarray, method: str, n_boot: int, seeds: list, *, level: float,
@@ -127,60 +176,128 @@ def interval_batch(X: np.ndarray, method: str, n_boot: int, seeds: list, *, leve
                    ) -> tuple[np.ndarray, np.ndarray]:
     """Bootstrap intervals of ``B`` series ``(B, M, d)`` at once, series ``b`` seeded ``seeds[b]``.
 
-    Returns ``(lo, hi)``, each ``(B, d + 1)``: one column per multiplier
-    modulus (decreasing), then the largest modulus.
+    Resamples are drawn in chunks of at most :data:`CHUNK_VALUES` stride
+    values (the same random streams as one draw).  Returns ``(lo, hi)``, each
+    ``(B, d + 1)``: one column per multiplier modulus (decreasing), then the
+    largest modulus.
     """
     rngs = [np.random.default_rng(s) for s in seeds]
     B, M, d = X.shape
     a = (1 - level) / 2
     if kind == "bias-corrected":
-        Xb = resample_batch(X, corrected_fit(X, known_mean), n_boot, rngs, known_mean)
-        tb = np.abs(estimate_multipliers(Xb.reshape(B * n_boot, M, d), "vaah",
-                                         known_mean=known_mean, correction="first-order"))
-        tb = tb.reshape(B, n_boot, d)
-        tb = np.concatenate([tb, tb.max(axis=-1, keepdims=True)], axis=-1)
-        lo, hi = np.quantile(tb, [a, 1 - a], axis=1)
+        J = corrected_fit(X, known_mean)
+        kw = {"known_mean": known_mean, "correction": "first-order"}
+        name = "vaah"
     else:
         kw = {"known_mean": known_mean, "correction": correction}
         J = np.asarray(estimate_jacobian(X, method, **kw))
-        t = np.abs(estimate_multipliers(X, method, **kw))
-        t = np.concatenate([t, t.max(axis=-1, keepdims=True)], axis=-1)
-        Xb = resample_batch(X, J, n_boot, rngs, known_mean)
-        tb = np.abs(estimate_multipliers(Xb.reshape(B * n_boot, M, d), method, **kw))
-        tb = tb.reshape(B, n_boot, d)
-        tb = np.concatenate([tb, tb.max(axis=-1, keepdims=True)], axis=-1)
-        q_lo, q_hi = np.quantile(tb, [a, 1 - a], axis=1)
-        lo, hi = 2 * t - q_hi, 2 * t - q_lo
-    return np.maximum(lo, 0.0), hi
+        name = method
+    step = max(1, int(CHUNK_VALUES // (B * M * d)))
+    parts = []
+    for start in range(0, n_boot, step):
+        k = min(step, n_boot - start)
+        Xb = resample_batch(X, J, k, rngs, known_mean)
+        parts.append(np.abs(estimate_multipliers(Xb.reshape(B * k, M, d), name, **kw))
+                     .reshape(B, k, d))
+    tb = np.concatenate(parts, axis=1)
+    tb = np.concatenate([tb, tb.max(axis=-1, keepdims=True)], axis=-1)
+    q_lo, q_hi = np.quantile(tb, [a, 1 - a], axis=1)
+    if kind == "bias-corrected":
+        return np.maximum(q_lo, 0.0), q_hi
+    t = np.abs(estimate_multipliers(X, method, **kw))
+    t = np.concatenate([t, t.max(axis=-1, keepdims=True)], axis=-1)
+    return np.maximum(2 * t - q_hi, 0.0), 2 * t - q_lo
+
+
+@dataclass(frozen=True)
+class Intervals(Result):
+    """Bootstrap intervals of the multiplier moduli, as :func:`bootstrap_intervals` returns them.
+
+    Attributes
+    ----------
+    level : float
+        Nominal coverage.
+    n_boot : int
+        Resamples.
+    kind : str
+        ``"bias-corrected"`` or ``"basic"``.
+    multipliers_abs : list of [float, float]
+        ``[lo, hi]`` of each modulus, by decreasing modulus.
+    max_abs : list of float
+        ``[lo, hi]`` of the largest modulus.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> ci = bootstrap_intervals(np.array([1.0, 0.6, 0.5, 0.2, 0.3, 0.1, 0.2, 0.0]), "yw",
+    ...                          n_boot=50)
+    >>> sorted(ci.as_dict())
+    ['kind', 'level', 'max_abs', 'multipliers_abs', 'n_boot']
+    """
+
+    level: float
+    n_boot: int
+    kind: str
+    multipliers_abs: list
+    max_abs: list
 
 
 def bootstrap_intervals(x: np.ndarray, method: str = "vaah", *, n_boot: int = 1000,
                         level: float = 0.95, known_mean: bool = False,
                         correction: str = "thesis", kind: str = "bias-corrected",
-                        seed: int | None = 0) -> dict:
+                        seed: int | None = 0) -> Intervals:
     """Bootstrap intervals of each multiplier modulus and of the largest one.
 
     Parameters
     ----------
+    x : array_like, shape (M,) or (M, d)
+        One stride record (finite).
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        The estimator whose point estimate the ``basic`` interval is built around.
+    n_boot : int
+        Resamples, in [20, 1e6]; ``n_boot * M * d`` at most 5e8.
+    level : float
+        Nominal coverage, in (0, 1).
+    known_mean : bool
+        The strides are deviations from the fixed point.
+    correction : {"thesis", "first-order", "printed-3.14"}
+        Adjustment of ``ahn``/``vaah`` for the ``basic`` interval.
     kind : {"bias-corrected", "basic"}
         Interval construction, see the module notes.
+    seed : int or None
+        Seed of the resampling, in [0, 2**32 - 1].
 
     Returns
     -------
-    dict
-        ``level``, ``n_boot``, ``kind``, ``multipliers_abs`` (list of
-        ``[lo, hi]``, one per multiplier in decreasing modulus) and
-        ``max_abs`` (``[lo, hi]``).
+    Intervals
+        ``level``, ``n_boot``, ``kind``, ``multipliers_abs`` (``[lo, hi]`` per
+        multiplier, decreasing modulus) and ``max_abs`` (``[lo, hi]``).
+
+    Examples
+    --------
+    >>> from symgait.floquet.montecarlo import simulate
+    >>> x = simulate(0.6, 80, 1, seed=4)[0]
+    >>> ci = bootstrap_intervals(x, "yw", n_boot=200, seed=1)
+    >>> lo, hi = ci.max_abs
+    >>> bool(lo < hi), ci.kind
+    (True, 'bias-corrected')
     """
-    _check_boot(n_boot, level, kind)
-    X = as_series(x)
-    lo, hi = interval_batch(X[None], method, int(n_boot), [seed], level=level,
-                            known_mean=known_mean, correction=correction, kind=kind)
+    X = require_array("x", x)
+    X = X[:, None] if X.ndim == 1 else X
+    if X.ndim != 2:
+        raise InputError("x", x, "must have shape (M,) or (M, d)")
+    require_choice("method", method, METHODS)
+    require_choice("kind", kind, KINDS)
+    require_choice("correction", correction, CORRECTIONS)
+    require_range("level", level, 0.0, 1.0)
+    seed = require_seed("seed", seed)
+    n = check_boot_work("n_boot", n_boot, *X.shape)
+    lo, hi = interval_batch(X[None], method, n, [seed], level=level, known_mean=known_mean,
+                            correction=correction, kind=kind)
     lo, hi = lo[0], hi[0]
-    return {"level": level, "n_boot": int(n_boot), "kind": kind,
-            "multipliers_abs": [[float(u), float(v)] for u, v in zip(lo[:-1], hi[:-1],
-                                                                      strict=True)],
-            "max_abs": [float(lo[-1]), float(hi[-1])]}
+    return Intervals(float(level), n, kind,
+                     [[float(u), float(v)] for u, v in zip(lo[:-1], hi[:-1], strict=True)],
+                     [float(lo[-1]), float(hi[-1])])
 
 
 def coverage(J: float | np.ndarray, M: int, datasets: int, n_boot: int, method: str = "yw", *,
@@ -198,7 +315,10 @@ def coverage(J: float | np.ndarray, M: int, datasets: int, n_boot: int, method: 
     """
     from symgait.floquet.montecarlo import simulate, true_multipliers
 
-    _check_boot(n_boot, level, kind)
+    require_int("datasets", datasets, 1)
+    require_range("level", level, 0.0, 1.0)
+    require_choice("kind", kind, KINDS)
+    check_boot_work("n_boot", n_boot, M, np.shape(np.atleast_2d(J))[0] * datasets)
     truth = float(np.max(np.abs(true_multipliers(J))))
     X = simulate(J, M, datasets, noise=noise, start="stationary", seed=[seed, 1])
     d = X.shape[-1]

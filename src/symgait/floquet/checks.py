@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from symgait.floquet.printed import J_2D
+from symgait.floquet.referees import control_variate, control_variate_1d, mc_mean
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "floquet"
@@ -33,17 +34,6 @@ def _num(expr, **vals) -> float:
     at = {syms[k]: sp.Integer(v) if isinstance(v, int) else sp.Float(v, 30)
           for k, v in vals.items()}
     return float(sp.N(expr.xreplace(at)))
-
-
-def _mc(lamb: float, M: int, stat, *, start: str = "stationary", reps: int = REPS,
-        seed: int = 0) -> tuple[float, float]:
-    from symgait.floquet.montecarlo import chunked_mean, simulate
-
-    def draw(rng, k):
-        return stat(simulate(lamb, M, k, start=start, rng=rng)[..., 0])
-
-    m, se = chunked_mean(draw, reps, seed=seed)
-    return float(m), float(se)
 
 
 # ----------------------------------------------------------------------------- peers
@@ -106,7 +96,7 @@ def what_s11_s16_are() -> list[CheckResult]:
         xs = x[:, :-1]
         return (xs * d).sum(1) - xs.mean(1) * d.sum(1)
 
-    m, se = _mc(lamb, n, s6, start="zero", seed=1)
+    m, se = mc_mean(lamb, n, s6, start="zero", seed=1)
     sim = (1 - lamb ** 2) / (n - 1) * m           # sigma = 1
     cf = _num(ds.expr(K + "S11"), lam=lamb, n=n)
     out.append(CheckResult("floquet.bias.s11_quantity", MODEL,
@@ -114,7 +104,7 @@ def what_s11_s16_are() -> list[CheckResult]:
                            "l=0.6, n=12 (error in SE)", cf, sim,
                            abs(cf - sim) / ((1 - lamb ** 2) / (n - 1) * se), 4.0))
     lamb, n = 0.9, 5
-    m, se = _mc(lamb, n, lambda x: (x[:, :-1] * x[:, 1:]).sum(1), start="zero", seed=2)
+    m, se = mc_mean(lamb, n, lambda x: (x[:, :-1] * x[:, 1:]).sum(1), start="zero", seed=2)
     scale = (1 - lamb ** 2) / (n - 1)
     sim = scale * m - lamb
     minus = _num(ds.expr(K + "S16"), lam=lamb, n=n) - lamb
@@ -127,36 +117,13 @@ def what_s11_s16_are() -> list[CheckResult]:
                            "the +lambda^(2M+1) of (3.14) is rejected: 10 / (its distance in SE)",
                            plus, sim, 10.0 / max(abs(plus - sim) / (scale * se), 1e-300), 1.0))
     lamb, n = 0.7, 8
-    num, se_n = _mc(lamb, n, lambda x: (x[:, :-1] * x[:, 1:]).sum(1), start="zero", seed=3)
-    den, _ = _mc(lamb, n, lambda x: (x[:, :-1] ** 2).sum(1), start="zero", seed=3)
+    num, se_n = mc_mean(lamb, n, lambda x: (x[:, :-1] * x[:, 1:]).sum(1), start="zero", seed=3)
+    den, _ = mc_mean(lamb, n, lambda x: (x[:, :-1] ** 2).sum(1), start="zero", seed=3)
     out.append(CheckResult("floquet.bias.ratio_of_expectations", MODEL,
                            "E[sum x_i x_i+1]/E[sum x_i^2] = lambda (zero start), l=0.7, n=8, "
                            "simulated (error in SE of the numerator)", lamb, num / den,
                            abs(num / den - lamb) * den / se_n, 4.0))
     return out
-
-
-def control_variate_1d(X: np.ndarray, lamb: float) -> np.ndarray:
-    """``U / (N gamma_0)``, ``U = sum x_i delta_{i+1}``: mean exactly zero, and the leading term
-    of every estimator's error (stationary start), so subtracting it leaves the mean unchanged
-    and removes most of the Monte Carlo variance."""
-    x = X[..., 0]
-    U = (x[:, :-1] * (x[:, 1:] - lamb * x[:, :-1])).sum(axis=1)
-    return U * (1 - lamb ** 2) / (x.shape[1] - 1)
-
-
-def control_variate(X: np.ndarray, J: np.ndarray, G: np.ndarray) -> np.ndarray:
-    """Matrix control variate ``(sum Delta_{k+1} X_k^T) Gamma_0^{-1} / N``, ``(reps, d, d)``.
-
-    The 2-D analogue of :func:`control_variate_1d`: the leading term of ``J_hat - J``.
-    """
-    from symgait.floquet.montecarlo import times_transpose
-    from symgait.floquet.var_bias import stationary_covariance
-
-    P = X[:, :-1]
-    D = X[:, 1:] - times_transpose(P, J)
-    U = np.swapaxes(D, -1, -2) @ P
-    return U @ np.linalg.inv(stationary_covariance(J, G)) / (X.shape[1] - 1)
 
 
 #: replications of the 1-D control-variate checks (M = 400): the variance left after the control
@@ -206,7 +173,7 @@ def corrected_estimators() -> list[CheckResult]:
 
     out = []
     for corr, lamb, M in (("first-order", 0.8, 60), ("thesis", 0.3, 60)):
-        m, se = _mc(lamb, M, lambda x, c=corr: ahn_hogan(x[..., None], known_mean=True,
+        m, se = mc_mean(lamb, M, lambda x, c=corr: ahn_hogan(x[..., None], known_mean=True,
                                                          correction=c)[:, 0, 0], seed=21)
         b = m - lamb
         if corr == "first-order":
@@ -327,7 +294,7 @@ def moduli_and_vaah_edge_cases() -> list[CheckResult]:
     """(3.16) moduli; VAAH with complex and repeated eigenvalues."""
     import sympy as sp
 
-    from symgait.floquet.estimators import _cluster_adjust, vaah, vaah_multipliers
+    from symgait.floquet.estimators import cluster_adjust, vaah, vaah_multipliers
     from symgait.floquet.montecarlo import simulate
 
     ds = _ds()
@@ -349,13 +316,13 @@ def moduli_and_vaah_edge_cases() -> list[CheckResult]:
     # Jordan block: the cluster form is J + t I; near a split it is continuous in J;
     # with a further distinct eigenvalue the projectors give eigenvalues w + t.
     Jj = np.array([[0.5, 1.0], [0.0, 0.5]])
-    cl = _cluster_adjust(Jj, np.array([0.5, 0.5], complex), np.array([0.1, 0.1], complex))
+    cl = cluster_adjust(Jj, np.array([0.5, 0.5], complex), np.array([0.1, 0.1], complex))
     e1 = float(np.abs(cl - (Jj + 0.1 * np.eye(2))).max())
     Jn = np.array([[0.5, 1.0], [0.0, 0.5 + 1e-6]])
     wv, V = np.linalg.eig(Jn)
     e2 = float(np.abs(np.real((V * (wv + 0.1)) @ np.linalg.inv(V)) - cl).max())
     J3 = np.array([[0.5, 1.0, 0.2], [0.0, 0.5, 0.3], [0.0, 0.0, -0.4]])
-    c3 = _cluster_adjust(J3, np.array([0.5, 0.5, -0.4], complex),
+    c3 = cluster_adjust(J3, np.array([0.5, 0.5, -0.4], complex),
                          np.array([0.1, 0.1, 0.05], complex))
     e3 = float(np.abs(np.sort(np.linalg.eigvals(c3).real) - [-0.35, 0.6, 0.6]).max())
     e4 = float(np.abs(c3 @ J3 - J3 @ c3).max())
@@ -412,7 +379,7 @@ def noise_level() -> list[CheckResult]:
 @check(MODEL)
 def coloured_noise() -> list[CheckResult]:
     """Section 4.3: probability limits under AR(1) process and measurement noise vs simulation."""
-    from symgait.floquet.coloured import plim, simulate_coloured
+    from symgait.floquet.coloured import coloured_plim, simulate_coloured
     from symgait.floquet.estimators import burg, least_squares, yule_walker
 
     ds = _ds()
@@ -421,7 +388,7 @@ def coloured_noise() -> list[CheckResult]:
     for lamb, rho, q in ((0.5, 0.5, 1.0), (-0.3, 0.7, 0.5), (0.9, -0.4, 2.0)):
         for kind, eq in (("process", "D.plim_coloured_process"),
                          ("measurement", "D.plim_coloured_measurement")):
-            num = plim(lamb, 1.0, rho=rho, kind=kind, ratio=q)[0, 0]
+            num = coloured_plim(lamb, 1.0, rho=rho, kind=kind, ratio=q)[0, 0]
             err = max(err, abs(num - _num(ds.expr(K + eq), lam=lamb, rho=rho, q=q)))
     out.append(CheckResult("floquet.coloured.plim_1d_sympy", MODEL,
                            "probability limit by the augmented Lyapunov equation (d = 1) vs the "
@@ -435,7 +402,7 @@ def coloured_noise() -> list[CheckResult]:
              (np.array(J_2D), 4.0, -0.5, "measurement", 0.5, 60))
     for s, (J, cov, rho, kind, ratio, reps) in enumerate(cases):
         Y = simulate_coloured(J, M, reps, rho=rho, kind=kind, ratio=ratio, cov=cov, seed=[90, s])
-        P = plim(J, cov, rho=rho, kind=kind, ratio=ratio)
+        P = coloured_plim(J, cov, rho=rho, kind=kind, ratio=ratio)
         worst = 0.0
         for _, est in ests:
             E = est(Y)

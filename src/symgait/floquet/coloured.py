@@ -14,7 +14,7 @@ models of known correlation ``rho``:
 
 Every estimator of the package converges to the same probability limit,
 the lag-one regression of the observed series, ``Gamma_1 Gamma_0^{-1}``
-(:func:`plim`, from the stationary covariance of the augmented state by the
+(:func:`coloured_plim`, from the stationary covariance of the augmented state by the
 discrete Lyapunov equation).  In 1-D it is ``(lambda + rho)/(1 + lambda rho)``
 for process noise and ``(lambda gamma_x + rho gamma_v)/(gamma_x + gamma_v)``
 for measurement noise (``khazenifard2017:D.plim_coloured_*``, derived in
@@ -23,7 +23,7 @@ that does not vanish with ``M``.
 
 Examples
 --------
->>> round(float(plim(0.5, 1.0, rho=0.5)[0, 0]), 12)          # (0.5 + 0.5) / (1 + 0.25)
+>>> round(float(coloured_plim(0.5, 1.0, rho=0.5)[0, 0]), 12)          # (0.5 + 0.5) / (1 + 0.25)
 0.8
 >>> Y = simulate_coloured(0.5, 40, 3, rho=0.5, seed=1)
 >>> Y.shape
@@ -86,12 +86,35 @@ def augmented(J: float | Sequence, cov: float | Sequence | None, *, rho: float,
     return A, W, C
 
 
-def plim(J: float | Sequence, cov: float | Sequence | None = None, *, rho: float,
+def coloured_plim(J: float | Sequence, cov: float | Sequence | None = None, *, rho: float,
          kind: str = "process", ratio: float = 1.0) -> np.ndarray:
     """Probability limit ``Gamma_1 Gamma_0^{-1}`` (``(d, d)``) of every estimator, coloured noise.
 
     ``Gamma_0 = C P C^T``, ``Gamma_1 = C A P C^T`` with ``P`` the stationary
-    covariance of the augmented state (requires ``|rho| < 1`` and a stable ``J``).
+    covariance of the augmented state (:func:`augmented`).
+
+    Parameters
+    ----------
+    J : float or array_like
+        The map's multiplier or Jacobian (stable).
+    cov : float or array_like, optional
+        Covariance of the innovations of the map (default identity).
+    rho : float
+        Correlation of the AR(1) noise, in (-1, 1).
+    kind : {"process", "measurement"}
+        Noise added each cycle, or measurement noise on the strides.
+    ratio : float
+        Measurement innovations' covariance as a multiple of ``cov``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The limit of YW (3.1), Burg (3.3), LS (S1), Ahn (3.7) and VAAH, ``(d, d)``.
+
+    Examples
+    --------
+    >>> round(float(coloured_plim(0.8, rho=0.0, kind="measurement", ratio=1.0)[0, 0]), 4)
+    0.5882
     """
     require_range("rho", rho, -1.0, 1.0)
     A, W, C = augmented(J, cov, rho=rho, kind=kind, ratio=ratio)
@@ -112,6 +135,35 @@ def simulate_coloured(J: float | Sequence, M: int, reps: int, *, rho: float,
 
     The innovations are the package's noise kinds (:func:`standard_noise`);
     the start is stationary (burn-in until ``max(rho(J), |rho|)^burn < 1e-12``).
+
+    Parameters
+    ----------
+    J : float or array_like
+        Multiplier or Jacobian (stable).
+    M, reps : int
+        Strides per series, series.
+    rho : float
+        Noise correlation, in (-1, 1).
+    kind : {"process", "measurement"}
+        Which model.
+    ratio : float
+        Measurement innovation covariance / ``cov``.
+    noise : {"normal", "uniform", "lognormal"}
+        Innovation distribution.
+    cov : float or array_like, optional
+        Covariance of the map's innovations.
+    seed, rng
+        Seed or generator.
+
+    Returns
+    -------
+    numpy.ndarray
+        Observed strides, ``(reps, M, d)``.
+
+    Examples
+    --------
+    >>> simulate_coloured(0.5, 10, 2, rho=-0.3, kind="measurement", seed=0).shape
+    (2, 10, 1)
     """
     from scipy.signal import lfilter
 
@@ -178,7 +230,7 @@ def coloured_study(J: float | Sequence = 0.8, Ms: Sequence[int] = (10, 30, 100),
     truth = summary_estimates(true_multipliers(Jm), d)
     out: list[ColouredRow] = []
     for rho in rhos:
-        lim = summary_estimates(true_multipliers(plim(Jm, cov, rho=rho, kind=kind,
+        lim = summary_estimates(true_multipliers(coloured_plim(Jm, cov, rho=rho, kind=kind,
                                                       ratio=ratio)), d)
         for M in Ms:
             key = (KINDS.index(kind), int(round(1000 * (rho + 1))), NOISES.index(noise), M)

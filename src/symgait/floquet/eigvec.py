@@ -79,7 +79,24 @@ def wrap_angle(a: np.ndarray) -> np.ndarray:
 
 
 def direction_angles(J: np.ndarray) -> np.ndarray:
-    """Direction of each eigenvector of 2 x 2 Jacobians, degrees ``(..., 2)``; NaN if complex."""
+    """Direction of each eigenvector of 2 x 2 Jacobians, degrees ``(..., 2)``; NaN if complex.
+
+    Parameters
+    ----------
+    J : array_like, shape (..., 2, 2)
+        Jacobians (stacked).
+
+    Returns
+    -------
+    numpy.ndarray
+        Angle of the eigenvector of each eigenvalue (decreasing modulus) to the
+        first axis, in ``[-90, 90)`` degrees (a direction is defined modulo 180).
+
+    Examples
+    --------
+    >>> direction_angles(np.array([[0.5, 0.0], [0.0, 0.2]])).tolist()
+    [0.0, -90.0]
+    """
     J = np.asarray(J, dtype=float)
     if J.shape[-1] != 2:
         raise ValueError("direction angles are defined for d = 2")
@@ -128,7 +145,13 @@ def derivatives(f: Callable[[np.ndarray], np.ndarray], J: np.ndarray, h: float =
 
 @dataclass(frozen=True)
 class DeltaBias:
-    """First-order bias of ``f(J_hat)`` and the pieces it is made of."""
+    """First-order bias of ``f(J_hat)`` and the pieces it is made of.
+
+    Examples
+    --------
+    >>> DeltaBias(np.zeros(1), np.zeros((1, 1)), 9).N
+    9
+    """
 
     bias: np.ndarray        # (k,) first-order bias over N pairs
     gradient: np.ndarray    # (n, k): the linear term, also a control variate for simulation
@@ -138,6 +161,26 @@ class DeltaBias:
 def delta_method_bias(f: Callable[[np.ndarray], np.ndarray], J: np.ndarray, cov: np.ndarray,
                       N: int, *, known_mean: bool, h: float = 1e-4) -> DeltaBias:
     """First-order bias of ``f(J_hat)`` for the least-squares ``J_hat`` over ``N`` pairs.
+
+    Parameters
+    ----------
+    f : callable
+        ``(d, d) -> (k,)``, smooth at ``J``.
+    J : array_like
+        The true Jacobian (stable).
+    cov : float or array_like
+        Noise covariance.
+    N : int
+        Stride pairs (``M - 1``).
+    known_mean : bool
+        Through the known fixed point (else mean removed).
+    h : float
+        Finite-difference step.
+
+    Returns
+    -------
+    DeltaBias
+        ``bias`` (``(k,)``), the ``gradient`` (``(d*d, k)``) and ``N``.
 
     ``(g_f . vec(b) + tr(H_f Sigma) / 2) / N``: ``b`` from
     :func:`~symgait.floquet.var_bias.first_order_bias`, ``Sigma = cov kron
@@ -197,6 +240,32 @@ def eigenvector_study(J: Sequence = ((0.2, 0.01), (0.4, 0.85)), Ms: Sequence[int
                       ) -> list[EigenRow]:
     """Bias of eigenvector directions and eigenvalue moduli against ``M`` (2-D maps).
 
+    Parameters
+    ----------
+    J : array_like
+        The 2 x 2 map (default (3.15)).
+    Ms : sequence of int
+        Strides per series.
+    reps : int
+        Replications per ``M``.
+    noise : {"normal", "uniform", "lognormal"}
+        Noise distribution.
+    cov : float or array_like
+        Noise covariance.
+    known_mean : bool
+        Through the known fixed point.
+    start : {"zero", "stationary"}
+        Start-up of the series.
+    seed : int
+        Seed.
+    methods : sequence of (label, method, correction)
+        Estimators.
+
+    Returns
+    -------
+    list of EigenRow
+        One per method, ``M`` and quantity (two angles, two moduli).
+
     The default is the Tables 4-6 design (map (3.15), covariance ``4 I``,
     known fixed point, zero start).  Replications whose estimate has a complex
     pair have no direction; angle statistics are over the others and
@@ -231,3 +300,44 @@ def eigenvector_study(J: Sequence = ((0.2, 0.01), (0.4, 0.85)), Ms: Sequence[int
                                     sd / np.sqrt(max(e.size, 1)), float(np.abs(e).mean()),
                                     float(fo[q]), float(1 - real.mean())))
     return out
+
+
+def multiplier_bias(J: object, cov: object = 1.0, M: int = 100, *,
+                    known_mean: bool = True) -> np.ndarray:
+    """First-order bias of each multiplier modulus of the least-squares/Yule-Walker estimate.
+
+    The delta method on ``|lambda_k|(J)`` (:func:`delta_method_bias`), the
+    per-eigenvalue bias law that VAAH (3.14) approximates by the 1-D (3.6).
+    Valid when the moduli are distinct and the spread of the estimate is
+    small against them (long series; a modulus near zero is biased upward).
+
+    Parameters
+    ----------
+    J : float or array_like
+        The true multiplier or Jacobian ``(d, d)`` (stable).
+    cov : float or array_like
+        Covariance of the noise added each stride.
+    M : int
+        Strides per record (``N = M - 1`` pairs).
+    known_mean : bool
+        Estimation through the known fixed point (else with the mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``E|lambda_hat_k| - |lambda_k|`` to first order, by decreasing modulus.
+
+    Examples
+    --------
+    >>> multiplier_bias(0.5, 1.0, 11).round(6)            # the 1-D law -2 lambda / N
+    array([-0.1])
+    >>> multiplier_bias([[0.2, 0.01], [0.4, 0.85]], 4.0, 400).round(5)
+    array([-0.00493, -0.00202])
+    """
+    from symgait.errors import require_int
+
+    Jm = as_jacobian(J)
+    M = require_int("M", M, 3)
+    G = float(cov) * np.eye(Jm.shape[0]) if np.ndim(cov) == 0 else np.asarray(cov, float)
+    return delta_method_bias(lambda A: np.abs(eigen_sorted(A)[0]), Jm, G, M - 1,
+                             known_mean=known_mean).bias

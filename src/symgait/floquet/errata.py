@@ -122,23 +122,33 @@ def simulation_errata(ds: DerivationSet, reps: int = 100_000) -> list[Erratum]:
         "first order, as Monte Carlo confirms.  Ahn's correction (3.7), built on it, removes "
         "almost none of the bias.",
         extra={"seed": SEED}))
-    # (3.16)
+    out += printed_number_errata()
+    return out
+
+
+def printed_number_errata() -> list[Erratum]:
+    """(3.16) against the eigenvalues of (3.15); Table 3's caption against its header."""
+    from symgait.floquet.printed import LIST_OF_TABLES, PRINTED_MODULI_2D, TABLE_HEADERS
+
     J = np.array(J_2D)
     mod = np.sort(np.abs(np.linalg.eigvals(J)))
-    out.append(Erratum(
-        K + "3.16", "|lambda_1| = 0.1939, |lambda_2| = 0.8631",
+    p1, p2 = PRINTED_MODULI_2D
+    out = [Erratum(
+        K + "3.16", f"|lambda_1| = {p1}, |lambda_2| = {p2}",
         f"|lambda_1| = {mod[0]:.4f}, |lambda_2| = {mod[1]:.4f}",
-        {"parameters": {"J": J.tolist()}, "printed_value": [0.1939, 0.8631],
+        {"parameters": {"J": J.tolist()}, "printed_value": [p1, p2],
          "derived_value": [_r(mod[0]), _r(mod[1])],
-         "trace": 1.05, "printed_sum": 1.057},
+         "trace": round(float(np.trace(J)), 10), "printed_sum": round(p1 + p2, 10)},
         "The eigenvalues of J in (3.15) are (1.05 -+ sqrt(0.4385))/2 = 0.1939 and 0.8561; "
         "0.8631 is inconsistent with the trace (0.1939 + 0.8631 = 1.057 != 1.05) and the "
         "determinant (0.166).  Tables 4-6 label the second multiplier 0.8631.",
-        extra={"seed": SEED}))
+        extra={"seed": SEED})]
+    caption = dict((n, c) for n, c, _ in LIST_OF_TABLES)[3].split(" - ")[-1]
+    header = TABLE_HEADERS[3]
     out.append(Erratum(
-        K + "Table3", "Table 3 caption: 'uniform noise distribution'",
-        "header and text: lognormal",
-        {"caption": "uniform", "header": "Noise from lognormal distribution"},
+        K + "Table3", f"Table 3 caption: {caption!r}",
+        f"header and text: {header.split()[2]}",
+        {"caption": caption.split()[0], "header": header},
         "Table 3 repeats Table 2's caption; its header and section 3.2.1 make it the "
         "lognormal table.", extra={"seed": SEED}))
     return out

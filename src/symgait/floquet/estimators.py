@@ -166,6 +166,19 @@ def thesis_adjustment(lam: np.ndarray, M: int | np.ndarray) -> np.ndarray:
 
     Evaluated as ``lam^3 sum_{k=0}^{M-2} lam^(2k) / (M-1)``, which is the same
     polynomial and stays finite at ``lam = +-1``; works for complex ``lam``.
+    It is the thesis's law, not the bias (erratum ``khazenifard2017:3.6``).
+
+    Parameters
+    ----------
+    lam : array_like
+        Multiplier(s) (real or complex).
+    M : int or array_like
+        Strides per record.
+
+    Returns
+    -------
+    numpy.ndarray
+        The adjustment, broadcast over ``lam`` and ``M``.
 
     Examples
     --------
@@ -185,7 +198,21 @@ def first_order_adjustment(lam: np.ndarray, M: int | np.ndarray, known_mean: boo
     """Minus the first-order bias in ``1/N`` (``N = M - 1``) of the 1-D estimator.
 
     ``2 lam / N`` through the known fixed point, ``(1 + 3 lam) / N`` with the
-    mean removed (derived in :mod:`symgait.floquet.bias`).
+    mean removed (derived in :mod:`symgait.floquet.bias`, checked by simulation).
+
+    Parameters
+    ----------
+    lam : array_like
+        Multiplier(s).
+    M : int or array_like
+        Strides per record.
+    known_mean : bool
+        Through the known fixed point (else mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        The adjustment (minus the bias of (3.1), (3.3) or (S1)).
 
     Examples
     --------
@@ -368,7 +395,7 @@ def vaah(x: np.ndarray, *, known_mean: bool = False, correction: str = "thesis")
         bad_idx = np.argwhere(~good) if Jy.ndim > 2 else [()]
         for idx in bad_idx:
             idx = tuple(idx)
-            out[idx] = _cluster_adjust(Jy[idx], wy[idx], t[idx])
+            out[idx] = cluster_adjust(Jy[idx], wy[idx], t[idx])
     return out
 
 
@@ -390,9 +417,22 @@ def _right_divide_general(D: np.ndarray, V: np.ndarray) -> np.ndarray:
     return np.swapaxes(np.linalg.solve(np.swapaxes(V, -1, -2), np.swapaxes(D, -1, -2)), -1, -2)
 
 
-def _cluster_adjust(J: np.ndarray, w: np.ndarray, t: np.ndarray, tol: float = 1e-6
-                    ) -> np.ndarray:
-    """``J + sum_c mean(t_c) P_c`` with Riesz projectors ``P_c`` of eigenvalue clusters."""
+def cluster_adjust(J: np.ndarray, w: np.ndarray, t: np.ndarray, tol: float = 1e-6
+                   ) -> np.ndarray:
+    """``J + sum_c mean(t_c) P_c`` with Riesz projectors ``P_c`` of eigenvalue clusters.
+
+    The VAAH adjustment where the eigenvector form is undefined (a Jordan
+    block): eigenvalues ``w`` of ``J`` within ``1e3 tol`` of each other form a
+    cluster, whose adjustments ``t`` are averaged and added with the
+    cluster's spectral projector (a contour integral of the resolvent).
+
+    Examples
+    --------
+    >>> J = np.array([[0.5, 1.0], [0.0, 0.5]])
+    >>> cluster_adjust(J, np.array([0.5, 0.5], complex), np.array([0.1, 0.1], complex)).round(6)
+    array([[0.6, 1. ],
+           [0. , 0.6]])
+    """
     d = J.shape[0]
     scale = max(1.0, float(np.max(np.abs(w))))
     clusters: list[list[int]] = []
@@ -422,6 +462,25 @@ def estimate_jacobian(x: np.ndarray, method: str = "vaah", *, known_mean: bool =
                       correction: str = "thesis") -> np.ndarray:
     """The Jacobian estimate of ``method`` (one of :data:`METHODS`), ``(..., d, d)``.
 
+    Vectorised over leading (replication) axes; no validation beyond the
+    method name (:func:`symgait.floquet.estimate` validates a stride record).
+
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data.
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        The estimator.
+    known_mean : bool
+        Data are deviations from the fixed point.
+    correction : {"thesis", "first-order", "printed-3.14"}
+        Adjustment of ``ahn``/``vaah``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The Jacobians, ``(..., d, d)``.
+
     Examples
     --------
     >>> import numpy as np
@@ -439,12 +498,28 @@ def estimate_jacobian(x: np.ndarray, method: str = "vaah", *, known_mean: bool =
         return ahn_hogan(x, known_mean=known_mean, correction=correction)
     if method == "vaah":
         return vaah(x, known_mean=known_mean, correction=correction)
-    raise InputError("--method", method, "must be one of " + ", ".join(METHODS))
+    raise InputError("method", method, "must be one of " + ", ".join(METHODS))
 
 
 def estimate_multipliers(x: np.ndarray, method: str = "vaah", *, known_mean: bool = False,
                          correction: str = "thesis") -> np.ndarray:
     """Floquet multipliers ``(..., d)`` (complex, decreasing modulus) of ``method``.
+
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data (vectorised over leading axes).
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        The estimator.
+    known_mean : bool
+        Data are deviations from the fixed point.
+    correction : {"thesis", "first-order", "printed-3.14"}
+        Adjustment of ``ahn``/``vaah``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex multipliers, ``(..., d)``, by decreasing modulus.
 
     Examples
     --------

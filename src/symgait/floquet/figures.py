@@ -3,8 +3,8 @@
 Examples
 --------
 >>> import tempfile, pathlib
->>> from symgait.floquet.planner import stride_plan
->>> plan = stride_plan(0.5, Ms=(10, 20), reps=50, methods=("yw",))
+>>> from symgait.floquet.planner import study
+>>> plan = study(multiplier=0.5, M=(10, 20), reps=50, methods=("yw",))
 >>> plot_study(plan, pathlib.Path(tempfile.mkdtemp()) / "s.png").suffix
 '.png'
 """
@@ -18,22 +18,25 @@ import numpy as np
 from symgait.io import pyplot, save_figure
 
 
-def plot_study(plan: dict, path: Path) -> Path:
-    """Mean +- one SD of the largest modulus against M, one line per method."""
+def plot_study(plan, path: Path) -> Path:
+    """Mean +- one SD of the largest modulus against M, one line per method.
+
+    ``plan`` is a :class:`~symgait.floquet.planner.StudyResult`.
+    """
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    rows = plan["rows"]
-    for m in dict.fromkeys(r["method"] for r in rows):
-        rs = [r for r in rows if r["method"] == m]
-        M = np.array([r["M"] for r in rs])
-        mean = np.array([r["true"] + r["bias"] for r in rs])
-        sd = np.array([r["sd"] for r in rs])
+    rows = plan.rows
+    for m in dict.fromkeys(r.method for r in rows):
+        rs = [r for r in rows if r.method == m]
+        M = np.array([r.M for r in rs])
+        mean = np.array([r.true + r.bias for r in rs])
+        sd = np.array([r.sd for r in rs])
         ax.plot(M, mean, marker="o", label=m)
         ax.fill_between(M, mean - sd, mean + sd, alpha=0.12)
-    ax.axhline(rows[0]["true"], color="k", lw=0.8, ls="--", label="true")
+    ax.axhline(rows[0].true, color="k", lw=0.8, ls="--", label="true")
     ax.set_xlabel("strides M")
     ax.set_ylabel("largest |multiplier|: mean and +-1 SD")
-    ax.set_title(f"{plan['noise']} noise, dimension {plan['dimension']}")
+    ax.set_title(f"{plan.noise} noise, dimension {plan.dimension}")
     ax.legend()
     fig.tight_layout()
     return save_figure(fig, path, tight=False)

@@ -22,14 +22,14 @@ if TYPE_CHECKING:  # pragma: no cover
 
 NAME = "floquet"
 DERIVATION_MODULES = ("symgait.floquet.bias", "symgait.floquet.printed",
-                      "symgait.floquet.derivation")
+                      "symgait.floquet.derive")
 CHECK_MODULES = ("symgait.floquet.checks",)
 COVERAGE_MODULE = "symgait.floquet.coverage"
 
 
 def derive() -> DerivationSet:
     """The SymPy derivation (cached; use ``symgait.models.derivation("floquet")``)."""
-    from symgait.floquet.derivation import derive as _derive
+    from symgait.floquet.derive import derive as _derive
 
     return _derive()
 

@@ -91,6 +91,16 @@ def simulate(J: float | Sequence, M: int, reps: int, *, noise: str = "normal",
         Start-up, see the module notes.
     seed, rng
         Seed (or generator) for reproducibility.
+
+    Returns
+    -------
+    numpy.ndarray
+        The deviations from the fixed point, ``(reps, M, d)``.
+
+    Examples
+    --------
+    >>> simulate([[0.5, 0.1], [0.0, 0.3]], 20, 4, start="stationary", seed=1).shape
+    (4, 20, 2)
     """
     Jm = as_jacobian(J)
     d = Jm.shape[0]

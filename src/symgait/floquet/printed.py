@@ -146,6 +146,10 @@ LIST_OF_TABLES: tuple[tuple[int, str, int], ...] = (
     (9, "The bias of different estimation methods for walking model simulations - lognormal "
         "noise distribution", 36),
 )
+#: The header row of each table in the body ("Noise from ... distribution").
+TABLE_HEADERS: dict[int, str] = {t: f"Noise from {n} distribution" for t, n in (
+    (1, "normal"), (2, "uniform"), (3, "lognormal"), (4, "normal"), (5, "uniform"),
+    (6, "lognormal"), (7, "normal"), (8, "uniform"), (9, "lognormal"))}
 #: Table numbers as they appear in the body (Table 7 is there).
 BODY_TABLE_NUMBERS: tuple[int, ...] = (1, 2, 3, 4, 5, 6, 7, 8, 9)
 

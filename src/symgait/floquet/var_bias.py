@@ -46,9 +46,31 @@ def stationary_covariance_batch(J: np.ndarray, G: np.ndarray) -> np.ndarray:
 
 def first_order_bias(J: np.ndarray, G: np.ndarray, N: int | np.ndarray, *, known_mean: bool
                      ) -> np.ndarray:
-    """The first-order bias matrix (stacked over leading axes) for ``N`` pairs.
+    """The first-order bias matrix ``E(J_hat) - J`` (stacked over leading axes) for ``N`` pairs.
 
-    Requires a stable ``J`` (all ``|lambda| < 1``).
+    Nicholls-Pope (module notes); requires a stable ``J`` (all ``|lambda| < 1``).
+
+    Parameters
+    ----------
+    J : array_like, shape (..., d, d)
+        True Jacobian(s).
+    G : array_like, shape (d, d) or (..., d, d)
+        Noise covariance.
+    N : int or array_like
+        Stride pairs (``M - 1``).
+    known_mean : bool
+        Through the known fixed point (else with the mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        The bias matrix, ``(..., d, d)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> float(first_order_bias(np.array([[0.5]]), np.eye(1), 10, known_mean=False)[0, 0])
+    -0.25
     """
     J = np.asarray(J, float)
     G = np.broadcast_to(np.asarray(G, float), J.shape)

@@ -33,11 +33,24 @@ def _same(a: sp.Expr, b: sp.Expr, what: str) -> None:
 
 def derive() -> DerivationSet:
     """The floquet derivation (slow: about 20 s; cached by :mod:`symgait.symbolic.cache`)."""
-    lam, M, n, N, sigma = B.lam, B.M, B.n, B.N, B.sigma
-    x = B.x
-    eqs: list[Equation] = []
+    eqs = (_model_equations() + _estimator_equations() + _thesis_bias_equations()
+           + _first_order_equations() + _correction_equations() + _coloured_equations()
+           + _eigen_equations() + _moduli_equations())
+    notes = (
+        "Khazenifard (2017), *Improved Measure of Orbital Stability of Rhythmic Motions*, "
+        "chapters 2-4 and appendix S1 (seed `000_a4ab134156a9ec65.txt`).  Estimators are "
+        "derived as minimisers; the appendix's bias approximations are re-derived by exact "
+        "expectation (small n) and symbolic summation, which shows what they are; the "
+        "first-order biases come from the ratio expansion E[U/B] = E[U]/E[B] - "
+        "Cov(U,B)/E[B]^2 + O(N^-2).  Equations labelled `D.` are ours.")
+    return DerivationSet("floquet", "Floquet multipliers from noisy stride data",
+                         eqs, printed=printed_forms(), notes=notes)
 
-    # ---- models
+
+def _model_equations() -> list[Equation]:
+    """Models."""
+    lam, x = B.lam, B.x
+    eqs: list[Equation] = []
     delta = sp.IndexedBase("delta")
     k = sp.Symbol("K", integer=True)
     eqs.append(Equation(K + "2.6", "ar1_map", sp.Eq(x[k + 1], lam * x[k] + delta[k + 1]),
@@ -47,8 +60,12 @@ def derive() -> DerivationSet:
         "Delta_K+1", 2, 1)
     eqs.append(Equation(K + "2.8", "var1_map", sp.MatMul(Jm, Xk) + Dk,
                         "multi-dimensional linearised return map (VAR(1))", lhs="X_{K+1}"))
+    return eqs
 
-    # ---- estimators, derived as minimisers and checked against the general forms
+
+def _estimator_equations() -> list[Equation]:
+    """Estimators, derived as minimisers and checked against the general forms."""
+    eqs: list[Equation] = []
     for m in (3, M_SCALAR):
         _same(B.derived_yw(m), B.at_M(B.yw_general(), m), f"(3.1) at M={m}")
         _same(B.derived_ls(m), B.at_M(B.ls_general(), m), f"(S1) at M={m}")
@@ -83,8 +100,13 @@ def derive() -> DerivationSet:
                         lhs=r"\hat{J}_{Burg}",
                         assumptions=("reduces to (3.3) for d = 1",),
                         derived_from=(K + "3.3",)))
+    return eqs
 
-    # ---- what (S11) and (S16) are: exact small-n expectations vs closed forms
+
+def _thesis_bias_equations() -> list[Equation]:
+    """What (S11) and (S16) are: exact small-n expectations vs closed forms."""
+    lam, M, n, sigma = B.lam, B.M, B.n, B.sigma
+    eqs: list[Equation] = []
     s11 = B.s11_closed()
     s16 = B.s16_closed()
     for nn in (3, 4, 5, 6):
@@ -128,8 +150,13 @@ def derive() -> DerivationSet:
     eqs.append(Equation(K + "3.6", "bias_3_6", sp.factor(s16.subs(n, M) - lam),
                         "(3.6) = (S16) - lambda with n = M", lhs=r"(3.6)",
                         derived_from=(K + "S16",)))
+    return eqs
 
-    # ---- first order in 1/N: ratio expansion, stationary start
+
+def _first_order_equations() -> list[Equation]:
+    """First order in 1/N: ratio expansion, stationary start."""
+    lam, M, N = B.lam, B.M, B.N
+    eqs: list[Equation] = []
     cov_ub = B.cov_ub_general()
     mterm = B.mean_term_general()
     for NN in (2, 3, 4):
@@ -171,8 +198,13 @@ def derive() -> DerivationSet:
                         lhs=r"E(\hat\lambda_{LS} - \lambda)",
                         assumptions=("|lambda| < 1", NOISE),
                         derived_from=(K + "D.ls_bias_delta",)))
+    return eqs
 
-    # ---- the corrections
+
+def _correction_equations() -> list[Equation]:
+    """The corrections."""
+    lam, M = B.lam, B.M
+    eqs: list[Equation] = []
     adj = B.thesis_adjustment_expr()
     eqs.append(Equation(K + "3.7", "lambda_ahn", lam_yw + adj.subs(lam, lam_burg),
                         "Ahn-Hogan estimate: (3.1) minus the (3.6) bias evaluated at Burg",
@@ -189,33 +221,26 @@ def derive() -> DerivationSet:
                         lam_yw + (1 + 3 * lam_burg) / (M - 1),
                         "first-order bias-corrected estimate with the mean removed",
                         lhs=r"\lambda_{FO}", derived_from=(K + "D.ls_bias_first_order",)))
+    Jm = sp.MatrixSymbol("J", 2, 2)
     G, Gam = sp.MatrixSymbol("G", 2, 2), sp.MatrixSymbol("Gamma_0", 2, 2)
     eqs.append(Equation(K + "D.lyapunov", "stationary_covariance",
                         sp.Eq(Gam, sp.MatMul(Jm, Gam, Jm.T) + G),
                         "stationary covariance of the VAR(1) map (discrete Lyapunov equation; "
                         "python-control dlyap)", assumptions=("all |lambda_k| < 1",),
                         derived_from=(K + "2.8",)))
+    return eqs
 
-    eqs += _coloured_equations()
-    eqs += _eigen_equations()
 
-    # ---- (3.15)/(3.16)
+def _moduli_equations() -> list[Equation]:
+    """(3.15)/(3.16)."""
+    eqs: list[Equation] = []
     J2 = sp.Matrix([[sp.Rational(1, 5), sp.Rational(1, 100)], [sp.Rational(2, 5),
                                                                sp.Rational(17, 20)]])
     ev = sorted(J2.eigenvals(), key=lambda e: float(abs(e)))
     eqs.append(Equation(K + "3.16", "moduli_3_15", sp.Matrix([sp.Abs(e) for e in ev]),
                         "moduli of the eigenvalues of J in (3.15), exact",
                         lhs=r"(|\lambda_1|, |\lambda_2|)", derived_from=(K + "3.15",)))
-
-    notes = (
-        "Khazenifard (2017), *Improved Measure of Orbital Stability of Rhythmic Motions*, "
-        "chapters 2-4 and appendix S1 (seed `000_a4ab134156a9ec65.txt`).  Estimators are "
-        "derived as minimisers; the appendix's bias approximations are re-derived by exact "
-        "expectation (small n) and symbolic summation, which shows what they are; the "
-        "first-order biases come from the ratio expansion E[U/B] = E[U]/E[B] - "
-        "Cov(U,B)/E[B]^2 + O(N^-2).  Equations labelled `D.` are ours.")
-    return DerivationSet("floquet", "Floquet multipliers from noisy stride data",
-                         eqs, printed=printed_forms(), notes=notes)
+    return eqs
 
 
 def _coloured_equations() -> list[Equation]:
