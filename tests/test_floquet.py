@@ -357,3 +357,14 @@ def test_library_errors_name_python_parameters():
     with pytest.raises(InputError) as e:
         study(multiplier=0.5, M=[100_000], reps=10 ** 6)
     assert e.value.argument in ("reps", "M")
+
+
+def test_untrustworthy_records_are_refused(tmp_path, capsys):
+    """A noise-free record has nothing to correct or resample; yw still answers (exactly)."""
+    alt = _write(tmp_path, "\n".join(str((-1) ** i) for i in range(40)) + "\n")
+    for argv in (["--method", "ahn"], ["--method", "vaah", "--bootstrap", "50"],
+                 ["--method", "yw", "--bootstrap", "50"]):
+        assert main(["floquet", "estimate", alt, *argv]) == 2
+        assert "zero residuals" in capsys.readouterr().err
+    assert main(["floquet", "estimate", alt, "--method", "yw", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["multipliers"][0]["re"] == pytest.approx(-1.0)

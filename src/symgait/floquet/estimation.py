@@ -160,6 +160,66 @@ def stride_record(strides: object, method: str = "vaah", *,
     return X
 
 
+def check_noise(X: np.ndarray, method: str, *, known_mean: bool, correction: str,
+                bootstrap: bool) -> None:
+    """Refuse records the estimators cannot be trusted on (collinear, noise-free, non-stationary).
+
+    The Yule-Walker fit must be defined (no collinear columns).  The bias
+    adjustments of ``ahn``/``vaah`` and the bootstrap assume a noisy stable map:
+    a record with zero residuals (exactly on a linear map) has no noise to
+    correct for or resample, and the adjustment (3.6) of the thesis is derived
+    for ``|lambda| < 1`` (a Burg estimate on the unit circle means the record
+    is not a noisy stable return map).
+
+    Parameters
+    ----------
+    X : numpy.ndarray
+        The validated record ``(M, d)``.
+    method, correction : str
+        The estimator and its adjustment.
+    known_mean : bool
+        Whether the mean is removed.
+    bootstrap : bool
+        Whether intervals are asked for.
+
+    Returns
+    -------
+    None
+        Raises :class:`~symgait.errors.InputError` naming ``strides``.
+
+    Examples
+    --------
+    >>> x = np.array([[1.0], [-1.0], [1.0], [-1.0], [1.0], [-1.0]])
+    >>> check_noise(x, "ahn", known_mean=False, correction="thesis", bootstrap=False)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: strides = ... is not allowed: has zero residuals (it lies exactly ...
+    """
+    from symgait.floquet.estimators import burg, moments, yule_walker
+
+    try:
+        Jy = yule_walker(X, known_mean=known_mean)
+    except np.linalg.LinAlgError:
+        Jy = np.full((X.shape[1], X.shape[1]), np.nan)
+    if not np.all(np.isfinite(Jy)):
+        raise InputError("strides", X, "has collinear state variables (the stride covariance "
+                         "is singular)")
+    C1, Sf, Sb, _ = moments(X, known_mean)
+    resid = np.trace(Sb - Jy @ C1.T)
+    noisy = resid > 1e-12 * np.trace(Sb)
+    adjusted = method in ("ahn", "vaah")
+    if not noisy and (adjusted or bootstrap):
+        raise InputError("strides", X, "has zero residuals (it lies exactly on a linear map): "
+                         "the bias adjustments and the bootstrap need noise; use method yw, ls "
+                         "or burg without intervals")
+    if adjusted and correction != "first-order":
+        rho = float(np.max(np.abs(np.linalg.eigvals(burg(X, known_mean=known_mean)))))
+        if rho >= 1 - 1e-9:
+            raise InputError("strides", X, f"has a Burg estimate of modulus {rho:.6g}: the "
+                             "adjustment (3.6) of ahn/vaah holds for |lambda| < 1 only; use "
+                             "correction='first-order' or method yw, ls or burg")
+
+
 def estimate(strides: object, method: str = "vaah", *, known_mean: bool = False,
              correction: str = "thesis", bootstrap: int | None = None, level: float = 0.95,
              interval: str = "bias-corrected", seed: int | None = 0,
@@ -215,14 +275,12 @@ def estimate(strides: object, method: str = "vaah", *, known_mean: bool = False,
     if bootstrap is not None:
         check_boot_work("bootstrap", bootstrap, *X.shape)
     kw = {"known_mean": bool(known_mean), "correction": correction}
-    try:
-        J = estimate_jacobian(X, method, **kw)
-        w = estimate_multipliers(X, method, **kw)
-    except np.linalg.LinAlgError:
-        J = w = np.array([np.nan])
-    if not (np.all(np.isfinite(J)) and np.all(np.isfinite(w))):
-        raise InputError("strides", strides, "has collinear state variables (the stride "
-                         "covariance is singular)")
+    check_noise(X, method, known_mean=bool(known_mean), correction=correction,
+                bootstrap=bootstrap is not None)
+    J = estimate_jacobian(X, method, **kw)
+    w = estimate_multipliers(X, method, **kw)
+    require_finite_result(f"the {method} estimate", [*np.ravel(J), *np.ravel(w)],
+                          {"method": method, "correction": correction})
     ci = None
     if bootstrap is not None:
         ci = bootstrap_intervals(X, method, n_boot=int(bootstrap), level=level,

@@ -136,14 +136,16 @@ def study_map(jacobian: object = None, multiplier: object = None) -> np.ndarray:
         raise InputError("jacobian", jacobian, "give either jacobian or multiplier, not both")
     if jacobian is None:
         name, value = "multiplier", 0.8 if multiplier is None else multiplier
-        if np.ndim(value) == 0:
-            require_finite(name, value)
+        for v in np.ravel(np.asarray(value, dtype=object)):
+            require_finite(name, v)               # names the bad entry, not "<array>"
         m = np.atleast_1d(require_array(name, value))
         if m.ndim != 1:
             raise InputError(name, value, "must be a number or a list of numbers")
         J = np.diag(m)
     else:
         name, value = "jacobian", jacobian
+        for v in np.ravel(np.asarray(jacobian, dtype=object)):
+            require_finite(name, v)
         J = require_array(name, jacobian)
         if J.ndim == 1:
             d = int(round(np.sqrt(J.size)))
