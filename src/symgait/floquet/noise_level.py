@@ -39,6 +39,7 @@ from symgait.floquet.montecarlo import (
     summary_estimates,
     true_multipliers,
 )
+from symgait.floquet.printed import NOISE_VARIANCES_4_2
 
 J_3_15 = ((0.2, 0.01), (0.4, 0.85))
 #: the systems of the level study: (label, J, methods)
@@ -96,7 +97,7 @@ class LevelRow:
         return out
 
 
-def level_study(levels: tuple[float, float] = (2.0, 4.0),
+def level_study(levels: tuple[float, float] = NOISE_VARIANCES_4_2,
                 Ms: Sequence[int] = (10, 20, 30, 40, 50, 60, 70, 80, 90, 100), reps: int = 1000,
                 *, noise: str = "normal", seed: int = 2017) -> list[LevelRow]:
     """The section 4.2 study on the linear maps: Tables 1-6 design at two noise variances.
