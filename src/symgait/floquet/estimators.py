@@ -69,8 +69,13 @@ def as_series(x: np.ndarray) -> np.ndarray:
     return a
 
 
+def stride_mean(X: np.ndarray) -> np.ndarray:
+    """Mean over the stride axis of ``(..., M, d)``, keeping it (einsum: faster than ``mean``)."""
+    return np.einsum("...md->...d", X)[..., None, :] / X.shape[-2]
+
+
 def _center(X: np.ndarray, known_mean: bool) -> np.ndarray:
-    return X if known_mean else X - X.mean(axis=-2, keepdims=True)
+    return X if known_mean else X - stride_mean(X)
 
 
 def _outer_sum(A: np.ndarray, B: np.ndarray) -> np.ndarray:
@@ -138,8 +143,8 @@ def least_squares(x: np.ndarray, *, known_mean: bool = False) -> np.ndarray:
     X = as_series(x)
     if known_mean:
         return yule_walker(X, known_mean=True)
-    P = X[..., :-1, :] - X[..., :-1, :].mean(axis=-2, keepdims=True)
-    Y = X[..., 1:, :] - X[..., 1:, :].mean(axis=-2, keepdims=True)
+    P = X[..., :-1, :] - stride_mean(X[..., :-1, :])
+    Y = X[..., 1:, :] - stride_mean(X[..., 1:, :])
     return _right_divide(_outer_sum(Y, P), _outer_sum(P, P))
 
 
@@ -161,6 +166,19 @@ def thesis_adjustment(lam: np.ndarray, M: int | np.ndarray) -> np.ndarray:
 
     Evaluated as ``lam^3 sum_{k=0}^{M-2} lam^(2k) / (M-1)``, which is the same
     polynomial and stays finite at ``lam = +-1``; works for complex ``lam``.
+    It is the thesis's law, not the bias (erratum ``khazenifard2017:3.6``).
+
+    Parameters
+    ----------
+    lam : array_like
+        Multiplier(s) (real or complex).
+    M : int or array_like
+        Strides per record.
+
+    Returns
+    -------
+    numpy.ndarray
+        The adjustment, broadcast over ``lam`` and ``M``.
 
     Examples
     --------
@@ -180,7 +198,21 @@ def first_order_adjustment(lam: np.ndarray, M: int | np.ndarray, known_mean: boo
     """Minus the first-order bias in ``1/N`` (``N = M - 1``) of the 1-D estimator.
 
     ``2 lam / N`` through the known fixed point, ``(1 + 3 lam) / N`` with the
-    mean removed (derived in :mod:`symgait.floquet.bias`).
+    mean removed (derived in :mod:`symgait.floquet.bias`, checked by simulation).
+
+    Parameters
+    ----------
+    lam : array_like
+        Multiplier(s).
+    M : int or array_like
+        Strides per record.
+    known_mean : bool
+        Through the known fixed point (else mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        The adjustment (minus the bias of (3.1), (3.3) or (S1)).
 
     Examples
     --------
@@ -363,28 +395,44 @@ def vaah(x: np.ndarray, *, known_mean: bool = False, correction: str = "thesis")
         bad_idx = np.argwhere(~good) if Jy.ndim > 2 else [()]
         for idx in bad_idx:
             idx = tuple(idx)
-            out[idx] = _cluster_adjust(Jy[idx], wy[idx], t[idx])
+            out[idx] = cluster_adjust(Jy[idx], wy[idx], t[idx])
     return out
 
 
 def _first_order_matrix(X: np.ndarray, known_mean: bool) -> np.ndarray:
     """``J_YW`` minus the first-order VAR bias evaluated at (stabilised) ``J_Burg``."""
-    from symgait.floquet.var_bias import first_order_bias, residual_covariance, shrink_to_stable
+    from symgait.floquet.var_bias import first_order_bias, shrink_to_stable
 
-    Z = _center(X, known_mean)
-    Jy = yule_walker(Z, known_mean=True)
-    Jb = shrink_to_stable(burg(Z, known_mean=True))
-    G = residual_covariance(Z, Jy)
-    return Jy - first_order_bias(Jb, G, X.shape[-2] - 1, known_mean=known_mean)
+    C1, Sf, Sb, _ = moments(X, known_mean)
+    Jy = _right_divide(C1, Sf)
+    Jb = shrink_to_stable(_right_divide(C1, 0.5 * (Sf + Sb)))
+    N = X.shape[-2] - 1
+    # residual covariance of the YW fit from the moments: sum e e^T = S_b - J_YW C1^T
+    G = (Sb - Jy @ np.swapaxes(C1, -1, -2)) / N
+    G = 0.5 * (G + np.swapaxes(G, -1, -2))
+    return Jy - first_order_bias(Jb, G, N, known_mean=known_mean)
 
 
 def _right_divide_general(D: np.ndarray, V: np.ndarray) -> np.ndarray:
     return np.swapaxes(np.linalg.solve(np.swapaxes(V, -1, -2), np.swapaxes(D, -1, -2)), -1, -2)
 
 
-def _cluster_adjust(J: np.ndarray, w: np.ndarray, t: np.ndarray, tol: float = 1e-6
-                    ) -> np.ndarray:
-    """``J + sum_c mean(t_c) P_c`` with Riesz projectors ``P_c`` of eigenvalue clusters."""
+def cluster_adjust(J: np.ndarray, w: np.ndarray, t: np.ndarray, tol: float = 1e-6
+                   ) -> np.ndarray:
+    """``J + sum_c mean(t_c) P_c`` with Riesz projectors ``P_c`` of eigenvalue clusters.
+
+    The VAAH adjustment where the eigenvector form is undefined (a Jordan
+    block): eigenvalues ``w`` of ``J`` within ``1e3 tol`` of each other form a
+    cluster, whose adjustments ``t`` are averaged and added with the
+    cluster's spectral projector (a contour integral of the resolvent).
+
+    Examples
+    --------
+    >>> J = np.array([[0.5, 1.0], [0.0, 0.5]])
+    >>> cluster_adjust(J, np.array([0.5, 0.5], complex), np.array([0.1, 0.1], complex)).round(6)
+    array([[0.6, 1. ],
+           [0. , 0.6]])
+    """
     d = J.shape[0]
     scale = max(1.0, float(np.max(np.abs(w))))
     clusters: list[list[int]] = []
@@ -414,6 +462,25 @@ def estimate_jacobian(x: np.ndarray, method: str = "vaah", *, known_mean: bool =
                       correction: str = "thesis") -> np.ndarray:
     """The Jacobian estimate of ``method`` (one of :data:`METHODS`), ``(..., d, d)``.
 
+    Vectorised over leading (replication) axes; no validation beyond the
+    method name (:func:`symgait.floquet.estimate` validates a stride record).
+
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data.
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        The estimator.
+    known_mean : bool
+        Data are deviations from the fixed point.
+    correction : {"thesis", "first-order", "printed-3.14"}
+        Adjustment of ``ahn``/``vaah``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The Jacobians, ``(..., d, d)``.
+
     Examples
     --------
     >>> import numpy as np
@@ -431,12 +498,28 @@ def estimate_jacobian(x: np.ndarray, method: str = "vaah", *, known_mean: bool =
         return ahn_hogan(x, known_mean=known_mean, correction=correction)
     if method == "vaah":
         return vaah(x, known_mean=known_mean, correction=correction)
-    raise InputError("--method", method, "must be one of " + ", ".join(METHODS))
+    raise InputError("method", method, "must be one of " + ", ".join(METHODS))
 
 
 def estimate_multipliers(x: np.ndarray, method: str = "vaah", *, known_mean: bool = False,
                          correction: str = "thesis") -> np.ndarray:
     """Floquet multipliers ``(..., d)`` (complex, decreasing modulus) of ``method``.
+
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data (vectorised over leading axes).
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        The estimator.
+    known_mean : bool
+        Data are deviations from the fixed point.
+    correction : {"thesis", "first-order", "printed-3.14"}
+        Adjustment of ``ahn``/``vaah``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex multipliers, ``(..., d)``, by decreasing modulus.
 
     Examples
     --------
