@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from symgait.verify.checks import CheckResult, check
@@ -9,12 +11,30 @@ from symgait.verify.checks import CheckResult, check
 MODEL = "standing"
 
 
-def _compare_intervals(cid: str, what: str, params, theta, thetadot) -> list[CheckResult]:
+@functools.cache
+def _phase_grid_results(p) -> tuple:  # noqa: ANN001 - a StandingParams
+    """Closed form and referee (with binding constraints) on the 400 x 400 phase grid of
+    ``p``, once per process (the grid and Table 3.4 checks share it)."""
+    from symgait.standing.bounds import torque_bounds
+    from symgait.standing.referee import feasible_interval
+    from symgait.standing.regions import phase_grid
+
+    T, TD = phase_grid(p, 400, 400)
+    b = torque_bounds(T.ravel(), TD.ravel(), p)
+    return b, feasible_interval(b.theta, b.thetadot, p, binding=True)
+
+
+def _compare_intervals(cid: str, what: str, params, theta=None, thetadot=None,  # noqa: ANN001
+                       ) -> list[CheckResult]:
+    """Closed form vs referee at the states given, or on the phase grid of ``params``."""
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.referee import feasible_interval
 
-    b = torque_bounds(theta, thetadot, params)
-    lo, up, feas = feasible_interval(b["theta"], b["thetadot"], params)
+    if theta is None:
+        b, (lo, up, feas, _, _) = _phase_grid_results(params)
+    else:
+        b = torque_bounds(theta, thetadot, params)
+        lo, up, feas = feasible_interval(b["theta"], b["thetadot"], params)
     scale = np.maximum(1.0, np.maximum(np.abs(np.where(np.isfinite(up), up, 0)),
                                        np.abs(np.where(np.isfinite(lo), lo, 0))))
     tie = np.abs(np.where(np.isfinite(up - lo), up - lo, np.inf)) <= 1e-9 * scale
@@ -55,15 +75,13 @@ def grid_table33() -> list[CheckResult]:
 @check(MODEL)
 def grid_families() -> list[CheckResult]:
     """The parameter families of Figs 3.2-3.7 on 400 x 400 grids."""
-    from symgait.standing.regions import parameter_families, phase_grid
+    from symgait.standing.regions import parameter_families
 
     out = []
     for fam, members in parameter_families(dense=True).items():
         for value, p in members:
-            T, TD = phase_grid(p)
             out += _compare_intervals(f"standing.grid.{fam}={value:g}",
-                                      f"{fam}{'/H' if fam != 'mu' else ''} = {value:g}",
-                                      p, T.ravel(), TD.ravel())
+                                      f"{fam}{'/H' if fam != 'mu' else ''} = {value:g}", p)
     return out
 
 
@@ -312,16 +330,17 @@ def table_3_2_logic() -> list[CheckResult]:
         lo = np.max(np.where(reg & (A > 0), root, -np.inf), axis=1)
         up = np.min(np.where(reg & (A < 0), root, np.inf), axis=1)
         feas = np.all(reg | (B >= 0), axis=1) & (lo <= up)
-        for i in range(len(T)):
-            tl, tu = (float(v) for v in f(T[i], TD[i]))
-            n += 1
-            mine = tl <= tu
-            if mine != feas[i]:
-                mism += 1
-            elif mine:
-                for x, y in ((tl, lo[i]), (tu, up[i])):
-                    if np.isfinite(x) or np.isfinite(y):
-                        err = max(err, abs(x - y) / max(1.0, abs(y)))
+        with np.errstate(all="ignore"):
+            tl, tu = (np.broadcast_to(np.asarray(v, dtype=float), T.shape) for v in f(T, TD))
+        n += T.size
+        mine = tl <= tu
+        mism += int(np.sum(mine != feas))
+        both = mine & feas
+        for x, y in ((tl[both], lo[both]), (tu[both], up[both])):
+            fin = np.isfinite(x) | np.isfinite(y)
+            if fin.any():
+                err = max(err, float(np.max(np.abs(x[fin] - y[fin])
+                                            / np.maximum(1.0, np.abs(y[fin])))))
     return [
         CheckResult("standing.table_3_2.classification", MODEL, f"Table 3.2 case logic vs numeric "
                     f"gravity+friction interval ({n} states, mu = 0.15, 0.5, 1; mismatches)",
@@ -363,17 +382,13 @@ def jacobians() -> list[CheckResult]:
 @check(MODEL)
 def table_3_4_regions() -> list[CheckResult]:
     """Table 3.4 binding constraints, closed form vs referee; the thesis's three-region claim."""
-    from symgait.standing.bounds import torque_bounds
-    from symgait.standing.referee import feasible_interval
-    from symgait.standing.regions import REGIONS, parameter_families, phase_grid
+    from symgait.standing.regions import REGIONS, parameter_families
 
     out = []
     for fam, members in parameter_families().items():
         wrong, outside, n = 0, 0, 0
         for _, p in members:
-            T, TD = phase_grid(p, 400, 400)
-            b = torque_bounds(T.ravel(), TD.ravel(), p)
-            lo, up, feas, bl, bu = feasible_interval(T.ravel(), TD.ravel(), p, binding=True)
+            b, (_, _, feas, bl, bu) = _phase_grid_results(p)
             ok = feas & b["controllable"]
             wrong += int(np.sum(ok & ((bl != b["binding_lower"]) | (bu != b["binding_upper"]))))
             pairs = set(REGIONS)

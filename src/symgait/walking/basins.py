@@ -371,6 +371,23 @@ def extended_steps(kind: str, p: WalkingParams, l_max: float) -> int | None:
     return None if np.isnan(v) else int(v)
 
 
+@functools.cache
+def _robust_strip_function() -> Any:
+    """Lambdified (lower, upper, later steps safe, delta_max) of the derived robust strip."""
+    import sympy as sp
+
+    from symgait.models import derivation
+    from symgait.walking import symbols as S
+
+    ds = derivation("walking")
+    strip = ds.expr("corvino2024:D.robust_strip_offset")
+    lo_rel, hi_rel = strip.args if strip.args[0].rhs == S.s_xcom else strip.args[::-1]
+    later = ds.expr("corvino2024:D.robust_later_offset")
+    exprs = [lo_rel.lhs, hi_rel.rhs, sp.Piecewise((1, later), (0, True)),
+             ds.expr("corvino2024:D.delta_max_offset")]
+    return sp.lambdify((S.omega, S.T, S.b_z, S.w_max, S.delta), exprs, "math")
+
+
 @dataclass(frozen=True)
 class RobustStrip(Result):
     """The offset controller's robust basin: ``lower < z + zdot/omega < upper`` (or empty).
@@ -420,22 +437,12 @@ def robust_offset(params: WalkingParams | None, delta: float) -> RobustStrip:
     >>> r.empty, round(r.lower, 6), round(r.delta_max, 4)
     (False, -0.000319, 0.0078)
     """
-    import sympy as sp
-
-    from symgait.models import derivation
-    from symgait.walking import symbols as S
-
     p = params or WalkingParams()
     delta = require_range("delta", delta, 0.0, p.w_max, lower_open=False, upper_open=False,
                           why="m: a placement error beyond the largest width")
-    ds = derivation("walking")
-    vals = {S.omega: p.omega, S.T: p.T, S.b_z: p.b_z, S.w_max: p.w_max, S.delta: delta}
-    strip = ds.expr("corvino2024:D.robust_strip_offset")
-    lo_rel, hi_rel = strip.args if strip.args[0].rhs == S.s_xcom else strip.args[::-1]
-    later = bool(ds.expr("corvino2024:D.robust_later_offset").subs(vals))
-    lo = float(sp.N(lo_rel.lhs.subs(vals)))
-    hi = float(sp.N(hi_rel.rhs.subs(vals)))
-    dmax = float(sp.N(ds.expr("corvino2024:D.delta_max_offset").subs(vals)))
+    lo, hi, later, dmax = (float(v) for v in _robust_strip_function()(
+        p.omega, p.T, p.b_z, p.w_max, delta))
+    later = bool(later)
     require_finite_result("the robust strip", [lo, hi, dmax], {**p.as_dict(), "delta": delta})
     return RobustStrip(delta, lo, hi, not (later and lo < hi), dmax)
 

@@ -151,7 +151,7 @@ def robust_closed_forms() -> list[CheckResult]:
     for p in (WalkingParams(), WalkingParams(w_max=0.3), WalkingParams(b_z=0.02, T=0.3,
                                                                       w_max=0.2)):
         dmax = robust_offset(p, 0.0)["delta_max"]
-        for frac in (0.0, 0.5, 0.99, 1.01, 1.5):
+        for frac in (0.0, 0.6, 1.5):  # the edge itself: _brackets below
             d = frac * dmax
             cf = robust_offset(p, d)
             ad = step_admissible("offset_z", p, delta=d)
