@@ -101,6 +101,7 @@ def test_chunked_output_equals_one_chunk(tmp_path, capsys, monkeypatch, as_json)
     rc, whole, _ = _run(capsys, "--states", str(f), *extra)
     assert rc == 0
     monkeypatch.setattr(standing_cli, "CHUNK_ROWS", 7)
+    monkeypatch.setattr(standing_cli, "JSON_CHUNK_ROWS", 5)
     rc, chunked, _ = _run(capsys, "--states", str(f), *extra)
     assert rc == 0 and chunked == whole
     out = tmp_path / ("o.json" if as_json else "o.csv")

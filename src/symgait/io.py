@@ -642,8 +642,16 @@ def _format_columns(columns: Sequence[Any], fmt: str | None, missing: str | None
         elif a.dtype.kind in "iu":
             texts.append(map(int.__repr__, a.tolist()))
         else:
-            texts.append(map(_csv_cell, a.astype(str).tolist()))
-    return "".join(line + "\n" for line in map(",".join, zip(*texts, strict=True)))
+            strs = a.astype(str)
+            # quote only the cells that need it (no per-cell Python for plain names)
+            need = np.flatnonzero(np.char.count(strs, ",") + np.char.count(strs, '"')
+                                  + np.char.count(strs, "\n") + np.char.count(strs, "\r"))
+            cells = strs.tolist()
+            for i in need.tolist():
+                cells[i] = _csv_cell(cells[i])
+            texts.append(cells)
+    n_rows = len(np.asarray(columns[0])) if len(columns) else 0
+    return "\n".join(map(",".join, zip(*texts, strict=True))) + "\n" if n_rows else ""
 
 
 def _csv_cell(s: str) -> str:

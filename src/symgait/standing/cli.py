@@ -22,8 +22,10 @@ import sys
 from collections.abc import Iterator
 from typing import IO, Any
 
-#: Rows per chunk of a ``--states`` file.
+#: Rows per chunk of a ``--states`` file (CSV output; JSON text is ~900 bytes a row, so
+#: JSON output uses chunks of :data:`JSON_CHUNK_ROWS`).
 CHUNK_ROWS = 100_000
+JSON_CHUNK_ROWS = 20_000
 
 
 def add_cli(subparsers: Any) -> None:
@@ -111,7 +113,7 @@ def _csv_out(out: str | None, names: tuple[str, ...]) -> Iterator[Any]:
         yield w
 
 
-def _chunks(args: argparse.Namespace) -> Iterator[tuple[Any, Any]]:
+def _chunks(args: argparse.Namespace, chunk_rows: int) -> Iterator[tuple[Any, Any]]:
     """(theta, thetadot) arrays: the one state of --theta/--thetadot, or --states in chunks."""
     import numpy as np
 
@@ -127,7 +129,7 @@ def _chunks(args: argparse.Namespace) -> Iterator[tuple[Any, Any]]:
         raise InputError("states", args.states, "cannot be combined with --theta/--thetadot")
     row = 0
     for chunk in iter_csv(args.states, ("theta", "thetadot"), argument="states",
-                          chunk_rows=CHUNK_ROWS):
+                          chunk_rows=chunk_rows):
         for j, (name, limit, rule) in enumerate((
                 ("theta", np.pi / 2, "|theta| < pi/2"),
                 ("thetadot", THETADOT_MAX, f"|thetadot| <= {THETADOT_MAX:g} rad/s"))):
@@ -175,9 +177,11 @@ def cmd_bounds(args: argparse.Namespace) -> int:
     params = StandingParams.table33(**parse_param_overrides(args.param))
     # the first chunk is read and computed before anything is printed: most mistakes
     # (a missing file or column, a bad first row, a bad parameter) print nothing
-    chunks = (torque_bounds(th, td, params) for th, td in _chunks(args))
+    as_json = args.json or bool(args.out and args.out.endswith(".json"))
+    rows = min(CHUNK_ROWS, JSON_CHUNK_ROWS) if as_json else CHUNK_ROWS
+    chunks = (torque_bounds(th, td, params) for th, td in _chunks(args, rows))
     bounds = itertools.chain([next(chunks)], chunks)
-    if not (args.json or (args.out and args.out.endswith(".json"))):
+    if not as_json:
         with _csv_out(args.out, CSV_COLUMNS) as w:
             for b in bounds:
                 w.write(csv_columns(b))
