@@ -16,7 +16,7 @@ from symgait.cli import main
 from symgait.codegen.batch import compiler
 from symgait.standing.bounds import torque_bounds
 from symgait.standing.params import StandingParams
-from symgait.standing.referee import brute_force_interval, feasible_interval
+from symgait.standing.referees import brute_force_interval, feasible_interval
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "c" / "standing"
 

@@ -29,7 +29,7 @@ _WHERE = {
     "region_labels": "symgait.standing.regions",
     "parameter_families": "symgait.standing.regions",
     "phase_grid": "symgait.standing.regions",
-    "feasible_interval": "symgait.standing.referee",
+    "feasible_interval": "symgait.standing.referees",
     "ground_reactions": "symgait.standing.dynamics",
 }
 

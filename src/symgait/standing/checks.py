@@ -16,7 +16,7 @@ def _phase_grid_results(p) -> tuple:  # noqa: ANN001 - a StandingParams
     """Closed form and referee (with binding constraints) on the 400 x 400 phase grid of
     ``p``, once per process (the grid and Table 3.4 checks share it)."""
     from symgait.standing.bounds import torque_bounds
-    from symgait.standing.referee import feasible_interval
+    from symgait.standing.referees import feasible_interval
     from symgait.standing.regions import phase_grid
 
     T, TD = phase_grid(p, 400, 400)
@@ -28,7 +28,7 @@ def _compare_intervals(cid: str, what: str, params, theta=None, thetadot=None,  
                        ) -> list[CheckResult]:
     """Closed form vs referee at the states given, or on the phase grid of ``params``."""
     from symgait.standing.bounds import torque_bounds
-    from symgait.standing.referee import feasible_interval
+    from symgait.standing.referees import feasible_interval
 
     if theta is None:
         b, (lo, up, feas, _, _) = _phase_grid_results(params)
@@ -104,7 +104,7 @@ def singular_states() -> list[CheckResult]:
     """theta = 0 and +-theta* exactly: finite limiting answers, no NaN (3.6, 3.11, 3.33-3.35)."""
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.params import StandingParams
-    from symgait.standing.referee import constraint_values
+    from symgait.standing.referees import constraint_values
 
     out = []
     for mu in (0.15, 0.5, 1.0):
@@ -145,7 +145,7 @@ def singular_states() -> list[CheckResult]:
 def brute_force_and_lp() -> list[CheckResult]:
     """Random states: closed-form bounds vs a dense torque scan and vs HiGHS linear programming."""
     from symgait.standing.bounds import torque_bounds
-    from symgait.standing.referee import brute_force_interval, linprog_interval
+    from symgait.standing.referees import brute_force_interval, linprog_interval
     from symgait.standing.regions import parameter_families
 
     rng = np.random.default_rng(2007)
@@ -254,7 +254,7 @@ def critical_values() -> list[CheckResult]:
     from symgait.models import derivation
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.params import StandingParams
-    from symgait.standing.referee import constraint_lines, critical_velocity
+    from symgait.standing.referees import constraint_lines, critical_velocity
 
     err_star, err_cr1, err_cr2, err_tt = 0.0, 0.0, 0.0, 0.0
     for mu, I_scale in ((0.15, 1.0), (0.5, 1.0), (1.0, 1.0), (0.5, 0.5), (0.5, 2.0)):
@@ -308,7 +308,7 @@ def table_3_2_logic() -> list[CheckResult]:
     from symgait.models import derivation
     from symgait.standing import symbols as S
     from symgait.standing.params import StandingParams
-    from symgait.standing.referee import NAMES, constraint_lines
+    from symgait.standing.referees import NAMES, constraint_lines
 
     ds = derivation("standing")
     mism, err, n = 0, 0.0, 0

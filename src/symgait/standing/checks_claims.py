@@ -44,7 +44,7 @@ def table_3_1_signs() -> list[CheckResult]:
     from symgait.standing import symbols as S
     from symgait.standing.params import StandingParams, random_params
     from symgait.standing.printed import TABLE_3_1, table_3_1_signs
-    from symgait.standing.referee import constraint_lines
+    from symgait.standing.referees import constraint_lines
 
     ds = derivation(MODEL)
     printed = table_3_1_signs()

@@ -7,7 +7,7 @@ For every member of the three families of Figs 3.2-3.7 (friction ``mu``, foot le
 friction interval is non-empty, (3.6)): the area of each region of Table 3.4
 (rad^2/s), the mean and spread of the torque range in each region, the binding pairs
 and the bounds at the upright state.  Everything comes from
-:func:`symgait.standing.referee.feasible_interval` (the Newton-Euler mechanics, never the
+:func:`symgait.standing.referees.feasible_interval` (the Newton-Euler mechanics, never the
 closed forms); the grid checks show that the closed forms give the same regions.
 
 :func:`evaluate_claims` turns the measurements into a verdict for each quoted claim of
@@ -127,7 +127,7 @@ def _region_means(values: np.ndarray, lab: np.ndarray, mask: np.ndarray) -> dict
 def member_stats(family: str, value: float, params: StandingParams, n: int = 240
                  ) -> MemberStats:
     """Measure one member (see :class:`MemberStats`)."""
-    from symgait.standing.referee import constraint_lines, critical_velocity, feasible_interval
+    from symgait.standing.referees import constraint_lines, critical_velocity, feasible_interval
 
     p = params
     ts = p.theta_star
@@ -233,14 +233,14 @@ def _spread(xs: list[float]) -> float:
 
 
 def _friction_cr1(members: tuple[MemberStats, ...], thetas: np.ndarray) -> float:
-    from symgait.standing.referee import critical_velocity
+    from symgait.standing.referees import critical_velocity
 
     v = np.array([critical_velocity(thetas, m.params, FRICTION) for m in members])
     return float(np.max((v.max(axis=0) - v.min(axis=0)) / v.min(axis=0)))
 
 
 def _claims_mu(ms: tuple[MemberStats, ...]) -> dict[str, tuple[bool, str, str]]:
-    from symgait.standing.referee import feasible_interval
+    from symgait.standing.referees import feasible_interval
 
     vals = [m.value for m in ms]
     out = {}
@@ -307,7 +307,7 @@ def _claims_mu(ms: tuple[MemberStats, ...]) -> dict[str, tuple[bool, str, str]]:
 
 
 def _claims_lf(ms: tuple[MemberStats, ...]) -> dict[str, tuple[bool, str, str]]:
-    from symgait.standing.referee import constraint_lines
+    from symgait.standing.referees import constraint_lines
 
     vals = [m.value for m in ms]
     out = {}
@@ -415,7 +415,7 @@ def _claims_r(ms: tuple[MemberStats, ...]) -> dict[str, tuple[bool, str, str]]:
 
 def _upright_bounds(upper: list[MemberStats]) -> tuple[bool, str, str]:
     """Bounds at common states within +-20 deg, relative to the Table 3.3 member's range."""
-    from symgait.standing.referee import feasible_interval
+    from symgait.standing.referees import feasible_interval
 
     th = np.radians(np.linspace(-UPRIGHT_DEG, UPRIGHT_DEG, 61))
     td = np.linspace(-1.0, 1.0, 61) * min(m.v_max for m in upper)
@@ -438,7 +438,7 @@ def _upright_bounds(upper: list[MemberStats]) -> tuple[bool, str, str]:
 
 def _claim_appendix(study: dict[str, tuple[MemberStats, ...]]) -> tuple[bool, str, str]:
     """(A2)-(A4): the sign of cr2 - cr1 (referee) against the side of theta_tilde (A5)."""
-    from symgait.standing.referee import critical_velocity
+    from symgait.standing.referees import critical_velocity
 
     wrong, n = 0, 0
     for members in study.values():

@@ -52,31 +52,19 @@ def _params_sweep(rng: np.random.Generator, n: int) -> list[WalkingParams]:
 @check(M)
 def linearisation_vs_exact_pendulum() -> list[CheckResult]:
     """The stance flow (2.12) against the exact 3-D pendulum integrated numerically."""
-    from scipy.integrate import solve_ivp
-
     from symgait.walking import symbols as S
+    from symgait.walking.referees import exact_pendulum
 
     g, L = 9.81, 9.81 / 4.952**2
     om, T = math.sqrt(g / L), 0.5
     phi = np.array(_lam("corvino2024:2.12", (S.omega, S.t))(om, T), dtype=float)
-
-    def rhs(_t: float, y: np.ndarray) -> np.ndarray:
-        r, v = y[:3], y[3:]
-        lam = (g * r[1] - v @ v) / L**2  # constraint force / (m L): keeps |r| = L
-        return np.concatenate([v, -np.array([0.0, g, 0.0]) + lam * r])
-
     out = []
     errs = []
     for amp in (1e-3, 4e-3):
         x0, z0 = amp * L, -0.6 * amp * L
         xd0, zd0 = -0.5 * om * x0, 0.3 * om * z0
-        y0 = math.sqrt(L**2 - x0**2 - z0**2)
-        yd0 = -(x0 * xd0 + z0 * zd0) / y0
-        sol = solve_ivp(rhs, (0, T), [x0, y0, z0, xd0, yd0, zd0], rtol=1e-12, atol=1e-15,
-                        method="DOP853")
-        xe, ze, xde, zde = sol.y[0, -1], sol.y[2, -1], sol.y[3, -1], sol.y[5, -1]
+        ex = exact_pendulum(L, np.array([x0, xd0, z0, zd0]), T, g)
         lin = np.concatenate([phi @ [x0, xd0], phi @ [z0, zd0]])
-        ex = np.array([xe, xde, ze, zde])
         errs.append(float(np.max(np.abs(ex - lin)) / np.max(np.abs(ex))))
     ratio = errs[1] / errs[0]
     out.append(CheckResult(f"{M}.linearisation.small", M, "stance flow (2.12) vs exact "

@@ -11,8 +11,6 @@ without using the tightening formula).
 
 from __future__ import annotations
 
-import itertools
-
 import numpy as np
 
 from symgait.verify.checks import CheckResult, check
@@ -82,55 +80,6 @@ def extended_basins() -> list[CheckResult]:
     ]
 
 
-def vertex_violations(controller: str, p: WalkingParams, X: np.ndarray, delta: float,
-                      steps: int, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
-    """Per state: does *some* vertex sequence of lateral errors violate within ``steps``?
-
-    Every sequence in ``{-delta, +delta}^steps`` is walked with
-    :func:`symgait.walking.maps.compose_step` (placement offset ``b_z + d_n``).
-    """
-    from symgait.walking.maps import compose_step, step_map
-
-    m = step_map(controller, p)
-    iz = m.input_names.index("b_z")
-    seqs = np.array(list(itertools.product((-delta, delta), repeat=steps)))
-    n, s = X.shape[0], seqs.shape[0]
-    Y = np.repeat(X, s, axis=0)
-    D = np.tile(seqs, (n, 1))
-    base = np.array([getattr(p, k) for k in m.input_names])
-    bad = np.zeros(n * s, dtype=bool)
-    for t in range(steps):
-        off = np.tile(base, (n * s, 1))
-        off[:, iz] += D[:, t]
-        Y, out = compose_step(controller, p, Y, off)
-        bad |= np.any((out <= lower) | (out >= upper), axis=1)
-    return bad.reshape(n, s).any(axis=1)
-
-
-def random_violations(controller: str, p: WalkingParams, X: np.ndarray, delta: float,
-                      steps: int, lower: np.ndarray, upper: np.ndarray, sequences: int,
-                      rng: np.random.Generator, vertices: bool) -> np.ndarray:
-    """Per state: does any of ``sequences`` random error sequences violate?
-
-    Errors uniform in ``[-delta, delta]`` or, with ``vertices``, random signs times delta.
-    """
-    from symgait.walking.maps import compose_step, step_map
-
-    m = step_map(controller, p)
-    iz = m.input_names.index("b_z")
-    base = np.array([getattr(p, k) for k in m.input_names])
-    Y = np.repeat(X, sequences, axis=0)
-    bad = np.zeros(Y.shape[0], dtype=bool)
-    for _ in range(steps):
-        d = (rng.choice((-delta, delta), Y.shape[0]) if vertices
-             else rng.uniform(-delta, delta, Y.shape[0]))
-        off = np.tile(base, (Y.shape[0], 1))
-        off[:, iz] += d
-        Y, out = compose_step(controller, p, Y, off)
-        bad |= np.any((out <= lower) | (out >= upper), axis=1)
-    return bad.reshape(X.shape[0], sequences).any(axis=1)
-
-
 def _brackets(controller: str, p: WalkingParams, dmax: float) -> int:
     """1 unless the robust LP set is non-empty just below ``dmax`` and empty just above."""
     from symgait.walking.admissible import step_admissible
@@ -182,6 +131,7 @@ def robust_basins_vs_disturbed_walks() -> list[CheckResult]:
     """Robust LP sets vs walks with random, random-vertex and all vertex error sequences."""
     from symgait.walking.admissible import step_admissible
     from symgait.walking.maps import step_map
+    from symgait.walking.referees import random_violations, vertex_violations
 
     rng = np.random.default_rng(5)
     unsafe, missed, n_in, n_out = 0, 0, 0, 0

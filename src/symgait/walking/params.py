@@ -20,17 +20,16 @@ import math
 from dataclasses import dataclass
 
 from symgait.errors import InputError, require_positive, require_range
-
-#: Thesis values (Figs 3.1-3.6): omega in 1/s ("Hz" in the thesis), T in s, lengths in m.
-OMEGA = 4.952
-STEP_TIME = 0.5
-B_Z = 0.0078
-W_MAX = 0.8
-STEP_WIDTH = 0.1
-STEP_LENGTH = 0.5
-K_STABLE = 0.101
-K_UNSTABLE = 0.193
-
+from symgait.walking.printed import (  # noqa: F401 - the thesis's values, re-exported
+    B_Z,
+    K_STABLE,
+    K_UNSTABLE,
+    OMEGA,
+    STEP_LENGTH,
+    STEP_TIME,
+    STEP_WIDTH,
+    W_MAX,
+)
 
 #: Physical ranges of the parameters: name -> (low, high, unit and reason).  omega and T are
 #: also limited together (:data:`OMEGA_T_RANGE`).

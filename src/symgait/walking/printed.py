@@ -17,31 +17,24 @@ Examples
 
 from __future__ import annotations
 
-import sympy as sp
+from typing import TYPE_CHECKING
 
-from symgait.symbolic import Printed
-from symgait.walking import mechanics as mech
-from symgait.walking.symbols import (
-    E,
-    L_step,
-    T,
-    W_step,
-    b_x,
-    b_z,
-    k,
-    omega,
-    s_xcom,
-    t,
-    w_max,
-    x,
-    xdot,
-    z,
-    z_c,
-    zdot,
-)
+if TYPE_CHECKING:
+    from symgait.symbolic import Printed
 
 SEED = "002_26688ff494ff2a84.txt"
 ID = "corvino2024:"
+
+#: The thesis's parameters (captions of Figs 3.1-3.6, section 3.2.1): omega in 1/s (the
+#: thesis's "Hz"), T in s, lengths in m; the stable and unstable gains of Fig 3.3.
+OMEGA = 4.952
+STEP_TIME = 0.5
+B_Z = 0.0078
+W_MAX = 0.8
+STEP_WIDTH = 0.1
+STEP_LENGTH = 0.5
+K_STABLE = 0.101
+K_UNSTABLE = 0.193
 
 #: Every numbered figure of the thesis (it has no numbered tables), with its caption's gist.
 NUMBERED_ITEMS = (
@@ -82,43 +75,65 @@ CLAIMS = {
     "Chapter 4: positional": "the basin for the absolute positional error proportional "
                              "controller, the recovery basin converges in only three steps",
 }
-lam = sp.Symbol("lambda")
-F_m, G_m, H_m = sp.symbols("F_m G_m H_m", real=True)
-c, s = sp.cosh(omega * T), sp.sinh(omega * T)
-em = sp.exp(-omega * T)
-
-
-def _phi(arg: sp.Expr) -> sp.Matrix:
-    ca, sa = sp.cosh(omega * arg), sp.sinh(omega * arg)
-    return sp.Matrix([[ca, sa / omega], [omega * sa, ca]])
-
-
-def _p(label: str, latex: str, expr: sp.Basic, note: str = "", derived: str | None = None
-       ) -> Printed:
-    return Printed(ID + label, latex, expr, note, SEED, derived)
-
-
-def _abs(e: sp.Expr) -> sp.Expr:
-    # |a| > |b| is transcribed as a^2 > b^2: SymPy's Abs canonicalises its argument in a
-    # hash-seed dependent way (also when unpickled), and derive must be reproducible
-    return e**2
-
-
-def _positional_bits() -> dict[str, sp.Expr]:
-    """G_1, H_1, G*, D* written from the printed recursion (3.32), (3.35)-(3.37)."""
-    f0 = k / (k + 1) * em
-    g0 = -b_z / (k + 1) * em
-    h0 = (w_max - b_z) / (k + 1) * em
-    d0 = (k - f0 * (k + 1)) * E
-    g1 = ((f0 - 1) * b_z + g0) / d0
-    h1 = ((f0 - 1) * b_z + h0) / d0
-    d_star = k * (E - 1) - 1
-    g_star = (em - 1) / (k * (E - 1) - 2) * b_z
-    return {"g1": g1, "h1": h1, "g_star": g_star, "d_star": d_star}
-
-
 def printed() -> list[Printed]:  # long: one entry per printed formula, a table of data
     """Every transcribed formula of chapters 2 and 3 (in thesis order)."""
+    import sympy as sp
+
+    from symgait.symbolic import Printed
+    from symgait.walking import mechanics as mech
+    from symgait.walking.symbols import (
+        E,
+        L_step,
+        T,
+        W_step,
+        b_x,
+        b_z,
+        k,
+        omega,
+        s_xcom,
+        t,
+        w_max,
+        x,
+        xdot,
+        z,
+        z_c,
+        zdot,
+    )
+
+    lam = sp.Symbol("lambda")
+    F_m, G_m, H_m = sp.symbols("F_m G_m H_m", real=True)
+    c, s = sp.cosh(omega * T), sp.sinh(omega * T)
+    em = sp.exp(-omega * T)
+
+
+    def _phi(arg: sp.Expr) -> sp.Matrix:
+        ca, sa = sp.cosh(omega * arg), sp.sinh(omega * arg)
+        return sp.Matrix([[ca, sa / omega], [omega * sa, ca]])
+
+
+    def _p(label: str, latex: str, expr: sp.Basic, note: str = "", derived: str | None = None
+           ) -> Printed:
+        return Printed(ID + label, latex, expr, note, SEED, derived)
+
+
+    def _abs(e: sp.Expr) -> sp.Expr:
+        # |a| > |b| is transcribed as a^2 > b^2: SymPy's Abs canonicalises its argument in a
+        # hash-seed dependent way (also when unpickled), and derive must be reproducible
+        return e**2
+
+
+    def _positional_bits() -> dict[str, sp.Expr]:
+        """G_1, H_1, G*, D* written from the printed recursion (3.32), (3.35)-(3.37)."""
+        f0 = k / (k + 1) * em
+        g0 = -b_z / (k + 1) * em
+        h0 = (w_max - b_z) / (k + 1) * em
+        d0 = (k - f0 * (k + 1)) * E
+        g1 = ((f0 - 1) * b_z + g0) / d0
+        h1 = ((f0 - 1) * b_z + h0) / d0
+        d_star = k * (E - 1) - 1
+        g_star = (em - 1) / (k * (E - 1) - 2) * b_z
+        return {"g1": g1, "h1": h1, "g_star": g_star, "d_star": d_star}
+
     zm, zdm = _phi(T) * sp.Matrix([z, zdot])
     e3d = 2 * (k * E - 1) * (k + 1)
     out = [
