@@ -52,7 +52,7 @@ BASE: dict[str, list[str]] = {
     "standing region": ["--dtheta", "0.2", "--dthetadot", "0.5", "--duration", "0.2",
                         "--workers", "1", "--json"],
     "walking basin": ["--controller", "positional", "--points", "{csv:z,zdot,zc}", "--json"],
-    "floquet estimate": ["{csv:x,y}", "--json"],
+    "floquet estimate": ["{csv:x}", "--json"],   # the "good" x, y columns are collinear
     "floquet study": ["--multiplier", "0.5", "--M", "20", "--reps", "20", "--out", "{out}"],
     "lyapunov model": ["--theta0", "0.05", "--thetadot0", "0", "--duration", "0.5", "--json"],
     "lyapunov series": ["{series}", "--json"],
@@ -62,14 +62,13 @@ BASE: dict[str, list[str]] = {
     "walker continue": ["--model", "simplest", "--gamma-min", "0.005", "--gamma-max", "0.006",
                         "--steps", "2", "--json", "--quiet"],
     "walker codegen": ["--model", "simplest", "--out", "{outdir}"],
-    "walker record": ["--model", "compass", "--duration", "2.5", "--rate", "50", "--out",
-                      "{outdir}", "--quiet"],
-    "gait strides": ["{gait:time,knee,hip}", "--detect", "knee", "--phases", "0:100:25",
-                     "--out", "{outdir}", "--json"],
-    "gait floquet": ["{gait:time,knee,hip}", "--events", "{gait_events}", "--phases", "20,70",
-                     "--bootstrap", "40", "--json"],
-    "gait placement": ["{hof:time,com_x,com_z,left_x,left_z,right_x,right_z}", "--com",
-                       "com_x,com_z", "--foot", "left_x,left_z,right_x,right_z", "--json"],
+    "walker record": ["--model", "compass", "--duration", "3", "--out", "{outdir}", "--quiet"],
+    "gait strides": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
+                     "--json"],
+    "gait floquet": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
+                     "--bootstrap", "50", "--json"],
+    "gait placement": ["{hof}", "--com", "com_x,com_z", "--foot", "left_x,left_z,right_x,right_z",
+                       "--json"],
 }
 
 #: Subcommands not fuzzed, and why.
@@ -83,8 +82,8 @@ EXCLUDED = {
 
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
-    "standing bounds", "standing simulate", "standing region", "walking basin",
-    "floquet estimate", "floquet study", "lyapunov model", "lyapunov series",
+    "standing simulate", "standing region",
+    "lyapunov model", "lyapunov series",
     "walker floquet", "walker strides", "walker continue", "walker codegen",
 }
 
@@ -179,31 +178,6 @@ class Workspace:
             return str(path)
         return self.csv(["x"], kind)
 
-    def recording(self, kind: str) -> str:
-        """A valid gait recording: ``gait`` (knee and hip angles of 12 strides of 1.1 s,
-        100 Hz), ``gait_events`` (its heel strikes) or ``hof`` (CoM and foot tracks)."""
-        import numpy as np
-
-        self.n += 1
-        path = self.root / f"{kind}{self.n}.csv"
-        rng = np.random.default_rng(self.n)
-        if kind == "hof":
-            from symgait.walking.tracks import hof_tracks
-
-            tr = hof_tracks(8.0, 100.0, 1e-5, seed=1)
-            names, data = ("time", *tr.names), np.column_stack([tr.time, tr.data])
-        elif kind == "gait_events":
-            names, data = ("time",), (0.3 + 1.1 * np.arange(11))[:, None]
-        else:
-            t = np.arange(0, 13.2, 0.01)
-            w = 2 * np.pi * t / 1.1
-            names = ("time", "knee", "hip")
-            data = np.column_stack([t, np.cos(w) + 0.02 * rng.standard_normal(t.size),
-                                    np.sin(w + 0.3) + 0.05 * rng.standard_normal(t.size)])
-        path.write_text(",".join(names) + "\n" + "\n".join(
-            ",".join(repr(float(v)) for v in row) for row in data) + "\n")
-        return str(path)
-
     def out(self, kind: str, suffix: str = ".csv") -> str:
         self.n += 1
         path = self.root / f"out{self.n}{suffix}"
@@ -240,15 +214,46 @@ class Workspace:
         return out
 
 
+_HOF: list[Path] = []
+
+
+def _hof_recording(ws: Workspace) -> str:
+    """A copy of one synthetic Hof recording (made once per session, as `walker record` does)."""
+    import shutil
+    import tempfile
+
+    if not _HOF:
+        d = Path(tempfile.mkdtemp(prefix="symgait-fuzz-hof-")) / "rec"
+        assert main(["walker", "record", "--model", "hof", "--duration", "20", "--seed", "1",
+                     "--out", str(d), "--quiet"]) == 0
+        _HOF.append(d / "recording.csv")
+    ws.n += 1
+    target = ws.root / f"hof{ws.n}.csv"
+    shutil.copyfile(_HOF[0], target)
+    return str(target)
+
+
+def _package_data(name: str, ws: Workspace) -> str:
+    import shutil
+    from importlib.resources import files
+
+    ws.n += 1
+    target = ws.root / f"d{ws.n}_{name}"
+    shutil.copyfile(str(files("symgait.gait") / "data" / name), target)
+    return str(target)
+
+
 def _materialise(argv: list[str], ws: Workspace) -> list[str]:
     out = []
     for a in argv:
-        if a.startswith("{csv:"):
+        if a.startswith("{data:"):
+            out.append(_package_data(a[6:-1], ws))
+        elif a == "{hof}":
+            out.append(_hof_recording(ws))
+        elif a.startswith("{csv:"):
             out.append(ws.csv(a[5:-1].split(","), "good"))
         elif a == "{series}":
             out.append(ws.series("good"))
-        elif a.startswith(("{gait", "{hof")):
-            out.append(ws.recording(a[1:-1].split(":")[0]))
         elif a == "{out}":
             out.append(ws.out("fresh"))
         elif a == "{outdir}":
@@ -347,8 +352,8 @@ def _apply(name: str, base: list[str], edits: list[tuple[str, str, str]],
 
 def _base_columns(base: list[str]) -> list[str]:
     for a in base:
-        if a.startswith(("{csv:", "{gait:", "{hof:")):
-            return a[a.index(":") + 1:-1].split(",")
+        if a.startswith("{csv:"):
+            return a[5:-1].split(",")
     return ["x"]
 
 

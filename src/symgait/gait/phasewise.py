@@ -26,7 +26,7 @@ seed; ``common_draws=False`` draws them independently per phase (independent
 series stacked as phases, as the coverage check does with 100 recordings).
 
 **Coverage**: for a 4-D stride map (the compass walker) at 60 strides the 90%
-interval of the largest modulus covers 0.83 (0.84 at 120 strides, 0.88 at
+interval of the largest modulus covers 0.82 (0.84 at 120 strides, 0.87 at
 240), nearly every miss above the truth: the largest modulus of the estimated
 map is biased upwards by the curvature of the eigenvalue modulus, which the
 first-order matrix correction does not remove (docs/gait.md gives the numbers
@@ -182,29 +182,6 @@ def standardise(X: np.ndarray, names: tuple) -> np.ndarray:
     return Z
 
 
-def resample_batch(Z: np.ndarray, J: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    """Residual-bootstrap series ``(c, B, M, d)`` of centred ``Z (c, M, d)`` under ``J (c, d, d)``.
-
-    ``idx``: residual indices, ``(B, M - 1)`` shared by all ``c`` series, or
-    ``(c, B, M - 1)``, one set per series.  Series start at the observed first
-    stride, as :func:`symgait.floquet.bootstrap.resample_series`.
-    """
-    Jt = np.swapaxes(J, -1, -2)
-    E = Z[:, 1:] - Z[:, :-1] @ Jt
-    E = E - E.mean(axis=1, keepdims=True)
-    if idx.ndim == 2:
-        Eb = E[:, idx]                               # (c, B, M - 1, d)
-    else:
-        Eb = E[np.arange(len(E))[:, None, None], idx]
-    c, B = Eb.shape[:2]
-    out = np.empty((c, B) + Z.shape[1:])
-    out[:, :, 0] = Z[:, None, 0]
-    for k in range(1, Z.shape[1]):
-        np.matmul(out[:, :, k - 1], Jt, out=out[:, :, k])   # (c, B, d) @ (c, d, d)
-        out[:, :, k] += Eb[:, :, k - 1]
-    return out
-
-
 @dataclass(frozen=True)
 class _Intervals:
     lo: np.ndarray        # (P, d) every modulus
@@ -219,35 +196,38 @@ class _Intervals:
 def _bootstrap(Z: np.ndarray, method: str, correction: str, kind: str, n_boot: int,
                level: float, seed: int | None, common_draws: bool,
                progress: bool) -> _Intervals:
-    """Intervals of every modulus and of the largest, for all phases (chunked)."""
+    """Intervals of every modulus and of the largest, for all phases (chunks of phases).
+
+    The resamples are floquet's (:func:`symgait.floquet.bootstrap.resample_batch`),
+    one generator per phase: all seeded alike (common draws) or ``[seed, phase]``.
+    """
     from tqdm.auto import tqdm
 
-    from symgait.floquet.bootstrap import corrected_fit
+    from symgait.floquet.bootstrap import corrected_fit, resample_batch
     from symgait.floquet.estimators import estimate_jacobian, estimate_multipliers
 
     P, M, d = Z.shape
-    rng = np.random.default_rng(seed)
-    shared = rng.integers(0, M - 1, size=(n_boot, M - 1)) if common_draws else None
+    base = np.random.SeedSequence(seed).entropy        # one seed for all phases, even for None
     a = (1 - level) / 2
     per_phase = n_boot * (M * d + 4 * d**4 + 8 * d * d) * 8.0
     chunk = max(1, int(CHUNK_BYTES // per_phase))
     out = {k: np.empty((P, d)) for k in ("lo", "hi")}
     out.update({k: np.empty(P) for k in ("max_lo", "max_hi", "boot_bias", "boot_sd")})
-    out["fit"] = np.empty((P, d, d))
+    out["fit"] = corrected_fit(Z)
     for s in tqdm(range(0, P, chunk), desc="bootstrap", unit="chunk", disable=not progress):
         sl = slice(s, min(P, s + chunk))
         Zc = Z[sl]
-        idx = shared if common_draws else rng.integers(0, M - 1, size=(len(Zc), n_boot, M - 1))
-        out["fit"][sl] = np.stack([corrected_fit(z) for z in Zc])
+        rngs = [np.random.default_rng(base if common_draws else [base, p])
+                for p in range(sl.start, sl.stop)]
         if kind == "bias-corrected":           # percentile of corrected re-estimates
             J, kw = out["fit"][sl], {"method": "vaah", "correction": "first-order"}
-            tb = np.abs(estimate_multipliers(resample_batch(Zc, J, idx), **kw))
+            tb = np.abs(estimate_multipliers(resample_batch(Zc, J, n_boot, rngs), **kw))
             q = np.quantile(tb, [a, 1 - a], axis=1)
             qm = np.quantile(tb.max(axis=-1), [a, 1 - a], axis=1)
         else:                                   # reverse percentile around method's estimate
             J = estimate_jacobian(Zc, method, correction=correction)
             t = np.abs(estimate_multipliers(Zc, method, correction=correction))
-            tb = np.abs(estimate_multipliers(resample_batch(Zc, J, idx), method,
+            tb = np.abs(estimate_multipliers(resample_batch(Zc, J, n_boot, rngs), method,
                                              correction=correction))
             q = 2 * t - np.quantile(tb, [1 - a, a], axis=1)
             qm = 2 * t.max(axis=-1) - np.quantile(tb.max(axis=-1), [1 - a, a], axis=1)
@@ -302,7 +282,7 @@ def bias_warnings(M: int, d: int, bias: np.ndarray, phases: np.ndarray, method: 
                    f"{np.median(boot_ratio):.2f} bootstrap SDs (median over phases; the "
                    f"eigenvalue nonlinearity the first-order correction leaves): expect the "
                    f"{100 * level:g}% intervals to cover less than {100 * level:g}% "
-                   f"(simulated: 90% intervals cover 0.83 for a 4-D stride map at 60 "
+                   f"(simulated: 90% intervals cover 0.82 for a 4-D stride map at 60 "
                    f"strides); more strides reduce it")
     return out
 

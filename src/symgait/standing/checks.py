@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from symgait.verify.checks import CheckResult, check
@@ -9,12 +11,30 @@ from symgait.verify.checks import CheckResult, check
 MODEL = "standing"
 
 
-def _compare_intervals(cid: str, what: str, params, theta, thetadot) -> list[CheckResult]:
+@functools.cache
+def _phase_grid_results(p) -> tuple:  # noqa: ANN001 - a StandingParams
+    """Closed form and referee (with binding constraints) on the 400 x 400 phase grid of
+    ``p``, once per process (the grid and Table 3.4 checks share it)."""
     from symgait.standing.bounds import torque_bounds
-    from symgait.standing.referee import feasible_interval
+    from symgait.standing.referees import feasible_interval
+    from symgait.standing.regions import phase_grid
 
-    b = torque_bounds(theta, thetadot, params)
-    lo, up, feas = feasible_interval(b["theta"], b["thetadot"], params)
+    T, TD = phase_grid(p, 400, 400)
+    b = torque_bounds(T.ravel(), TD.ravel(), p)
+    return b, feasible_interval(b.theta, b.thetadot, p, binding=True)
+
+
+def _compare_intervals(cid: str, what: str, params, theta=None, thetadot=None,  # noqa: ANN001
+                       ) -> list[CheckResult]:
+    """Closed form vs referee at the states given, or on the phase grid of ``params``."""
+    from symgait.standing.bounds import torque_bounds
+    from symgait.standing.referees import feasible_interval
+
+    if theta is None:
+        b, (lo, up, feas, _, _) = _phase_grid_results(params)
+    else:
+        b = torque_bounds(theta, thetadot, params)
+        lo, up, feas = feasible_interval(b["theta"], b["thetadot"], params)
     scale = np.maximum(1.0, np.maximum(np.abs(np.where(np.isfinite(up), up, 0)),
                                        np.abs(np.where(np.isfinite(lo), lo, 0))))
     tie = np.abs(np.where(np.isfinite(up - lo), up - lo, np.inf)) <= 1e-9 * scale
@@ -55,15 +75,13 @@ def grid_table33() -> list[CheckResult]:
 @check(MODEL)
 def grid_families() -> list[CheckResult]:
     """The parameter families of Figs 3.2-3.7 on 400 x 400 grids."""
-    from symgait.standing.regions import parameter_families, phase_grid
+    from symgait.standing.regions import parameter_families
 
     out = []
     for fam, members in parameter_families(dense=True).items():
         for value, p in members:
-            T, TD = phase_grid(p)
             out += _compare_intervals(f"standing.grid.{fam}={value:g}",
-                                      f"{fam}{'/H' if fam != 'mu' else ''} = {value:g}",
-                                      p, T.ravel(), TD.ravel())
+                                      f"{fam}{'/H' if fam != 'mu' else ''} = {value:g}", p)
     return out
 
 
@@ -86,7 +104,7 @@ def singular_states() -> list[CheckResult]:
     """theta = 0 and +-theta* exactly: finite limiting answers, no NaN (3.6, 3.11, 3.33-3.35)."""
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.params import StandingParams
-    from symgait.standing.referee import constraint_values
+    from symgait.standing.referees import constraint_values
 
     out = []
     for mu in (0.15, 0.5, 1.0):
@@ -96,8 +114,8 @@ def singular_states() -> list[CheckResult]:
                                ("-theta*", -p.theta_star, "slip_anterior")):
             th = np.full_like(td, th0)
             b = torque_bounds(th, td, p)
-            nan = sum(int(np.isnan(v).sum()) for k, v in b.items()
-                      if isinstance(v, np.ndarray) and v.dtype.kind == "f")
+            nan = sum(int(np.isnan(b[k]).sum()) for k in b.keys()
+                      if isinstance(b[k], np.ndarray) and b[k].dtype.kind == "f")
             # referee: the constraint value does not depend on tau here; its sign decides
             g = constraint_values(th, td, 0.0, p)[key]
             g1 = constraint_values(th, td, 1000.0, p)[key]
@@ -127,7 +145,7 @@ def singular_states() -> list[CheckResult]:
 def brute_force_and_lp() -> list[CheckResult]:
     """Random states: closed-form bounds vs a dense torque scan and vs HiGHS linear programming."""
     from symgait.standing.bounds import torque_bounds
-    from symgait.standing.referee import brute_force_interval, linprog_interval
+    from symgait.standing.referees import brute_force_interval, linprog_interval
     from symgait.standing.regions import parameter_families
 
     rng = np.random.default_rng(2007)
@@ -236,9 +254,8 @@ def critical_values() -> list[CheckResult]:
     from symgait.models import derivation
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.params import StandingParams
-    from symgait.standing.referee import constraint_lines, feasible_interval
+    from symgait.standing.referees import constraint_lines, critical_velocity
 
-    out = []
     err_star, err_cr1, err_cr2, err_tt = 0.0, 0.0, 0.0, 0.0
     for mu, I_scale in ((0.15, 1.0), (0.5, 1.0), (1.0, 1.0), (0.5, 0.5), (0.5, 2.0)):
         base = StandingParams.table33()
@@ -246,43 +263,32 @@ def critical_values() -> list[CheckResult]:
         star = brentq(lambda t, p=p: constraint_lines(t, 0.0, p)[0][..., 1], 0.2, 1.5,
                       xtol=1e-15)
         err_star = max(err_star, abs(star - p.theta_star))
-        for th in np.linspace(-0.9, 0.9, 7) * p.theta_star:
-            b = torque_bounds(th, 0.0, p)
-
-            def gap(td, keys, th=th, p=p):
-                from symgait.standing.referee import NAMES
-
-                A, B = constraint_lines(th, td, p)
-                idx = [NAMES.index(k) for k in keys]
-                A, B = A[..., idx], B[..., idx]
-                lo = np.max(np.where(A > 0, -B / A, -np.inf))
-                up = np.min(np.where(A < 0, -B / A, np.inf))
-                return up - lo
-
-            cr1 = brentq(gap, 0.0, 20.0, args=(("slip_posterior", "slip_anterior"),), xtol=1e-14)
-            cr2 = brentq(gap, 0.0, 20.0, args=(("cop_heel", "cop_toe"),), xtol=1e-14)
-            err_cr1 = max(err_cr1, abs(cr1 - b["thetadot_cr1"][0]) / cr1)
-            err_cr2 = max(err_cr2, abs(cr2 - b["thetadot_cr2"][0]) / cr2)
-        tt_num = brentq(lambda t, p=p: float(np.diff(
-            torque_bounds(t, 0.0, p)["thetadot_cr1"].tolist()
-            + torque_bounds(t, 0.0, p)["thetadot_cr2"].tolist())[0]), -0.2, -1e-6, xtol=1e-15)
-        tt = _theta_tilde(derivation("standing"), p)
-        err_tt = max(err_tt, abs(tt - tt_num))
-        _ = feasible_interval
-    out.append(CheckResult("standing.theta_star", MODEL, "(3.10) theta* vs root of the "
-                           "numeric posterior-slip slope (5 parameter sets; abs error, rad)",
-                           "atan(1/mu)", "brentq", err_star, 1e-12))
-    out.append(CheckResult("standing.thetadot_cr1", MODEL, "(3.11c) vs largest |thetadot| with a "
-                           "non-empty friction interval (35 states; relative error)", "closed",
-                           "brentq", err_cr1, 1e-9))
-    out.append(CheckResult("standing.thetadot_cr2", MODEL, "(3.23b) vs largest |thetadot| with a "
-                           "non-empty COP interval (35 states; relative error)", "closed",
-                           "brentq", err_cr2, 1e-9))
-    out.append(CheckResult("standing.theta_tilde", MODEL, "(A5) vs root of cr2 - cr1 "
-                           "(5 parameter sets; abs error, rad)", "closed", "brentq", err_tt, 1e-10))
+        th = np.linspace(-0.9, 0.9, 7) * p.theta_star
+        b = torque_bounds(th, 0.0, p)
+        cr1 = critical_velocity(th, p, ("slip_posterior", "slip_anterior"))
+        cr2 = critical_velocity(th, p, ("cop_heel", "cop_toe"))
+        err_cr1 = max(err_cr1, float(np.max(np.abs(cr1 - b["thetadot_cr1"]) / cr1)))
+        err_cr2 = max(err_cr2, float(np.max(np.abs(cr2 - b["thetadot_cr2"]) / cr2)))
+        # the crossing of the two critical velocities (themselves checked just above)
+        tt_num = brentq(lambda t, p=p: float(np.diff(np.concatenate([
+            torque_bounds(t, 0.0, p)[k] for k in ("thetadot_cr1", "thetadot_cr2")]))[0]),
+            -0.2, -1e-6, xtol=1e-15)
+        err_tt = max(err_tt, abs(_theta_tilde(derivation("standing"), p) - tt_num))
+    return [
+        CheckResult("standing.theta_star", MODEL, "(3.10) theta* vs root of the numeric "
+                    "posterior-slip slope (5 parameter sets; abs error, rad)", "atan(1/mu)",
+                    "brentq", err_star, 1e-12),
+        CheckResult("standing.thetadot_cr1", MODEL, "(3.11c) vs largest |thetadot| with a "
+                    "non-empty friction interval (35 states, bisection; relative error)",
+                    "closed", "bisection", err_cr1, 1e-9),
+        CheckResult("standing.thetadot_cr2", MODEL, "(3.23b) vs largest |thetadot| with a "
+                    "non-empty COP interval (35 states, bisection; relative error)", "closed",
+                    "bisection", err_cr2, 1e-9),
+        CheckResult("standing.theta_tilde", MODEL, "(A5) vs the root of cr2 - cr1 (5 "
+                    "parameter sets; abs error, rad)", "closed", "brentq", err_tt, 1e-10),
+    ]
     # (the printed theta_tilde = 0.52 deg is not checked here: it is what I = m L^2/12 was
-    # inferred from, see docs/standing.md; the referee above is brentq)
-    return out
+    # inferred from, see docs/standing.md)
 
 
 def _theta_tilde(ds, p) -> float:
@@ -302,7 +308,7 @@ def table_3_2_logic() -> list[CheckResult]:
     from symgait.models import derivation
     from symgait.standing import symbols as S
     from symgait.standing.params import StandingParams
-    from symgait.standing.referee import NAMES, constraint_lines
+    from symgait.standing.referees import NAMES, constraint_lines
 
     ds = derivation("standing")
     mism, err, n = 0, 0.0, 0
@@ -324,16 +330,17 @@ def table_3_2_logic() -> list[CheckResult]:
         lo = np.max(np.where(reg & (A > 0), root, -np.inf), axis=1)
         up = np.min(np.where(reg & (A < 0), root, np.inf), axis=1)
         feas = np.all(reg | (B >= 0), axis=1) & (lo <= up)
-        for i in range(len(T)):
-            tl, tu = (float(v) for v in f(T[i], TD[i]))
-            n += 1
-            mine = tl <= tu
-            if mine != feas[i]:
-                mism += 1
-            elif mine:
-                for x, y in ((tl, lo[i]), (tu, up[i])):
-                    if np.isfinite(x) or np.isfinite(y):
-                        err = max(err, abs(x - y) / max(1.0, abs(y)))
+        with np.errstate(all="ignore"):
+            tl, tu = (np.broadcast_to(np.asarray(v, dtype=float), T.shape) for v in f(T, TD))
+        n += T.size
+        mine = tl <= tu
+        mism += int(np.sum(mine != feas))
+        both = mine & feas
+        for x, y in ((tl[both], lo[both]), (tu[both], up[both])):
+            fin = np.isfinite(x) | np.isfinite(y)
+            if fin.any():
+                err = max(err, float(np.max(np.abs(x[fin] - y[fin])
+                                            / np.maximum(1.0, np.abs(y[fin])))))
     return [
         CheckResult("standing.table_3_2.classification", MODEL, f"Table 3.2 case logic vs numeric "
                     f"gravity+friction interval ({n} states, mu = 0.15, 0.5, 1; mismatches)",
@@ -375,17 +382,13 @@ def jacobians() -> list[CheckResult]:
 @check(MODEL)
 def table_3_4_regions() -> list[CheckResult]:
     """Table 3.4 binding constraints, closed form vs referee; the thesis's three-region claim."""
-    from symgait.standing.bounds import torque_bounds
-    from symgait.standing.referee import feasible_interval
-    from symgait.standing.regions import REGIONS, parameter_families, phase_grid
+    from symgait.standing.regions import REGIONS, parameter_families
 
     out = []
     for fam, members in parameter_families().items():
         wrong, outside, n = 0, 0, 0
         for _, p in members:
-            T, TD = phase_grid(p, 400, 400)
-            b = torque_bounds(T.ravel(), TD.ravel(), p)
-            lo, up, feas, bl, bu = feasible_interval(T.ravel(), TD.ravel(), p, binding=True)
+            b, (_, _, feas, bl, bu) = _phase_grid_results(p)
             ok = feas & b["controllable"]
             wrong += int(np.sum(ok & ((bl != b["binding_lower"]) | (bu != b["binding_upper"]))))
             pairs = set(REGIONS)

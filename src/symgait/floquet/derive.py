@@ -10,7 +10,8 @@ from __future__ import annotations
 import sympy as sp
 
 from symgait.floquet import bias as B
-from symgait.floquet.printed import M_SCALAR, M_VECTOR, lam_burg, lam_yw, printed_forms
+from symgait.floquet.bias import lam_burg, lam_yw
+from symgait.floquet.printed import M_SCALAR, M_VECTOR, printed_forms
 from symgait.symbolic.derivation import DerivationSet
 from symgait.symbolic.equation import Equation
 
@@ -32,11 +33,24 @@ def _same(a: sp.Expr, b: sp.Expr, what: str) -> None:
 
 def derive() -> DerivationSet:
     """The floquet derivation (slow: about 20 s; cached by :mod:`symgait.symbolic.cache`)."""
-    lam, M, n, N, sigma = B.lam, B.M, B.n, B.N, B.sigma
-    x = B.x
-    eqs: list[Equation] = []
+    eqs = (_model_equations() + _estimator_equations() + _thesis_bias_equations()
+           + _first_order_equations() + _correction_equations() + _coloured_equations()
+           + _eigen_equations() + _moduli_equations())
+    notes = (
+        "Khazenifard (2017), *Improved Measure of Orbital Stability of Rhythmic Motions*, "
+        "chapters 2-4 and appendix S1 (seed `000_a4ab134156a9ec65.txt`).  Estimators are "
+        "derived as minimisers; the appendix's bias approximations are re-derived by exact "
+        "expectation (small n) and symbolic summation, which shows what they are; the "
+        "first-order biases come from the ratio expansion E[U/B] = E[U]/E[B] - "
+        "Cov(U,B)/E[B]^2 + O(N^-2).  Equations labelled `D.` are ours.")
+    return DerivationSet("floquet", "Floquet multipliers from noisy stride data",
+                         eqs, printed=printed_forms(), notes=notes)
 
-    # ---- models
+
+def _model_equations() -> list[Equation]:
+    """Models."""
+    lam, x = B.lam, B.x
+    eqs: list[Equation] = []
     delta = sp.IndexedBase("delta")
     k = sp.Symbol("K", integer=True)
     eqs.append(Equation(K + "2.6", "ar1_map", sp.Eq(x[k + 1], lam * x[k] + delta[k + 1]),
@@ -46,8 +60,12 @@ def derive() -> DerivationSet:
         "Delta_K+1", 2, 1)
     eqs.append(Equation(K + "2.8", "var1_map", sp.MatMul(Jm, Xk) + Dk,
                         "multi-dimensional linearised return map (VAR(1))", lhs="X_{K+1}"))
+    return eqs
 
-    # ---- estimators, derived as minimisers and checked against the general forms
+
+def _estimator_equations() -> list[Equation]:
+    """Estimators, derived as minimisers and checked against the general forms."""
+    eqs: list[Equation] = []
     for m in (3, M_SCALAR):
         _same(B.derived_yw(m), B.at_M(B.yw_general(), m), f"(3.1) at M={m}")
         _same(B.derived_ls(m), B.at_M(B.ls_general(), m), f"(S1) at M={m}")
@@ -82,8 +100,13 @@ def derive() -> DerivationSet:
                         lhs=r"\hat{J}_{Burg}",
                         assumptions=("reduces to (3.3) for d = 1",),
                         derived_from=(K + "3.3",)))
+    return eqs
 
-    # ---- what (S11) and (S16) are: exact small-n expectations vs closed forms
+
+def _thesis_bias_equations() -> list[Equation]:
+    """What (S11) and (S16) are: exact small-n expectations vs closed forms."""
+    lam, M, n, sigma = B.lam, B.M, B.n, B.sigma
+    eqs: list[Equation] = []
     s11 = B.s11_closed()
     s16 = B.s16_closed()
     for nn in (3, 4, 5, 6):
@@ -127,8 +150,13 @@ def derive() -> DerivationSet:
     eqs.append(Equation(K + "3.6", "bias_3_6", sp.factor(s16.subs(n, M) - lam),
                         "(3.6) = (S16) - lambda with n = M", lhs=r"(3.6)",
                         derived_from=(K + "S16",)))
+    return eqs
 
-    # ---- first order in 1/N: ratio expansion, stationary start
+
+def _first_order_equations() -> list[Equation]:
+    """First order in 1/N: ratio expansion, stationary start."""
+    lam, M, N = B.lam, B.M, B.N
+    eqs: list[Equation] = []
     cov_ub = B.cov_ub_general()
     mterm = B.mean_term_general()
     for NN in (2, 3, 4):
@@ -170,8 +198,13 @@ def derive() -> DerivationSet:
                         lhs=r"E(\hat\lambda_{LS} - \lambda)",
                         assumptions=("|lambda| < 1", NOISE),
                         derived_from=(K + "D.ls_bias_delta",)))
+    return eqs
 
-    # ---- the corrections
+
+def _correction_equations() -> list[Equation]:
+    """The corrections."""
+    lam, M = B.lam, B.M
+    eqs: list[Equation] = []
     adj = B.thesis_adjustment_expr()
     eqs.append(Equation(K + "3.7", "lambda_ahn", lam_yw + adj.subs(lam, lam_burg),
                         "Ahn-Hogan estimate: (3.1) minus the (3.6) bias evaluated at Burg",
@@ -188,27 +221,89 @@ def derive() -> DerivationSet:
                         lam_yw + (1 + 3 * lam_burg) / (M - 1),
                         "first-order bias-corrected estimate with the mean removed",
                         lhs=r"\lambda_{FO}", derived_from=(K + "D.ls_bias_first_order",)))
+    Jm = sp.MatrixSymbol("J", 2, 2)
     G, Gam = sp.MatrixSymbol("G", 2, 2), sp.MatrixSymbol("Gamma_0", 2, 2)
     eqs.append(Equation(K + "D.lyapunov", "stationary_covariance",
                         sp.Eq(Gam, sp.MatMul(Jm, Gam, Jm.T) + G),
                         "stationary covariance of the VAR(1) map (discrete Lyapunov equation; "
                         "python-control dlyap)", assumptions=("all |lambda_k| < 1",),
                         derived_from=(K + "2.8",)))
+    return eqs
 
-    # ---- (3.15)/(3.16)
+
+def _moduli_equations() -> list[Equation]:
+    """(3.15)/(3.16)."""
+    eqs: list[Equation] = []
     J2 = sp.Matrix([[sp.Rational(1, 5), sp.Rational(1, 100)], [sp.Rational(2, 5),
                                                                sp.Rational(17, 20)]])
     ev = sorted(J2.eigenvals(), key=lambda e: float(abs(e)))
     eqs.append(Equation(K + "3.16", "moduli_3_15", sp.Matrix([sp.Abs(e) for e in ev]),
                         "moduli of the eigenvalues of J in (3.15), exact",
                         lhs=r"(|\lambda_1|, |\lambda_2|)", derived_from=(K + "3.15",)))
+    return eqs
 
-    notes = (
-        "Khazenifard (2017), *Improved Measure of Orbital Stability of Rhythmic Motions*, "
-        "chapters 2-4 and appendix S1 (seed `000_a4ab134156a9ec65.txt`).  Estimators are "
-        "derived as minimisers; the appendix's bias approximations are re-derived by exact "
-        "expectation (small n) and symbolic summation, which shows what they are; the "
-        "first-order biases come from the ratio expansion E[U/B] = E[U]/E[B] - "
-        "Cov(U,B)/E[B]^2 + O(N^-2).  Equations labelled `D.` are ours.")
-    return DerivationSet("floquet", "Floquet multipliers from noisy stride data",
-                         eqs, printed=printed_forms(), notes=notes)
+
+def _coloured_equations() -> list[Equation]:
+    """Section 4.3: probability limits under AR(1) process or measurement noise."""
+    lam, rho, q, sigma = B.lam, B.rho, B.q, B.sigma
+    out = []
+    proc = B.plim_process_ar1()
+    # independent route: x is AR(2) with roots lambda, rho; r1 = phi1 / (1 - phi2)
+    phi1, phi2 = lam + rho, -lam * rho
+    _same(proc, phi1 / (1 - phi2), "process AR(1) plim vs AR(2) Yule-Walker equations")
+    out.append(Equation(
+        K + "D.plim_coloured_process", "plim_coloured_process", proc,
+        "probability limit of (3.1), (3.3), (S1), (3.7) when the noise added each cycle is "
+        "AR(1), u_{k+1} = rho u_k + e_{k+1}: the lag-one autocorrelation of an AR(2) with roots "
+        "lambda and rho, not lambda (the adjustment of (3.7) is O(1/M) and cannot remove it)",
+        lhs=r"\operatorname{plim} \hat{\lambda}",
+        assumptions=("|lambda| < 1, |rho| < 1", "stationary", "e independent, zero mean",
+                     "checked against the AR(2) Yule-Walker equations"),
+        derived_from=(K + "2.6",)))
+    meas = B.plim_measurement_ar1()
+    gx, gv = sigma ** 2 / (1 - lam ** 2), q * sigma ** 2 / (1 - rho ** 2)
+    _same(meas, (lam * gx + rho * gv) / (gx + gv), "measurement AR(1) plim vs direct moments")
+    out.append(Equation(
+        K + "D.plim_coloured_measurement", "plim_coloured_measurement", meas,
+        "probability limit of (3.1), (3.3), (S1), (3.7) when AR(1) measurement noise v "
+        "(v_{k+1} = rho v_k + w, Var w = q sigma^2, sigma^2 = Var delta) is added to the "
+        "strides: (lambda gamma_x + rho gamma_v)/(gamma_x + gamma_v); rho = 0 is the classical "
+        "attenuation lambda gamma_x/(gamma_x + gamma_v)",
+        lhs=r"\operatorname{plim} \hat{\lambda}",
+        assumptions=("|lambda| < 1, |rho| < 1", "stationary", "v independent of delta",
+                     "checked against the direct moment ratio"),
+        derived_from=(K + "2.6",)))
+    return out
+
+
+def _eigen_equations() -> list[Equation]:
+    """Section 5.2: eigenvalues and eigenvector directions of a 2 x 2 Jacobian."""
+    out = []
+    for sign, tag in ((1, "plus"), (-1, "minus")):
+        ev, angle, (a, b, c, d) = B.eigen_2x2(sign)
+        J = sp.Matrix([[a, b], [c, d]])
+        v = sp.Matrix([b, ev - a])
+        _same(J * v, ev * v, f"eigenvector of the {tag} root")
+        out.append(Equation(
+            K + f"D.eigvec_angle_{tag}", f"eigvec_angle_{tag}", angle,
+            f"direction angle of the eigenvector (b, lambda - a) of J = [[a, b], [c, d]] for the "
+            f"{'+' if sign > 0 else '-'} root (modulo pi); its gradient and Hessian give the "
+            "first-order (delta-method) bias of the estimated direction",
+            lhs=r"\theta_" + ("+" if sign > 0 else "-"),
+            assumptions=("real distinct eigenvalues", "J_12 != 0", "checked: J v = lambda v"),
+            derived_from=(K + "3.2",)))
+    G, Gam = (sp.MatrixSymbol(s_, 4, 4) for s_ in ("H_f", "Sigma"))
+    grad = sp.MatrixSymbol("g_f", 4, 1)
+    bvec = sp.MatrixSymbol("b", 4, 1)
+    Nn = B.N
+    out.append(Equation(
+        K + "D.delta_method_bias", "delta_method_bias",
+        (sp.Trace(sp.MatMul(grad.T, bvec)) + sp.Trace(sp.MatMul(G, Gam)) / 2) / Nn,
+        "first-order bias of a smooth function f(J_hat) (an eigenvalue modulus or eigenvector "
+        "angle) with gradient g_f and Hessian H_f: b = N (E J_hat - J) is the Nicholls-Pope "
+        "bias matrix and Sigma = G kron "
+        "Gamma_0^{-1} the asymptotic covariance of N^{1/2} vec(J_hat) (row-major vec)",
+        lhs=r"E f(\hat J) - f(J)",
+        assumptions=("|lambda_k| < 1", "f twice differentiable at J", "error O(N^-2)"),
+        derived_from=(K + "D.lyapunov",)))
+    return out
