@@ -13,7 +13,13 @@ from hypothesis import strategies as st
 from symgait.errors import InputError
 from symgait.lyapunov.flows import HENON_SPECTRUM, henon_orbit, henon_series
 from symgait.lyapunov.qr import qr_spectrum
-from symgait.lyapunov.timeseries import delay_embed, local_jacobians, n_parameters, series_spectrum
+from symgait.lyapunov.timeseries import (
+    delay_embed,
+    local_jacobians,
+    n_parameters,
+    series_spectrum,
+    thesis_fit,
+)
 
 
 def test_qr_spectrum_of_exact_henon_jacobians():
@@ -46,17 +52,25 @@ def test_parameter_count_matches_product_formula(d, o):
 
 
 def test_spurious_exponent_flagged_by_time_reversal():
-    res = series_spectrum(henon_series(5000), dim=3, order=2, reverse_check=True,
-                          rtol_spurious=0.05)
+    # Henon forced into three dimensions: the third exponent has no partner in the
+    # reversed spectrum (Parlitz 1992); referee: the Henon spectrum (exact Jacobians)
+    res = series_spectrum(henon_series(5000), dim=3, local_dim=3, order=2)
+    assert res.classification == ["real", "real", "spurious"]
     assert res.spurious == [False, False, True]
+    assert res.exponents == pytest.approx(HENON_SPECTRUM, rel=0.02)
 
 
 @pytest.mark.parametrize("kw, arg", [
-    ({"x": np.r_[np.ones(50), np.nan]}, "series"),
-    ({"x": np.arange(20.0)}, "series"),
-    ({"x": np.arange(400.0), "lag": 380}, "--lag"),
-    ({"x": np.arange(400.0), "dim": 0}, "--dim"),
-    ({"x": np.arange(400.0), "dt": -1.0}, "--dt"),
+    ({"x": np.r_[np.ones(150), np.nan]}, "x"),
+    ({"x": np.arange(20.0)}, "x"),
+    ({"x": np.full(500, 3.0)}, "x"),
+    ({"x": np.arange(400.0), "lag": 380}, "lag"),
+    ({"x": np.arange(400.0), "dim": 0}, "dim"),
+    ({"x": np.arange(400.0), "dt": -1.0}, "dt"),
+    ({"x": np.arange(400.0), "dt": float("nan")}, "dt"),
+    ({"x": np.arange(400.0), "order": 9}, "order"),
+    ({"x": np.arange(400.0), "dim": 2, "local_dim": 3}, "local_dim"),
+    ({"x": np.arange(400.0), "neighbours": 1}, "neighbours"),
 ])
 def test_series_bad_input(kw, arg):
     x = kw.pop("x")
@@ -222,8 +236,8 @@ def test_single_curve_makes_order2_design_degenerate():
     # linear monomial equals (kappa/2)(t.v)^2 to leading order -> singular order-2 design
     t = np.arange(4000) * 1e-3
     x = np.exp(-1.0 * t) + 0.5 * np.exp(-3.0 * t)
-    o1 = series_spectrum(x, dim=2, order=1, lag=20, evolve=20, dt=1e-3)
-    o2 = series_spectrum(x, dim=2, order=2, lag=20, evolve=20, dt=1e-3)
+    o1 = series_spectrum(x, **thesis_fit(2, 1, 20), evolve=20, dt=1e-3)
+    o2 = series_spectrum(x, **thesis_fit(2, 2, 20), evolve=20, dt=1e-3)
     assert o1.settings["degenerate_fits"] < o1.n_jacobians // 2
     assert o2.settings["degenerate_fits"] > o2.n_jacobians // 2
 

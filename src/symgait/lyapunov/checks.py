@@ -19,7 +19,8 @@ def _rel(a: float, b: float) -> float:
 def henon_series_spectrum():
     """Second-order Taylor maps on 5000 Henon samples vs the published spectrum."""
     from symgait.lyapunov.flows import HENON_SPECTRUM, henon_series
-    from symgait.lyapunov.timeseries import nolds_lyap_e, series_spectrum
+    from symgait.lyapunov.referees import nolds_lyap_e
+    from symgait.lyapunov.timeseries import series_spectrum
 
     x = henon_series(5000)
     lam = series_spectrum(x, dim=2, order=2).exponents
@@ -40,10 +41,10 @@ def henon_series_spectrum():
 def lorenz_series_spectrum():
     """Third-order Taylor maps on 5000 Lorenz x-samples (dt 0.03) vs the published spectrum."""
     from symgait.lyapunov.flows import LORENZ_SPECTRUM, lorenz_orbit
-    from symgait.lyapunov.timeseries import series_spectrum
+    from symgait.lyapunov.timeseries import series_spectrum, thesis_fit
 
     x = lorenz_orbit(5000, dt=0.03)[:, 0]
-    lam = series_spectrum(x, dim=3, order=3, lag=1, evolve=2, dt=0.03).exponents
+    lam = series_spectrum(x, **thesis_fit(3, 3, 1), evolve=2, dt=0.03).all_exponents
     errs = [_rel(lam[0], LORENZ_SPECTRUM[0]), abs(lam[1]) / LORENZ_SPECTRUM[0],
             _rel(lam[2], LORENZ_SPECTRUM[2])]
     what = ["rel.", "|lambda_2| / lambda_1", "rel."]
@@ -493,13 +494,15 @@ def linear_focus_series():
     x = np.exp(s * t) * np.cos(w * math.sqrt(1 - zeta**2) * t)
     out = []
     for order in (1, 2):
-        res = series_spectrum(x, dim=2, order=order, lag=25, evolve=5, dt=dt)
+        res = series_spectrum(x, dim=2, local_dim=2, order=order, lag=25, evolve=5, dt=dt,
+                              reverse=False)
+        lam = res.all_exponents
         for i in range(2):
             out.append(CheckResult(
                 f"{MODEL}.focus.series.order{order}.lambda{i + 1}", MODEL,
                 f"x'' + 2 zeta w x' + w^2 x = 0 (zeta 0.01, w 2 pi), 5000 samples, order {order}: "
                 f"lambda_{i + 1} vs -zeta w (rel.; {res.settings['degenerate_fits']} degenerate)",
-                float(res.exponents[i]), s, _rel(res.exponents[i], s), 0.02))
+                float(lam[i]), s, _rel(lam[i], s), 0.02))
     return out
 
 
@@ -507,21 +510,21 @@ def linear_focus_series():
 def biped_series_vs_model():
     """The biped's own series (20,000 samples, h 5e-4) vs the model-based spectrum of that run."""
     from symgait.lyapunov.series_tables import biped_series
-    from symgait.lyapunov.timeseries import COND_MAX, series_spectrum
+    from symgait.lyapunov.timeseries import COND_MAX, series_spectrum, thesis_fit
 
     x, model = biped_series()
     out = []
     for order in (1, 2):
-        res = series_spectrum(x, dim=2, order=order, lag=100, evolve=400, dt=5e-4,
+        res = series_spectrum(x, **thesis_fit(2, order, 100), evolve=400, dt=5e-4,
                               cond_max=COND_MAX)
+        lam = res.all_exponents
         for i in range(2):
             out.append(CheckResult(
                 f"{MODEL}.biped.series.order{order}.lambda{i + 1}", MODEL,
                 f"biped theta series, d_E 2, order {order}, T_lag 100, T_evol 400: "
                 f"lambda_{i + 1} vs model-based of the same 10 s run (rel.; degenerate "
                 "fits refitted)",
-                float(res.exponents[i]), float(model[i]), _rel(res.exponents[i], model[i]),
-                0.15))
+                float(lam[i]), float(model[i]), _rel(lam[i], model[i]), 0.15))
         if order == 2:
             frac = res.settings["degenerate_fits"] / res.n_jacobians
             out.append(CheckResult(

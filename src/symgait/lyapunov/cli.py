@@ -49,62 +49,120 @@ def cmd_model(args: argparse.Namespace) -> int:
     return 0
 
 
+SERIES_FLAGS = {"x": "FILE", "file": "FILE", "column": "--column", "dim": "--dim",
+                "lag": "--lag", "local_dim": "--local-dim", "order": "--order",
+                "evolve": "--evolve", "neighbours": "--neighbours", "theiler": "--theiler",
+                "dt": "--dt", "max_refs": "--max-refs", "period": "--period",
+                "horizon": "--horizon", "plot": "--plot"}
+"""Library parameter -> command-line flag, for the errors of ``series`` and ``divergence``."""
+
+
+def _flagged(exc: InputError) -> InputError:
+    return InputError(SERIES_FLAGS.get(exc.argument, exc.argument), exc.value, exc.allowed)
+
+
 def cmd_series(args: argparse.Namespace) -> int:
     """Spectrum of a time series read from a CSV file."""
-    import numpy as np
-
+    from symgait.lyapunov.seriesio import read_series
     from symgait.lyapunov.timeseries import series_spectrum
 
-    x = _read_series(args.file, args.column)
-    res = series_spectrum(x, dim=args.dim, order=args.order, lag=args.lag, evolve=args.evolve,
-                          dt=args.dt, neighbours=args.neighbours, reverse_check=args.reverse)
-    out = res.as_dict()
+    try:
+        x = read_series(args.file, args.column)
+        res = series_spectrum(x, dim=args.dim, lag=args.lag, local_dim=args.local_dim,
+                              order=args.order, evolve=args.evolve,
+                              neighbours=args.neighbours, theiler=args.theiler, dt=args.dt,
+                              reverse=args.reverse, max_refs=args.max_refs)
+    except InputError as exc:
+        raise _flagged(exc) from None
     if args.json:
-        print(json.dumps(out, indent=1))
+        print(json.dumps(res.as_dict(), indent=1, allow_nan=False))
     else:
-        print("exponents: " + ", ".join(f"{v:.6g}" for v in np.asarray(res.exponents)))
-        if res.reversed_exponents is not None:
-            print("spurious (time reversal): " + ", ".join(str(s) for s in res.spurious))
+        print(format_spectrum(res))
     return 0
 
 
-def _read_series(path: str, column: str | None):
-    """One numeric column of a CSV (a header row is optional)."""
-    import csv
-    from pathlib import Path
+def format_spectrum(res: Any) -> str:
+    """Text report of a :class:`~symgait.lyapunov.timeseries.SeriesSpectrum`."""
+    def vals(v: Any, se: Any = None) -> str:
+        if not len(v):
+            return "none"
+        if se is None:
+            return ", ".join(f"{a:.5g}" for a in v)
+        return ", ".join(f"{a:.5g} +- {b:.2g}" for a, b in zip(v, se, strict=True))
 
-    import numpy as np
+    e = res.embedding
+    lines = [f"verdict: {res.verdict}"] + [f"  - {r}" for r in res.verdict_reasons]
+    lines += [f"exponents (real, per unit of dt): {vals(res.exponents, res.standard_errors)}",
+              f"spurious exponents: {vals(res.spurious_exponents)}",
+              f"undecided exponents: {vals(res.undecided_exponents)}"]
+    for v, c, r in zip(res.all_exponents, res.classification, res.reasons, strict=True):
+        lines.append(f"  {v:12.5g}  {c:9s}  {r}")
+    lines.append("embedding:")
+    for k in ("dim", "lag", "local_dim", "theiler", "evolve", "neighbours", "order"):
+        lines.append(f"  {k} = {e[k]}  ({e['how'].get(k, '')})")
+    p = res.prediction
+    lines.append(f"prediction {p['horizon']} samples ahead: local maps / linear "
+                 f"AR({p['ar_order']}) mean squared error = {p['ratio']:.3g}")
+    w = res.work
+    lines.append(f"work: {w['references']} local maps, {w['samples_used']} of {w['samples']} "
+                 f"samples used (bounds: {w['max_refs']} maps, {w['max_pool']} samples)")
+    return "\n".join(lines)
 
-    p = Path(path)
-    if not p.is_file():
-        raise InputError("FILE", path, "must be an existing CSV file")
-    with p.open(newline="") as fh:
-        rows = [r for r in csv.reader(fh) if any(c.strip() for c in r)]
-    if not rows:
-        raise InputError("FILE", path, "must contain samples")
-    header = rows[0]
+
+def cmd_divergence(args: argparse.Namespace) -> int:
+    """Rosenstein and Kantz divergence curves of a CSV series."""
+    from symgait.lyapunov.divergence import divergence
+    from symgait.lyapunov.seriesio import read_series
+
     try:
-        float(header[0])
-        has_header = False
-    except ValueError:
-        has_header = True
-    col = 0
-    if has_header:
-        names = [h.strip() for h in header]
-        if column is not None:
-            if column not in names:
-                raise InputError("--column", column, "must be one of " + ", ".join(names))
-            col = names.index(column)
-        rows = rows[1:]
-    vals = []
-    for i, r in enumerate(rows, start=2 if has_header else 1):
-        try:
-            vals.append(float(r[col]))
-        except (ValueError, IndexError):
-            raise InputError("FILE", path, f"row {i}: {r!r} has no number in column {col}") \
-                from None
-    x = np.array(vals)
-    return x
+        if args.plot and not str(args.plot).lower().endswith(".png"):
+            raise InputError("plot", args.plot, "must be a .png file name")
+        x = read_series(args.file, args.column)
+        res = divergence(x, dim=args.dim, lag=args.lag, theiler=args.theiler,
+                         period=args.period, dt=args.dt, horizon=args.horizon)
+        if args.plot:
+            from symgait.lyapunov.figures import plot_divergence
+
+            plot_divergence(res, args.plot)
+    except InputError as exc:
+        raise _flagged(exc) from None
+    if args.json:
+        print(json.dumps(res.as_dict(), indent=1, allow_nan=False))
+    else:
+        print(format_divergence(res))
+    return 0
+
+
+def format_divergence(res: Any) -> str:
+    """Text report of a :class:`~symgait.lyapunov.divergence.DivergenceResult`."""
+    lines = [f"verdict: {res.verdict}"] + [f"  - {r}" for r in res.reasons]
+    for name in ("rosenstein", "kantz"):
+        a, b = getattr(res, f"{name}_range")
+        lines.append(f"{name}: lambda_1 = {getattr(res, f'{name}_exponent'):.5g} per unit of "
+                     f"dt (slope over samples {a}-{b}, R^2 {getattr(res, f'{name}_r2'):.4f})")
+    for name, d in (("short-term (0-1 period)", res.short_term),
+                    ("long-term (4-10 periods)", res.long_term)):
+        if d is not None:
+            lines.append(f"{name}: {d['per_period']:.5g} per period, {d['per_time']:.5g} "
+                         "per unit of dt")
+    e = res.embedding
+    lines.append(f"embedding: dim {e['dim']}, lag {e['lag']}, Theiler {e['theiler']}; "
+                 f"{res.work['references']} references, horizon {res.work['horizon']} samples")
+    return "\n".join(lines)
+
+
+def _series_file_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", metavar="FILE.csv", help="CSV file (header row optional)")
+    p.add_argument("--column", help="column name or number (default: the first column)")
+    p.add_argument("--dt", type=float, default=1.0, help="sampling interval (exponents per "
+                   "unit of dt; default: per sample)")
+    p.add_argument("--dim", type=int, help="embedding dimension d_E (default: false nearest "
+                   "neighbours)")
+    p.add_argument("--lag", type=int, help="delay T_lag [samples] (default: mutual "
+                   "information)")
+    p.add_argument("--theiler", type=int, help="Theiler window [samples] (default: "
+                   "autocorrelation time)")
+    p.add_argument("--json", action="store_true", help="JSON output")
 
 
 def add_cli(subparsers: Any) -> None:
@@ -115,21 +173,30 @@ def add_cli(subparsers: Any) -> None:
     m = sub.add_parser("model", help="model-based spectrum of the switching controller")
     _common_model_args(m)
     m.set_defaults(func=cmd_model)
-    s = sub.add_parser("series", help="spectrum of a scalar time series (CSV)")
-    s.add_argument("file", metavar="FILE.csv")
-    s.add_argument("--column", help="column name (default: the first column)")
-    s.add_argument("--dim", type=int, default=2, help="embedding dimension d_E")
-    s.add_argument("--order", type=int, default=2,
-                   help="Taylor-map order (default 2, the most accurate for the biped)")
-    s.add_argument("--lag", type=int, default=1, help="time lag T_lag [samples]")
-    s.add_argument("--evolve", type=int, default=1, help="evolving time T_evol [samples]")
-    s.add_argument("--dt", type=float, default=1.0, help="sampling interval (exponents per "
-                   "unit of dt; default: per sample)")
-    s.add_argument("--neighbours", type=int, help="neighbours per local fit")
-    s.add_argument("--reverse", action="store_true",
-                   help="flag spurious exponents by time reversal")
-    s.add_argument("--json", action="store_true", help="JSON output")
+    s = sub.add_parser("series", help="Lyapunov spectrum of a scalar time series (CSV), "
+                       "settings chosen from the data")
+    _series_file_args(s)
+    s.add_argument("--local-dim", dest="local_dim", type=int,
+                   help="local dimension d_L of the Jacobians (default: prediction error)")
+    s.add_argument("--order", type=int, help="Taylor-map order 1-3 (default: prediction error)")
+    s.add_argument("--evolve", type=int, help="evolving time T_evol [samples] (default: "
+                   "prediction error)")
+    s.add_argument("--neighbours", type=int, help="neighbours per local fit (default: "
+                   "prediction error)")
+    s.add_argument("--reverse", action=argparse.BooleanOptionalAction, default=True,
+                   help="time-reversal test of real/spurious exponents (default: on)")
+    s.add_argument("--max-refs", dest="max_refs", type=int, default=20000,
+                   help="bound on the local maps accumulated (default: %(default)s)")
     s.set_defaults(func=cmd_series)
+    d = sub.add_parser("divergence", help="largest exponent from Rosenstein and Kantz "
+                       "divergence curves (CSV series)")
+    _series_file_args(d)
+    d.add_argument("--period", type=float, help="stride period [samples]: short- and "
+                   "long-term slopes (Dingwell and Cusumano 2000)")
+    d.add_argument("--horizon", type=int, help="samples followed (default: 10 periods, or "
+                   "until saturation)")
+    d.add_argument("--plot", help="write the curves with the fitted ranges as PNG")
+    d.set_defaults(func=cmd_divergence)
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:

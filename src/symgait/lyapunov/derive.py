@@ -58,7 +58,7 @@ def derive() -> DerivationSet:
     S_biped, h = derive_biped_saltation()
     d, o = sp.symbols("d_E N_Tay", integer=True, positive=True)
     n_p = sp.binomial(d + o, o) - 1
-    from symgait.lyapunov.timeseries import monomial_exponents
+    from symgait.lyapunov.localmaps import monomial_exponents
 
     table = sp.ImmutableMatrix(7, 8, lambda i, j: len(monomial_exponents(j + 1, i + 1)))
     eqs = [

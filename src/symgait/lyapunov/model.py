@@ -15,7 +15,7 @@ from typing import Any
 
 NAME = "lyapunov"
 DERIVATION_MODULES = ("symgait.lyapunov.derive", "symgait.lyapunov.printed",
-                      "symgait.lyapunov.saltation", "symgait.lyapunov.timeseries",
+                      "symgait.lyapunov.saltation", "symgait.lyapunov.localmaps",
                       "symgait.lyapunov.nsfd")
 CHECK_MODULES = ("symgait.lyapunov.checks",)
 

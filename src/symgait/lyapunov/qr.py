@@ -58,3 +58,73 @@ def qr_spectrum(jacobians: np.ndarray, step: float = 1.0) -> np.ndarray:
     logs = qr_log_diagonals(jacobians)
     lam = logs.mean(axis=0) / step
     return np.sort(lam)[::-1]
+
+
+def block_size(jacobians: np.ndarray, budget: float = 25.0, cap: int = 64) -> int:
+    """Jacobians multiplied before one QR: ``budget / q90(ln cond J)``, in ``[1, cap]``.
+
+    A product of ``b`` Jacobians has a condition number up to ``e^budget``
+    (about 1e11 for 25), far from losing the smallest exponent in double
+    precision.
+
+    Examples
+    --------
+    >>> block_size(np.repeat(np.diag([2.0, 0.5])[None], 10, axis=0))
+    18
+    """
+    jac = np.asarray(jacobians, dtype=float)
+    d = jac.shape[-1]
+    if d == 1:
+        return cap
+    s = np.linalg.svd(jac.reshape(-1, d, d), compute_uv=False)
+    lc = np.log(np.maximum(s[:, 0], 1e-300)) - np.log(np.maximum(s[:, -1], 1e-300))
+    q = float(np.quantile(lc, 0.9)) if lc.size else 0.0
+    return int(np.clip(budget // max(q, 1e-6), 1, cap))
+
+
+def qr_log_chains(jacobians: np.ndarray, block: int | None = None) -> tuple[np.ndarray, int]:
+    """``ln R_ii`` per block of ``block`` Jacobians for parallel chains.
+
+    Parameters
+    ----------
+    jacobians : ndarray, shape (C, L, d, d)
+        ``C`` chains of ``L`` Jacobians each, in the order they act.
+    block : int, optional
+        Jacobians multiplied per QR (default :func:`block_size`).
+
+    Returns
+    -------
+    logs : ndarray, shape (C, L // block, d)
+        Log-diagonals of the triangular factors, block by block (the
+        remainder of ``L`` is dropped).
+    block : int
+
+    Examples
+    --------
+    >>> J = np.repeat(np.array([[2.0, 1.0], [0.0, 0.5]])[None, None], 40, axis=1)
+    >>> logs, b = qr_log_chains(J, 4)
+    >>> np.round(logs.sum(axis=1)[0] / 40, 6).tolist()
+    [0.693147, -0.693147]
+    """
+    jac = np.asarray(jacobians, dtype=float)
+    c, n, d, _ = jac.shape
+    b = int(block or block_size(jac[:, :min(n, 4000)]))
+    nb = n // b
+    if nb == 0:
+        b, nb = max(n, 1), 1 if n else 0
+    blocks = jac[:, :nb * b].reshape(c, nb, b, d, d)
+    tiny = np.finfo(float).tiny
+    out = np.empty((c, nb, d))
+    if d == 1:  # no frame: the sum of the logs (a product could underflow)
+        out[:, :, 0] = np.log(np.maximum(np.abs(blocks[..., 0, 0]), tiny)).sum(axis=2)
+        return out, b
+    prod = blocks[:, :, 0]
+    for t in range(1, b):
+        prod = np.matmul(blocks[:, :, t], prod)
+    q = np.broadcast_to(np.eye(d), (c, d, d)).copy()
+    for t in range(nb):
+        qq, r = np.linalg.qr(np.matmul(prod[:, t], q))
+        dg = np.diagonal(r, axis1=1, axis2=2)
+        q = qq * np.where(dg < 0, -1.0, 1.0)[:, None, :]
+        out[:, t] = np.log(np.maximum(np.abs(dg), tiny))
+    return out, b

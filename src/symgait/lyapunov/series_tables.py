@@ -109,7 +109,7 @@ def our_table(table: str, x=None, model=None, refit: bool = True) -> list[dict]:
     rank-deficient local fits are refitted at the highest identifiable
     order (``cond_max = COND_MAX``, see :func:`~symgait.lyapunov.timeseries.series_spectrum`).
     """
-    from symgait.lyapunov.timeseries import COND_MAX, series_spectrum
+    from symgait.lyapunov.timeseries import COND_MAX, series_spectrum, thesis_fit
 
     if x is None:
         x, model = biped_series()
@@ -118,9 +118,9 @@ def our_table(table: str, x=None, model=None, refit: bool = True) -> list[dict]:
     t = THESIS_TABLES[table]
     out = []
     for (ev, lag), (la, ea, lb, eb) in t.rows.items():
-        res = series_spectrum(x, dim=t.dim, order=t.order, lag=lag, evolve=ev, dt=5e-4,
+        res = series_spectrum(x, **thesis_fit(t.dim, t.order, lag), evolve=ev, dt=5e-4,
                               cond_max=COND_MAX if refit else None)
-        ours = [float(res.exponents[c - 1]) / ln2 for c in t.columns]
+        ours = [float(res.all_exponents[c - 1]) / ln2 for c in t.columns]
         out.append({"evolve": ev, "lag": lag, "thesis": [la, lb], "thesis_error": [ea, eb],
                     "ours": ours, "reference": ref,
                     "error": [100 * abs(o - r) / abs(r) for o, r in zip(ours, ref, strict=True)],

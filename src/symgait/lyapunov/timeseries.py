@@ -1,371 +1,621 @@
-"""Lyapunov spectra from a scalar time series (chapter 5, section 2.3).
+"""Lyapunov spectra from a scalar time series (chapter 5, section 2.3), settings from the data.
 
-The series is delay-embedded (5.1); for reference points ``y_i`` taken every
-``evolve`` samples along the fiducial trajectory, the nearest neighbours
-``y_j`` (k-d tree, :class:`scipy.spatial.cKDTree`, temporal neighbours
-excluded) give displacement pairs ``v = y_j - y_i`` and
-``z = y_{j+evolve} - y_{i+evolve}``.  A local Taylor map of any order (5.7),
-``z = DF v + DF^(2) v v + ...``, is fitted by least squares; its linear part
-is the Jacobian ``J_i`` at the fiducial point, and the Jacobians are
-accumulated by QR (5.4)-(5.5).  Order 1 is the classic local linear map
-(2.19)-(2.22); order 2 is the thesis's second-order map (5.11)-(5.19).
+The series is delay-embedded (5.1) with a delay, Theiler window and
+dimension chosen from the data (:func:`~symgait.lyapunov.embedding.choose_embedding`).
+Local polynomial maps (5.7) of order 1-3 are fitted in a local dimension
+``d_L <= d_E`` by regularised least squares
+(:mod:`~symgait.lyapunov.localmaps`); ``d_L``, the order, the neighbour
+count and the evolve time are chosen by one-step prediction error
+(:mod:`~symgait.lyapunov.selection`).  The Jacobians along the trajectory
+are accumulated by QR (5.4)-(5.5), in blocks, for the ``T_evol`` interleaved
+chains at once; the standard error of each exponent is that of the mean of
+20 consecutive segments of the product (batch means).
 
-The thesis's (5.9)/(5.13) forms a neighbour-dependent "Jacobian"
+**Real or spurious.**  The same settings are applied to the time-reversed
+series (Parlitz 1992): a real exponent changes sign, a spurious one (from a
+local dimension larger than the dynamics') does not.  An exponent is *real*
+when the negated reversed spectrum has a partner within
+``max(3 SE, r |lambda|, 0.1 |lambda_1|)``, where ``r = 0.25`` grows by 0.25
+per decade by which the reversed series is predicted worse than the forward
+one (a non-invertible map or a strongly contracting flow is harder to run
+backwards); *spurious* when the nearest partner is more than twice that
+away; otherwise *undecided*.  Two cases are real without a partner: the
+exponent of a one-dimensional local map (no second dimension to be spurious
+in), and, for a flow (the local maps carry the velocity ``y_{i+1} - y_{i-1}``
+to the velocity ``T_evol`` samples later within 20 %), the exponent
+nearest zero when it is within ``max(3 SE, 0.15 lambda_1)`` of zero: the
+time-translation exponent of a flow.
+
+**Chaotic or not.**  The verdict is ``"chaotic"`` only if (1) the largest
+exponent is positive by more than 3 standard errors, (2) it is real, (3)
+the local maps predict ``T_evol`` samples ahead better than the best linear
+autoregression from the same past (mean squared error below 0.75 of it and
+a paired z below -3; :mod:`~symgait.lyapunov.prediction`) and (4) false
+nearest neighbours unfolded the series.  Otherwise it is ``"not clearly
+chaotic"`` (with the failed conditions as reasons) and positive exponents
+are not reported as real.
+
+The thesis's forms are kept: ``n_parameters`` (5.6), Taylor maps of any
+order.  The thesis's (5.9)/(5.13) forms a neighbour-dependent "Jacobian"
 ``DF + (1/2) DF^(2) Z``; the derivative of the fitted map at the fiducial
 point, which is what the QR accumulation needs, is the linear term ``DF``
-alone, and that is what :func:`local_jacobians` returns.
+alone.
 
 Examples
 --------
->>> import numpy as np
->>> from symgait.lyapunov.flows import henon_series
->>> x = henon_series(3000)
->>> res = series_spectrum(x, dim=2, order=2)
->>> np.round(res.exponents, 2).tolist()
-[0.41, -1.62]
+>>> from symgait.lyapunov.systems import SYSTEMS
+>>> res = series_spectrum(SYSTEMS["henon"].series(3000))
+>>> np.round(res.exponents, 2).tolist(), res.verdict
+([0.42, -1.62], 'chaotic')
 """
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from symgait.errors import InputError
+from symgait.lyapunov.embedding import choose_embedding, delay_embed
+from symgait.lyapunov.localmaps import (
+    COND_MAX,
+    RIDGE,
+    fit_local_maps,
+    monomial_exponents,
+    n_parameters,
+    neighbours,
+    polynomial_features,
+)
+from symgait.lyapunov.resultbase import Result, finite_or_none
 
-COND_MAX = 1e10
-"""Largest trusted condition number of a local fit's design (columns scaled to unit norm)."""
+__all__ = ["COND_MAX", "SeriesSpectrum", "delay_embed", "local_jacobians",
+           "monomial_exponents", "n_parameters", "polynomial_features", "series_spectrum",
+           "thesis_fit"]
 
-
-def delay_embed(x: np.ndarray, dim: int, lag: int) -> np.ndarray:
-    """Delay vectors (5.1): row ``i`` is ``(x_i, x_{i+lag}, ..., x_{i+(dim-1) lag})``.
-
-    Examples
-    --------
-    >>> delay_embed(np.arange(6.0), 2, 2).tolist()
-    [[0.0, 2.0], [1.0, 3.0], [2.0, 4.0], [3.0, 5.0]]
-    """
-    x = np.asarray(x, dtype=float)
-    n = x.shape[0] - (dim - 1) * lag
-    if n <= 0:
-        raise InputError("--lag", lag, f"leaves no delay vector of dimension {dim} "
-                         f"from {x.shape[0]} samples; must be < {x.shape[0] / max(dim - 1, 1):g}")
-    idx = np.arange(n)[:, None] + lag * np.arange(dim)[None, :]
-    return x[idx]
-
-
-def monomial_exponents(dim: int, order: int) -> list[tuple[int, ...]]:
-    """Exponent tuples of the monomials of degree 1..``order`` in ``dim`` variables.
-
-    Linear terms come first (in variable order), so the first ``dim``
-    fitted coefficients are the Jacobian.  Their number is (5.6).
-
-    Examples
-    --------
-    >>> monomial_exponents(2, 2)
-    [(1, 0), (0, 1), (2, 0), (1, 1), (0, 2)]
-    """
-    out = []
-    for deg in range(1, order + 1):
-        for combo in itertools.combinations_with_replacement(range(dim), deg):
-            e = [0] * dim
-            for c in combo:
-                e[c] += 1
-            out.append(tuple(e))
-    return out
+MAX_REFS = 20000
+"""Default bound on the Jacobians of one spectrum (references along the trajectory)."""
+MAX_POOL = 200000
+"""Default bound on the samples used (neighbour pool; the middle of a longer series)."""
+MIN_SAMPLES = 100
+"""Fewest samples accepted."""
+SE_SIGMAS = 3.0
+"""Standard errors by which a largest exponent must exceed zero (and partners may differ)."""
+PREDICTION_RATIO = 0.75
+"""The local maps' mean squared error must be below this fraction of the linear one."""
 
 
-def n_parameters(dim: int, order: int) -> int:
-    """Minimum number of parameters (and neighbours) of an order-``order`` map (5.6).
-
-    Examples
-    --------
-    >>> n_parameters(2, 2), n_parameters(5, 1), n_parameters(8, 7)
-    (5, 5, 6434)
-    """
-    return math.comb(dim + order, order) - 1
-
-
-def polynomial_features(v: np.ndarray, order: int) -> np.ndarray:
-    """Monomials of :func:`monomial_exponents` evaluated at ``v`` (``(..., dim)``)."""
-    v = np.asarray(v, dtype=float)
-    exps = np.array(monomial_exponents(v.shape[-1], order))
-    return np.prod(v[..., None, :] ** exps, axis=-1)
-
-
-@dataclass
-class SeriesSpectrum:
+@dataclass(frozen=True)
+class SeriesSpectrum(Result):
     """Result of :func:`series_spectrum`.
 
     Attributes
     ----------
     exponents : ndarray
-        Lyapunov exponents, largest first, per unit of ``dt``.
-    n_jacobians : int
-        Number of local maps accumulated.
-    settings : dict
-        dim, order, lag, evolve, dt, neighbours, theiler.
+        The exponents judged real, largest first, per unit of ``dt``.
+    standard_errors : ndarray
+        Standard error of each of ``exponents`` (batch means).
+    spurious_exponents, undecided_exponents : ndarray
+        Rejected exponents, and those the method cannot decide.
+    all_exponents, all_standard_errors : ndarray
+        The whole spectrum of the local maps (``local_dim`` values).
+    classification : list of str
+        Per ``all_exponents``: ``"real"``, ``"spurious"`` or ``"undecided"``.
+    reasons : list of str
+        Per ``all_exponents``: why.
     reversed_exponents : ndarray or None
-        Spectrum of the time-reversed series (negated), when computed.
-    spurious : list of bool
-        Per exponent: no partner in the negated reversed spectrum.
-    history : ndarray
-        Running exponents after each local map, shape ``(n_jacobians, dim)``.
+        Negated spectrum of the time-reversed series (largest first).
+    verdict : str
+        ``"chaotic"`` or ``"not clearly chaotic"``.
+    verdict_reasons : list of str
+    embedding : dict
+        dim, lag, local_dim, theiler, evolve, neighbours, order, ``how``
+        (the reason for each), ``fnn``, ``unfolded``.
+    prediction : dict
+        Local and linear mean squared prediction errors, ratio, z, AR order.
+    n_jacobians : int
+        Local maps accumulated (forward).
+    degenerate_fits : int
+        Local maps whose design was rank-deficient (condition > ``COND_MAX``).
+    dt : float
+    work : dict
+        samples, samples used, references, and the bounds ``max_refs``, ``max_pool``.
+    cond_max : float or None
+        The refit threshold, when given.
     """
 
     exponents: np.ndarray
+    standard_errors: np.ndarray
+    spurious_exponents: np.ndarray
+    undecided_exponents: np.ndarray
+    all_exponents: np.ndarray
+    all_standard_errors: np.ndarray
+    classification: list
+    reasons: list
+    reversed_exponents: np.ndarray | None
+    verdict: str
+    verdict_reasons: list
+    embedding: dict
+    prediction: dict
     n_jacobians: int
-    settings: dict
-    reversed_exponents: np.ndarray | None = None
-    spurious: list[bool] = field(default_factory=list)
-    history: np.ndarray | None = None
+    degenerate_fits: int
+    dt: float
+    work: dict = field(default_factory=dict)
+    cond_max: float | None = None
+
+    @property
+    def settings(self) -> dict:
+        """dim, order, lag, evolve, dt, neighbours, theiler, local_dim, degenerate_fits."""
+        e = self.embedding
+        out = {k: e[k] for k in ("dim", "order", "lag", "evolve", "neighbours", "theiler",
+                                 "local_dim")}
+        out.update(dt=self.dt, degenerate_fits=self.degenerate_fits)
+        if self.cond_max is not None:
+            out["cond_max"] = self.cond_max
+        return out
+
+    @property
+    def spurious(self) -> list[bool]:
+        """Per ``all_exponents``: classified spurious."""
+        return [c == "spurious" for c in self.classification]
 
     def as_dict(self) -> dict:
-        """Plain-JSON form (``exponents`` largest first)."""
+        """The JSON of ``symgait lyapunov series`` (see docs/lyapunov.md for the fields)."""
         out = {"exponents": [float(v) for v in self.exponents],
-               "n_jacobians": int(self.n_jacobians), **self.settings}
+               "standard_errors": [float(v) for v in self.standard_errors],
+               "spurious_exponents": [float(v) for v in self.spurious_exponents],
+               "undecided_exponents": [float(v) for v in self.undecided_exponents],
+               "all_exponents": [float(v) for v in self.all_exponents],
+               "all_standard_errors": [finite_or_none(v) for v in self.all_standard_errors],
+               "classification": list(self.classification), "reasons": list(self.reasons),
+               "verdict": self.verdict, "verdict_reasons": list(self.verdict_reasons),
+               "n_jacobians": int(self.n_jacobians), **self.settings,
+               "embedding": _plain(self.embedding), "prediction": _plain(self.prediction),
+               "work": _plain(self.work)}
         if self.reversed_exponents is not None:
             out["reversed_exponents"] = [float(v) for v in self.reversed_exponents]
-            out["spurious"] = [bool(s) for s in self.spurious]
+            out["spurious"] = self.spurious
         return out
 
 
-def _validate(x: np.ndarray, dim: int, order: int, lag: int, evolve: int, dt: float,
-              neighbours: int) -> np.ndarray:
-    x = np.asarray(x, dtype=float).ravel()
-    if int(dim) != dim or dim < 1:
-        raise InputError("--dim", dim, "must be an integer >= 1")
-    if int(order) != order or order < 1:
-        raise InputError("--order", order, "must be an integer >= 1")
-    if int(lag) != lag or lag < 1:
-        raise InputError("--lag", lag, "must be an integer >= 1")
-    if int(evolve) != evolve or evolve < 1:
-        raise InputError("--evolve", evolve, "must be an integer >= 1")
-    if not (math.isfinite(dt) and dt > 0):
-        raise InputError("--dt", dt, "must be finite and > 0")
-    bad = np.flatnonzero(~np.isfinite(x))
-    if bad.size:
-        raise InputError("series", f"sample {int(bad[0])} = {x[bad[0]]}",
-                         "every sample must be finite")
-    npar = n_parameters(dim, order)
-    if neighbours < npar:
-        raise InputError("neighbours", neighbours,
-                         f"must be >= {npar}, the parameter count (5.6) for dim {dim}, "
-                         f"order {order}")
-    n_vec = x.shape[0] - (dim - 1) * lag - evolve
-    need = 2 * neighbours + 2
-    if n_vec < need:
-        if x.shape[0] - evolve < need:
-            raise InputError("series", f"{x.shape[0]} samples",
-                             f"too short for dim {dim}, order {order}: needs at least "
-                             f"{need + (dim - 1) * lag + evolve} samples "
-                             f"({neighbours} neighbours of {npar} parameters)")
-        raise InputError("--lag", lag, f"leaves {max(n_vec, 0)} usable delay vectors; "
-                         f"dim {dim}, order {order} need >= {need}: use a lag <= "
-                         f"{(x.shape[0] - evolve - need) // max(dim - 1, 1)}")
-    return x
+def _plain(d: dict) -> dict:
+    from symgait.lyapunov.resultbase import plain
+
+    out = plain(d)
+    return {k: (finite_or_none(v) if isinstance(v, float) else v) for k, v in out.items()}
 
 
-def local_jacobians(y: np.ndarray, evolve: int = 1, order: int = 2,
-                    neighbours: int | None = None, theiler: int = 0,
-                    stride: int | None = None, cond_max: float | None = None,
-                    return_info: bool = False) -> tuple[np.ndarray, ...]:
-    """Local Jacobians ``J_i`` of the map ``y_i -> y_{i+evolve}`` by Taylor-map fits.
+# --------------------------------------------------------------------------- validation
+def _int(name: str, v, lo: int = 1, hi: int | None = None) -> int | None:
+    if v is None:
+        return None
+    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) and not (
+            isinstance(v, float) and v.is_integer()):
+        raise InputError(name, v, f"must be an integer >= {lo}")
+    iv = int(v)
+    if iv < lo or (hi is not None and iv > hi):
+        raise InputError(name, v, f"must be an integer in [{lo}, {hi}]" if hi is not None
+                         else f"must be an integer >= {lo}")
+    return iv
 
-    Parameters
-    ----------
-    y : ndarray, shape (n, d)
-        Embedded trajectory.
-    evolve : int
-        Evolving time ``T_evol`` in samples.
-    order : int
-        Order of the local Taylor map (1 = linear).
-    neighbours : int, optional
-        Neighbours per fit (default ``2 * n_parameters + 2``).
-    theiler : int
-        Neighbours within ``theiler`` samples of the reference are excluded.
-    stride : int, optional
-        Spacing of reference points (default ``evolve``: a chained product).
-    cond_max : float, optional
-        Largest condition number of a fit's (column-scaled) design matrix
-        that is trusted.  When given, a window whose order-``order`` design
-        is worse is refitted at the highest lower order whose design passes
-        (order 1 always kept): its higher Taylor terms are not identifiable
-        from those neighbours (see :func:`series_spectrum`, *Degenerate
-        neighbourhoods*).  Default: no refit; degenerate windows are only
-        counted (against :data:`COND_MAX`).
-    return_info : bool
-        Also return per window the order fitted (``order - 1`` marks a
-        degenerate order-``order`` fit kept because ``cond_max`` is None).
 
-    Returns
-    -------
-    jacobians : ndarray, shape (K, d, d)
-    refs : ndarray of int, shape (K,)
-        The reference indices.
-    orders : ndarray of int, shape (K,)
-        Only with ``return_info``: the Taylor order actually fitted per window.
+def validate_series(x, name: str = "x", min_samples: int = MIN_SAMPLES) -> np.ndarray:
+    """``x`` as a finite, non-constant 1-D float array of at least ``min_samples``.
+
+    Examples
+    --------
+    >>> validate_series([1.0, float("nan")] * 60)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: x = 'sample 1 = nan' is not allowed: every sample must be finite
     """
-    from scipy.spatial import cKDTree
-
-    y = np.asarray(y, dtype=float)
-    n, d = y.shape
-    npar = n_parameters(d, order)
-    k = neighbours if neighbours is not None else 2 * npar + 2
-    stride = evolve if stride is None else stride
-    m = n - evolve
-    refs = np.arange(0, m, stride)
-    tree = cKDTree(y[:m])
-    kq = min(m, k + 2 * theiler + 1)
-    dist, idx = tree.query(y[refs], k=kq)
-    idx = np.atleast_2d(idx)
-    ok = np.abs(idx - refs[:, None]) > theiler
-    order_ok = np.argsort(~ok, axis=1, kind="stable")[:, :k]
-    nb = np.take_along_axis(idx, order_ok, axis=1)
-    valid = np.take_along_axis(ok, order_ok, axis=1).all(axis=1)
-    refs, nb = refs[valid], nb[valid]
-    v = y[nb] - y[refs][:, None, :]
-    z = y[nb + evolve] - y[refs + evolve][:, None, :]
-    eps = np.max(np.linalg.norm(v, axis=2), axis=1)
-    eps[eps == 0] = 1.0
-    vs = v / eps[:, None, None]
-    jac = np.empty((refs.shape[0], d, d))
-    used = np.zeros(refs.shape[0], dtype=int)
-    todo = np.ones(refs.shape[0], dtype=bool)
-    for o in range(order, 0, -1):
-        if not todo.any():
-            break
-        phi = polynomial_features(vs[todo], o)
-        cols = np.linalg.norm(phi, axis=1, keepdims=True)
-        sv = np.linalg.svd(phi / np.where(cols > 0, cols, 1.0), compute_uv=False)
-        good = sv[:, -1] * (COND_MAX if cond_max is None else cond_max) > sv[:, 0]
-        if o == 1 or cond_max is None:
-            used[np.flatnonzero(todo)[~good]] = -o
-            good[:] = True
-        sel = np.flatnonzero(todo)[good]
-        if sel.size:
-            q, r = np.linalg.qr(phi[good])
-            coef = np.linalg.solve(r, np.einsum("kna,knd->kad", q, z[sel]))
-            jac[sel] = np.transpose(coef[:, :d, :], (0, 2, 1)) / eps[sel, None, None]
-            used[sel] = np.where(used[sel] < 0, -used[sel] - 1, o)
-            todo[sel] = False
-    if return_info:
-        return jac, refs, used
-    return jac, refs
+    try:
+        a = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(name, type(x).__name__, "must be a sequence of numbers") from None
+    if a.ndim != 1:
+        a = a.reshape(-1) if a.ndim == 2 and 1 in a.shape else a
+    if a.ndim != 1:
+        raise InputError(name, f"shape {a.shape}", "must be one-dimensional (one series)")
+    bad = np.flatnonzero(~np.isfinite(a))
+    if bad.size:
+        raise InputError(name, f"sample {int(bad[0])} = {a[bad[0]]}",
+                         "every sample must be finite")
+    if a.size < min_samples:
+        raise InputError(name, f"{a.size} samples", f"needs at least {min_samples} samples")
+    scale = max(float(np.max(np.abs(a))), 1e-300)
+    if float(np.ptp(a)) <= 1e-12 * scale:
+        raise InputError(name, f"constant {a[0]:g}", "must vary (a constant series has no "
+                         "dynamics to embed)")
+    return a
 
 
-def series_spectrum(x: np.ndarray, dim: int = 2, order: int = 2, lag: int = 1,
-                    evolve: int = 1, dt: float = 1.0, neighbours: int | None = None,
-                    theiler: int | None = None, reverse_check: bool = False,
-                    rtol_spurious: float = 0.2, cond_max: float | None = None
-                    ) -> SeriesSpectrum:
-    """Lyapunov spectrum of a scalar series by local Taylor maps and QR (5.1)-(5.5).
+# --------------------------------------------------------------------------- spectrum
+def series_spectrum(x, *, dim: int | None = None, lag: int | None = None,
+                    local_dim: int | None = None, order: int | None = None,
+                    evolve: int | None = None, neighbours: int | None = None,
+                    theiler: int | None = None, dt: float = 1.0, reverse: bool = True,
+                    cond_max: float | None = None, ridge: float = RIDGE,
+                    max_refs: int = MAX_REFS, max_pool: int = MAX_POOL, chains: int | None = None,
+                    seed: int = 0) -> SeriesSpectrum:
+    """Lyapunov spectrum of a scalar series, with every setting chosen from the data.
 
     Parameters
     ----------
     x : array_like
         The series (one sample per ``dt``).
-    dim, order, lag, evolve : int
-        Embedding dimension ``d_E``, Taylor-map order ``N_Tay``, time lag
-        ``T_lag`` and evolving time ``T_evol`` (both in samples).
-    dt : float
-        Sampling interval; exponents are per unit of ``dt`` (default: per sample).
-    neighbours : int, optional
-        Neighbours per local fit (default ``2 n_parameters + 2``; at least (5.6)).
+    dim, lag : int, optional
+        Embedding dimension ``d_E`` and delay ``T_lag`` (samples); default:
+        false nearest neighbours and mutual information
+        (:func:`~symgait.lyapunov.embedding.choose_embedding`).
+    local_dim, order, evolve, neighbours : int, optional
+        Local dimension ``d_L <= d_E``, Taylor order, evolve time ``T_evol``
+        (samples) and neighbours per fit; default: one-step prediction
+        error (:func:`~symgait.lyapunov.selection.choose_local_maps`).
     theiler : int, optional
-        Temporal exclusion window in samples (default ``0`` for ``lag == 1``
-        maps, else ``lag``).
-    reverse_check : bool
-        Also compute the spectrum of the time-reversed series and flag
-        exponents with no negated partner there as spurious.
-    rtol_spurious : float
-        Relative tolerance of the time-reversal partner test.
+        Temporal exclusion window (samples); default: the autocorrelation's
+        1/e time, at least the embedding window ``(d_E - 1) T_lag``.
+    dt : float
+        Sampling interval; exponents are per unit of ``dt``.
+    reverse : bool
+        Run the time-reversed series too (real/spurious test).  Without
+        it no exponent can be confirmed: all are ``undecided``.
     cond_max : float, optional
-        Refit windows whose design is worse than this at a lower order
-        (:func:`local_jacobians`); default: keep them, only count them.
+        Refit references whose design condition number exceeds it at a
+        lower order (see Notes); default: only count them.
+    ridge : float
+        Ridge weight of the local fits (:data:`~symgait.lyapunov.localmaps.RIDGE`).
+    max_refs, max_pool : int
+        Bounds on the Jacobians accumulated and on the samples used (the
+        middle of a longer series), so the work is bounded.
+    chains : int, optional
+        Interleaved reference chains ``i, i + T_evol, ...`` (default all
+        ``T_evol`` of them; 1 is the thesis's single chain).
+    seed : int
+        Seed of the reference subsamples used for the choices.
 
     Returns
     -------
     SeriesSpectrum
-        ``settings["degenerate_fits"]`` counts the local maps whose
-        order-``order`` design was rank-deficient (condition number above
-        ``cond_max`` or :data:`COND_MAX`), refitted or not.
 
     Notes
     -----
     *Degenerate neighbourhoods.*  When the series is one trajectory that
     converges to a point (the biped's balance run), every neighbour of a
-    reference lies on the same curve, ``v(s) = s t + (kappa/2) s^2 n + O(s^3)``.
-    The transverse linear monomial ``n.v`` then equals ``(kappa/2) (t.v)^2``
-    to leading order: the order-2 design is singular (condition numbers
-    above 1e10 in almost every window of the biped's series) and the
-    linear part of an order-2 map is not identified; across the switch from
-    the saturated to the PD mode it produced one local map with a stretch
-    of e^9.7 (order 1: e^0.2).  With ``cond_max`` such windows are refitted
-    at the highest identifiable order.  This is not the default: a
-    degenerate design can also be harmless (Henon in d_E = 3 lies on a
-    quadric surface, so every order-2 design is singular, yet the exact
-    solve gives the true pair and one spurious exponent, while order 1 does
-    not).
+    reference lies on the same curve, ``v(s) = s t + (kappa/2) s^2 n + O(s^3)``,
+    so the transverse linear monomial equals ``(kappa/2) (t.v)^2`` to
+    leading order and an order-2 design is singular; its linear part is not
+    identified.  ``degenerate_fits`` counts such fits; with ``cond_max`` they
+    are refitted at the highest identifiable order.
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.systems import SYSTEMS
+    >>> res = series_spectrum(SYSTEMS["lorenz"].series(5000), dt=0.01)
+    >>> round(float(res.exponents[0]), 1), res.embedding["local_dim"], res.verdict
+    (0.9, 3, 'chaotic')
     """
-    npar = n_parameters(int(dim), int(order)) if int(dim) == dim and dim >= 1 and \
-        int(order) == order and order >= 1 else 1
-    k = int(neighbours) if neighbours is not None else 2 * npar + 2
-    x = _validate(x, dim, order, lag, evolve, float(dt), k)
-    th = (0 if lag == 1 else lag) if theiler is None else int(theiler)
-    y = delay_embed(x, dim, lag)
-    jac, _, used = local_jacobians(y, evolve=evolve, order=order, neighbours=k, theiler=th,
-                                   cond_max=cond_max, return_info=True)
-    if jac.shape[0] < 2:
-        raise InputError("series", f"{x.shape[0]} samples", "leaves fewer than 2 local maps")
-    from symgait.lyapunov.qr import qr_log_diagonals
-
-    logs = qr_log_diagonals(jac)
-    span = evolve * float(dt)
-    history = np.cumsum(logs, axis=0) / (span * np.arange(1, logs.shape[0] + 1))[:, None]
-    lam = np.sort(logs.mean(axis=0) / span)[::-1]
-    settings = {"dim": int(dim), "order": int(order), "lag": int(lag), "evolve": int(evolve),
-                "dt": float(dt), "neighbours": k, "theiler": th,
-                "degenerate_fits": int(np.count_nonzero(used < order))}
-    if cond_max is not None:
-        settings["cond_max"] = float(cond_max)
-    res = SeriesSpectrum(lam, int(jac.shape[0]), settings, history=history)
-    if reverse_check:
-        rev = series_spectrum(x[::-1], dim, order, lag, evolve, dt, k, th,
-                             cond_max=cond_max).exponents
-        res.reversed_exponents = np.sort(-rev)[::-1]
-        scale = max(float(np.max(np.abs(lam))), 1e-12)
-        res.spurious = [bool(np.min(np.abs(res.reversed_exponents - v)) >
-                             rtol_spurious * max(abs(v), 0.05 * scale)) for v in lam]
-    return res
-
-
-def nolds_lyap_e(x: np.ndarray, **kwargs) -> np.ndarray:
-    """``nolds.lyap_e`` (Eckmann et al.), importing around nolds 0.6.3's broken datasets.
-
-    nolds 0.6.3 fails to import on Python 3.11 (its ``datasets`` module
-    clashes with its data directory); its ``measures`` module is loaded
-    directly when that happens.
-    """
+    xs = validate_series(x)
+    dim, lag, local_dim, order, evolve = (_int(n, v) for n, v in (
+        ("dim", dim), ("lag", lag), ("local_dim", local_dim), ("order", order),
+        ("evolve", evolve)))
+    neighbours = _int("neighbours", neighbours, 2)
+    theiler = _int("theiler", theiler, 0)
+    max_refs = _int("max_refs", max_refs, 100)
+    max_pool = _int("max_pool", max_pool, 1000)
+    chains = _int("chains", chains)
+    if order is not None and order > 7:
+        raise InputError("order", order, "must be an integer in [1, 7]")
+    if dim is not None and dim > 20:
+        raise InputError("dim", dim, "must be an integer in [1, 20]")
+    if local_dim is not None and dim is not None and local_dim > dim:
+        raise InputError("local_dim", local_dim, f"must be <= dim = {dim}")
     try:
-        from nolds import lyap_e
-    except Exception:  # noqa: BLE001 - the known import failure of nolds 0.6.3
-        import importlib.util
-        import sys
-        from pathlib import Path
+        dt = float(dt)
+    except (TypeError, ValueError):
+        raise InputError("dt", dt, "must be a finite number > 0") from None
+    if not (math.isfinite(dt) and dt > 0):
+        raise InputError("dt", dt, "must be a finite number > 0")
+    if not (isinstance(ridge, (int, float)) and math.isfinite(ridge) and ridge >= 0):
+        raise InputError("ridge", ridge, "must be a finite number >= 0")
+    n_total = xs.size
+    if xs.size > max_pool:
+        a = (xs.size - max_pool) // 2
+        xs = xs[a:a + max_pool]
+    _check_window(xs.size, dim, lag)
+    emb = choose_embedding(xs, dim=dim, lag=lag, theiler=theiler, seed=seed)
+    if local_dim is not None and local_dim > emb.dim:
+        raise InputError("local_dim", local_dim, f"must be <= the embedding dimension {emb.dim}")
+    exclusion = emb.theiler if theiler is not None else max(emb.theiler,
+                                                            (emb.dim - 1) * emb.lag)
+    y = delay_embed(xs, emb.dim, emb.lag)
+    _check_room(y.shape[0], exclusion, evolve, emb, dim is not None, lag is not None)
+    from symgait.lyapunov.selection import choose_local_maps
 
-        spec = importlib.util.find_spec("nolds")
-        if spec is None or spec.origin is None:
-            raise
-        name = "_symgait_nolds_measures"
-        if name not in sys.modules:
-            mspec = importlib.util.spec_from_file_location(
-                name, Path(spec.origin).parent / "measures.py")
-            mod = importlib.util.module_from_spec(mspec)
-            assert mspec.loader is not None
-            mspec.loader.exec_module(mod)
-            sys.modules[name] = mod
-        lyap_e = sys.modules[name].lyap_e
-    return np.asarray(lyap_e(np.asarray(x, dtype=float), **kwargs))
+    choice = choose_local_maps(y, emb.lag, exclusion, local_dim=local_dim, order=order,
+                               neighbours_=neighbours, evolve=evolve, seed=seed,
+                               min_local_dim=2 if emb.lag > 1 else 1)
+    fwd = chain_spectrum(y, choice, exclusion, dt, max_refs, cond_max, ridge, chains=chains)
+    pred = prediction_test(xs, y, emb, choice, exclusion, seed)
+    rev = None
+    if reverse:
+        yr = delay_embed(xs[::-1].copy(), emb.dim, emb.lag)
+        rev = chain_spectrum(yr, choice, exclusion, dt, max_refs, cond_max, ridge, False, chains)
+    status, why = classify(fwd, rev, choice.local_dim)
+    verdict, vwhy, status, why = decide(fwd, status, why, pred, emb.unfolded)
+    lam, se = fwd["exponents"], fwd["standard_errors"]
+    st = np.array(status)
+    how = dict(emb.how)
+    how["theiler"] = (how["theiler"] if theiler is not None else
+                      f"autocorrelation 1/e time ({emb.theiler}), at least the embedding window "
+                      f"(d_E - 1) T_lag = {(emb.dim - 1) * emb.lag}")
+    how.update(choice.how)
+    embedding = {"dim": emb.dim, "lag": emb.lag, "local_dim": choice.local_dim,
+                 "theiler": int(exclusion), "evolve": choice.evolve,
+                 "neighbours": choice.neighbours, "order": choice.order, "how": how,
+                 "fnn": emb.fnn, "unfolded": emb.unfolded}
+    work = {"samples": int(n_total), "samples_used": int(xs.size),
+            "references": int(fwd["n_jacobians"]), "max_refs": int(max_refs),
+            "max_pool": int(max_pool), "qr_block": int(fwd["block"])}
+    return SeriesSpectrum(
+        lam[st == "real"], se[st == "real"], lam[st == "spurious"], lam[st == "undecided"],
+        lam, se, list(status), list(why),
+        None if rev is None else -rev["exponents"][::-1], verdict, vwhy, embedding, pred,
+        int(fwd["n_jacobians"]), int(fwd["degenerate"]), dt, work,
+        None if cond_max is None else float(cond_max))
+
+
+def _check_window(n: int, dim: int | None, lag: int | None) -> None:
+    if dim is not None and lag is not None and n - (dim - 1) * lag < 2 * MIN_SAMPLES // 4:
+        raise InputError("lag", lag, f"leaves {max(n - (dim - 1) * lag, 0)} delay vectors of "
+                         f"dimension {dim} from {n} samples; must be <= "
+                         f"{max((n - MIN_SAMPLES // 2) // max(dim - 1, 1), 0)}")
+    if lag is not None and lag >= n // 4:
+        raise InputError("lag", lag, f"must be < {n // 4} (a quarter of the {n} samples)")
+
+
+def _check_room(n_vec: int, exclusion: int, evolve: int | None, emb, dim_given: bool,
+                lag_given: bool) -> None:
+    need = 2 * exclusion + 1 + 2 * 12 + (evolve or emb.lag)
+    if n_vec >= need:
+        return
+    what = ("lag" if lag_given else "dim" if dim_given else "x")
+    val = {"lag": emb.lag, "dim": emb.dim, "x": f"{n_vec + (emb.dim - 1) * emb.lag} samples"}
+    raise InputError(what, val[what], f"leaves {n_vec} delay vectors (d_E {emb.dim}, T_lag "
+                     f"{emb.lag}); the fits need at least {need} (Theiler window "
+                     f"{exclusion} samples either side and 24 neighbours)")
+
+
+def chain_spectrum(y: np.ndarray, choice, exclusion: int, dt: float, max_refs: int,
+                   cond_max: float | None, ridge: float, count_degenerate: bool = True,
+                   chains: int | None = None) -> dict:
+    """Exponents and standard errors of the local maps along ``T_evol`` interleaved chains.
+
+    References: ``T_evol`` chains ``i, i + T_evol, ...`` over at most
+    ``max_refs`` consecutive vectors (the middle of the series); neighbours
+    from all of ``y``.
+    """
+    from scipy.spatial import cKDTree
+
+    from symgait.lyapunov.qr import qr_log_chains
+
+    e = choice.evolve
+    c = e if chains is None else min(int(chains), e)
+    limit = y.shape[0] - e
+    per = min(limit // e, max(max_refs // c, 2))
+    start = (limit - per * e) // 2
+    refs = (start + np.arange(c)[:, None] + e * np.arange(per)[None, :]).ravel()
+    tree = cKDTree(y[:limit])
+    nb = neighbours(y, refs, choice.neighbours, exclusion, limit, tree=tree)
+    fits = fit_local_maps(y, refs, nb, e, choice.order, choice.local_dim, ridge=ridge,
+                          cond_max=cond_max, want_cond=count_degenerate)
+    d = choice.local_dim
+    jac = fits.jacobians.reshape(c, per, d, d)
+    logs, block = qr_log_chains(jac)
+    per_block = logs.mean(axis=0) / (block * e * dt)  # (n_blocks, d)
+    lam = per_block.mean(axis=0)
+    nbk = per_block.shape[0]
+    nbatch = min(20, nbk)
+    if nbatch >= 2:
+        cut = (nbk // nbatch) * nbatch
+        bm = per_block[:cut].reshape(nbatch, -1, d).mean(axis=1)
+        se = bm.std(axis=0, ddof=1) / math.sqrt(nbatch)
+    else:
+        se = np.full(d, np.inf)
+    idx = np.argsort(lam)[::-1]
+    flow = velocity_transport(y, refs, fits.jacobians, e, d)
+    return {"exponents": lam[idx], "standard_errors": se[idx], "n_jacobians": int(refs.size),
+            "degenerate": int(np.count_nonzero(fits.degenerate)), "block": int(block),
+            "error": float(np.mean(fits.error)), "flow_transport": flow}
+
+
+def velocity_transport(y: np.ndarray, refs: np.ndarray, jac: np.ndarray, evolve: int,
+                       local_dim: int, n: int = 2000) -> float:
+    """Median relative error of ``J_i v_i ~ v_{i+e}``, velocities ``v = (y_{i+1} - y_{i-1}) / 2``.
+
+    Small (< 0.2) when the series samples a flow finely enough for its local
+    maps to carry the flow direction.
+    """
+    yl = y[:, y.shape[1] - local_dim:]
+    ok = np.flatnonzero((refs >= 1) & (refs + evolve + 1 < y.shape[0]))
+    if ok.size == 0:
+        return math.inf
+    ok = ok[np.linspace(0, ok.size - 1, min(n, ok.size)).astype(np.int64)]
+    r = refs[ok]
+    v0 = (yl[r + 1] - yl[r - 1]) / 2
+    v1 = (yl[r + evolve + 1] - yl[r + evolve - 1]) / 2
+    pred = np.einsum("kij,kj->ki", jac[ok], v0)
+    den = np.maximum(np.linalg.norm(v1, axis=1), 1e-300)
+    return float(np.median(np.linalg.norm(pred - v1, axis=1) / den))
+
+
+def prediction_test(xs: np.ndarray, y: np.ndarray, emb, choice, exclusion: int, seed: int,
+                    n_refs: int = 1000) -> dict:
+    """Local maps against the best linear autoregression, ``T_evol`` samples ahead."""
+    from symgait.lyapunov.prediction import fit_autoregression
+
+    e = choice.evolve
+    limit = y.shape[0] - e
+    rng = np.random.default_rng(seed + 1)
+    refs = np.sort(rng.choice(limit, min(n_refs, limit), replace=False))
+    nb = neighbours(y, refs, choice.neighbours, exclusion, limit)
+    fits = fit_local_maps(y, refs, nb, e, choice.order, choice.local_dim)
+    t = refs + (emb.dim - 1) * emb.lag  # index of the newest coordinate of y_i
+    window = (emb.dim - 1) * emb.lag + 1
+    ar = fit_autoregression(xs, e, max(2, min(60, window)))
+    keep = t >= ar.order - 1
+    err_ar = ar.predict(xs, t[keep]) - xs[t[keep] + e]
+    err_nl = fits.error[keep]
+    d = err_nl**2 - err_ar**2
+    mse_nl, mse_ar = float(np.mean(err_nl**2)), float(np.mean(err_ar**2))
+    sd = float(np.std(d, ddof=1)) if d.size > 1 else math.inf
+    z = float(np.mean(d) / (sd / math.sqrt(d.size))) if sd > 0 else (
+        -math.inf if np.mean(d) < 0 else 0.0)
+    return {"horizon": int(e), "local_mse": mse_nl, "linear_mse": mse_ar,
+            "ratio": mse_nl / mse_ar if mse_ar > 0 else math.inf, "z": z,
+            "ar_order": int(ar.order), "references": int(keep.sum()),
+            "variance": float(np.var(xs))}
+
+
+def classify(fwd: dict, rev: dict | None, local_dim: int) -> tuple[list[str], list[str]]:
+    """Real / spurious / undecided per forward exponent (time reversal; module notes)."""
+    lam, se = fwd["exponents"], fwd["standard_errors"]
+    d = lam.size
+    status = ["undecided"] * d
+    why = ["no time-reversed spectrum (reverse=False)"] * d
+    if d == 1:
+        return ["real"], ["one-dimensional local map: no dimension for a spurious exponent"]
+    lam1 = abs(float(lam[0]))
+    if rev is not None:
+        mu = -rev["exponents"][::-1]
+        mse = rev["standard_errors"][::-1]
+        ratio = rev["error"] / max(fwd["error"], 1e-300)
+        r = 0.25 * max(1.0, 1.0 + math.log10(max(ratio, 1.0)))
+        pairs = sorted((abs(lam[i] - mu[j]), i, j) for i in range(d) for j in range(d))
+        used_i, used_j = set(), set()
+        for dist, i, j in pairs:
+            if i in used_i or j in used_j:
+                continue
+            used_i.add(i)
+            used_j.add(j)
+            tol = max(SE_SIGMAS * math.hypot(se[i], mse[j]), r * abs(lam[i]), 0.1 * lam1)
+            if dist <= tol:
+                status[i], why[i] = "real", (f"time reversal: partner {mu[j]:.4g} within "
+                                             f"{tol:.3g}")
+            elif dist > 2 * tol:
+                status[i], why[i] = "spurious", (f"time reversal: nearest partner {mu[j]:.4g} "
+                                                 f"is {dist:.3g} away (> 2 x {tol:.3g})")
+            else:
+                why[i] = (f"time reversal: partner {mu[j]:.4g} is {dist:.3g} away, between "
+                          f"{tol:.3g} and twice that")
+    if fwd["flow_transport"] < 0.2:
+        i0 = int(np.argmin(np.abs(lam)))
+        if status[i0] != "real" and abs(lam[i0]) <= max(SE_SIGMAS * se[i0], 0.15 * lam1):
+            status[i0] = "real"
+            why[i0] = (f"the zero exponent of a flow (the local maps carry the velocity to "
+                       f"{fwd['flow_transport']:.1%}; |lambda| <= max(3 SE, 0.15 lambda_1))")
+    return status, why
+
+
+def decide(fwd: dict, status: list[str], why: list[str], pred: dict, unfolded: bool
+           ) -> tuple[str, list[str], list[str], list[str]]:
+    """The chaos verdict (module notes); a non-chaotic series' positive exponents: undecided."""
+    lam, se = fwd["exponents"], fwd["standard_errors"]
+    reasons = []
+    sig = lam[0] > SE_SIGMAS * se[0]
+    if not sig:
+        reasons.append(f"largest exponent {lam[0]:.4g} is not positive by {SE_SIGMAS:g} "
+                       f"standard errors ({se[0]:.2g})")
+    if status[0] != "real":
+        reasons.append(f"largest exponent not confirmed real ({why[0]})")
+    beats = pred["ratio"] < PREDICTION_RATIO and pred["z"] < -SE_SIGMAS
+    if not beats:
+        reasons.append("local maps do not predict clearly better than a linear "
+                       f"AR({pred['ar_order']}) (mean squared error ratio {pred['ratio']:.3g}, "
+                       f"z {pred['z']:.3g})")
+    if not unfolded:
+        reasons.append("false nearest neighbours did not unfold the series (noise-dominated or "
+                       "high-dimensional)")
+    status, why = list(status), list(why)
+    if reasons:
+        for i, v in enumerate(lam):
+            if status[i] == "real" and v > 0:
+                status[i], why[i] = "undecided", "positive, but the series is not clearly chaotic"
+        return "not clearly chaotic", reasons, status, why
+    return "chaotic", [f"largest exponent {lam[0]:.4g} +- {se[0]:.2g} > 0, confirmed by time "
+                       "reversal; local maps predict better than a linear AR "
+                       f"(mean squared error ratio {pred['ratio']:.3g})"], status, why
+
+
+def thesis_fit(dim: int, order: int, lag: int) -> dict:
+    """Keyword arguments of :func:`series_spectrum` for the thesis's method (chapter 5).
+
+    Local dimension = embedding dimension, ``2 n_parameters + 2`` neighbours,
+    Theiler window ``lag`` (0 for ``lag = 1``), plain least squares
+    (``ridge = 0``), no time reversal, one chain of references: the settings of Tables 5.2-5.4 and
+    of this package before the choices were made from the data.
+
+    Examples
+    --------
+    >>> thesis_fit(2, 2, 1)
+    {'dim': 2, 'local_dim': 2, 'order': 2, 'lag': 1, 'neighbours': 12, 'theiler': 0, \
+'ridge': 0.0, 'reverse': False}
+    """
+    return {"dim": int(dim), "local_dim": int(dim), "order": int(order), "lag": int(lag),
+            "neighbours": 2 * n_parameters(dim, order) + 2,
+            "theiler": 0 if lag == 1 else int(lag), "ridge": 0.0, "reverse": False,
+            "chains": 1}
+
+
+def local_jacobians(y: np.ndarray, evolve: int = 1, order: int = 2,
+                    neighbours: int | None = None, theiler: int = 0,
+                    stride: int | None = None, cond_max: float | None = None,
+                    return_info: bool = False, ridge: float = 0.0) -> tuple[np.ndarray, ...]:
+    """Local Jacobians ``J_i`` of the map ``y_i -> y_{i+evolve}`` in the full embedding.
+
+    Parameters
+    ----------
+    y : ndarray, shape (n, d)
+        Embedded trajectory.
+    evolve, order : int
+        Evolving time (samples) and Taylor order.
+    neighbours : int, optional
+        Neighbours per fit (default ``2 * n_parameters + 2``).
+    theiler : int
+        Temporal exclusion window.
+    stride : int, optional
+        Spacing of the references (default ``evolve``).
+    cond_max : float, optional
+        Refit degenerate designs at a lower order.
+    return_info : bool
+        Also return the order fitted per reference.
+    ridge : float
+        Ridge weight (default 0: plain least squares, the thesis's fit).
+
+    Returns
+    -------
+    jacobians : ndarray, shape (K, d, d)
+    refs : ndarray of int
+    orders : ndarray of int
+        Only with ``return_info``.
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.systems import SYSTEMS
+    >>> jac, refs = local_jacobians(delay_embed(SYSTEMS["henon"].series(2000), 2, 1))
+    >>> jac.shape[1:], bool(np.allclose(jac[:, 1, 0], 0.3))  # row 2: x_{n+1} = ... + 0.3 x_{n-1}
+    ((2, 2), True)
+    """
+    y = np.asarray(y, dtype=float)
+    n, d = y.shape
+    k = neighbours if neighbours is not None else 2 * n_parameters(d, order) + 2
+    stride = evolve if stride is None else stride
+    refs = np.arange(0, n - evolve, stride)
+    nb = neighbours_of(y, refs, k, theiler, n - evolve)
+    fits = fit_local_maps(y, refs, nb, evolve, order, d, ridge=ridge, cond_max=cond_max)
+    if return_info:
+        return fits.jacobians, refs, fits.orders
+    return fits.jacobians, refs
+
+
+neighbours_of = neighbours
