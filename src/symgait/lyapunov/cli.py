@@ -121,7 +121,7 @@ def cmd_divergence(args: argparse.Namespace) -> int:
         res = divergence(x, dim=args.dim, lag=args.lag, theiler=args.theiler,
                          period=args.period, dt=args.dt, horizon=args.horizon)
         if args.plot:
-            from symgait.lyapunov.figures import plot_divergence
+            from symgait.lyapunov.figures_series import plot_divergence
 
             plot_divergence(res, args.plot)
     except InputError as exc:

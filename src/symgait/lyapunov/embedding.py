@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symgait.errors import InputError
+from symgait.lyapunov.localmaps import WORKERS
 from symgait.lyapunov.resultbase import Result
 
 FNN_THRESHOLD = 0.01
@@ -208,7 +209,7 @@ def nearest_outside(tree, y: np.ndarray, refs: np.ndarray, theiler: int, limit: 
     best_d = np.full(refs.size, np.inf)
     todo = np.arange(refs.size)
     while todo.size:
-        dist, idx = tree.query(y[refs[todo]], k=kq)
+        dist, idx = tree.query(y[refs[todo]], k=kq, workers=WORKERS if todo.size > 2000 else 1)
         dist, idx = np.atleast_2d(dist), np.atleast_2d(idx)
         ok = (np.abs(idx - refs[todo, None]) > theiler) & (idx < limit)
         has = ok.any(axis=1)

@@ -245,4 +245,7 @@ def report_section(outdir: Path, full: bool) -> str:
     parts.append(fig_region(outdir, full))
     parts.append("### Tables 5.2-5.4 structure: the biped's own series\n")
     parts.append(table_series(full))
+    from symgait.lyapunov.figures_series import series_section
+
+    parts.append(series_section(Path(outdir), full))
     return "\n".join(parts)

@@ -42,6 +42,10 @@ COND_MAX = 1e10
 """Largest trusted condition number of a local fit's design (columns scaled to unit norm)."""
 CHUNK = 2048
 """References fitted per vectorised batch (bounds the memory of a batch)."""
+WORKERS = 2
+"""Threads of the k-d tree queries (cKDTree ``workers``; the machines have two cores)."""
+COND_SAMPLE = 1000
+"""Without a refit threshold, condition numbers are computed on about this many fits."""
 
 
 def monomial_exponents(dim: int, order: int) -> list[tuple[int, ...]]:
@@ -124,13 +128,15 @@ def polynomial_features(v: np.ndarray, order: int, constant: bool = False) -> np
 
 
 def neighbours(y: np.ndarray, refs: np.ndarray, k: int, theiler: int, limit: int,
-               tree=None) -> np.ndarray:
-    """Indices ``(len(refs), k)`` of the ``k`` nearest ``y[j]``, ``j < limit``, far in time.
+               tree=None, offset: int = 0) -> np.ndarray:
+    """Indices ``(len(refs), k)`` of the ``k`` nearest ``y[j]``, ``offset <= j < limit``.
 
-    Far in time: ``|j - i| > theiler``.
+    Only neighbours far in time: ``|j - i| > theiler``.  ``tree``, if given, must be built
+    on ``y[offset:limit]``.
 
-    One k-d tree query with a margin; references whose margin was eaten by
-    temporal neighbours are queried again with the full ``k + 2 theiler + 1``.
+    One k-d tree query with a margin measured on a probe of the references;
+    references whose margin was eaten by temporal neighbours are queried
+    again with the full ``k + 2 theiler + 1``.
     ``limit`` must leave at least ``k + 2 theiler + 1`` candidates.
 
     Examples
@@ -142,15 +148,15 @@ def neighbours(y: np.ndarray, refs: np.ndarray, k: int, theiler: int, limit: int
     from scipy.spatial import cKDTree
 
     refs = np.asarray(refs, dtype=np.int64)
-    tree = tree if tree is not None else cKDTree(y[:limit])
-    full = min(limit, k + 2 * theiler + 1)
-    kq = min(full, k + max(8, min(k, 2 * theiler + 1)))
+    tree = tree if tree is not None else cKDTree(y[offset:limit])
+    full = min(limit - offset, k + 2 * theiler + 1)
+    kq = min(full, k + _margin(tree, y, refs, k, theiler, offset, full))
     out = np.empty((refs.size, k), dtype=np.int64)
     todo = np.arange(refs.size)
     while todo.size:
-        _, idx = tree.query(y[refs[todo]], k=kq)
-        idx = np.asarray(idx).reshape(todo.size, kq)
-        ok = (np.abs(idx - refs[todo, None]) > theiler) & (idx < limit)
+        _, idx = tree.query(y[refs[todo]], k=kq, workers=WORKERS if todo.size > 2000 else 1)
+        idx = np.asarray(idx).reshape(todo.size, kq) + offset
+        ok = np.abs(idx - refs[todo, None]) > theiler
         good = ok.sum(axis=1) >= k
         pick = np.argsort(~ok[good], axis=1, kind="stable")[:, :k]
         out[todo[good]] = np.take_along_axis(idx[good], pick, axis=1)
@@ -161,6 +167,24 @@ def neighbours(y: np.ndarray, refs: np.ndarray, k: int, theiler: int, limit: int
             break
         kq = full
     return out
+
+
+def _margin(tree, y: np.ndarray, refs: np.ndarray, k: int, theiler: int, offset: int,
+            full: int, probe: int = 200) -> int:
+    """Extra candidates to query so that nearly all references find ``k`` outside the window.
+
+    The 95th percentile of the temporal neighbours met before the ``k``-th
+    valid one, on a probe of ``probe`` references (+ 8); the rest is re-queried.
+    """
+    if theiler == 0 or refs.size <= probe:
+        return full - k
+    sel = refs[np.linspace(0, refs.size - 1, probe).astype(np.int64)]
+    _, idx = tree.query(y[sel], k=full)
+    idx = np.asarray(idx).reshape(sel.size, full) + offset
+    bad = np.abs(idx - sel[:, None]) <= theiler
+    valid_rank = np.cumsum(~bad, axis=1)
+    reach = np.argmax(valid_rank >= k, axis=1) + 1  # candidates needed for k valid ones
+    return int(min(full - k, np.quantile(reach - k, 0.95) + 8))
 
 
 @dataclass(frozen=True)
@@ -179,7 +203,11 @@ class LocalFits:
     orders : ndarray of int, shape (K,)
         Taylor order fitted per reference (lower than asked where refitted).
     degenerate : ndarray of bool, shape (K,)
-        Design condition number (columns scaled) above :data:`COND_MAX`.
+        Design condition number (columns scaled) above :data:`COND_MAX`
+        (checked on every reference with ``cond_max``, else on about
+        :data:`COND_SAMPLE` evenly spaced ones).
+    checked : int
+        References whose condition number was computed.
     """
 
     jacobians: np.ndarray
@@ -187,17 +215,28 @@ class LocalFits:
     relative_error: np.ndarray
     orders: np.ndarray
     degenerate: np.ndarray
+    checked: int = 0
 
 
-def _solve(u: np.ndarray, z: np.ndarray, order: int, ridge: float, want_cond: bool
+def _condition(g: np.ndarray) -> np.ndarray:
+    """Condition numbers of designs from their Gram matrices (columns scaled to unit norm)."""
+    d = np.sqrt(np.maximum(np.diagonal(g, axis1=1, axis2=2), 1e-300))
+    w = np.linalg.eigvalsh(g / d[:, :, None] / d[:, None, :])
+    return np.sqrt(np.maximum(w[:, -1], 0) / np.maximum(w[:, 0], 1e-300))
+
+
+def _solve(u: np.ndarray, z: np.ndarray, order: int, ridge: float,
+           cond_of: np.ndarray | bool | None = None
            ) -> tuple[np.ndarray, np.ndarray | None]:
+    """Coefficients (intercept first); condition numbers of the designs ``cond_of``
+    (indices, or ``True`` for all)."""
     phi = polynomial_features(u, order, constant=True)
     g = np.matmul(phi.transpose(0, 2, 1), phi)
     cond = None
-    if want_cond:
-        d = np.sqrt(np.maximum(np.diagonal(g, axis1=1, axis2=2), 1e-300))
-        w = np.linalg.eigvalsh(g / d[:, :, None] / d[:, None, :])
-        cond = np.sqrt(np.maximum(w[:, -1], 0) / np.maximum(w[:, 0], 1e-300))
+    if cond_of is True:
+        cond = _condition(g)
+    elif cond_of is not None and cond_of is not False:
+        cond = _condition(g[cond_of])
     m = g.shape[1]
     if ridge == 0:  # plain least squares by QR (no squared condition number)
         q, r = np.linalg.qr(phi)
@@ -211,7 +250,8 @@ def _solve(u: np.ndarray, z: np.ndarray, order: int, ridge: float, want_cond: bo
 
 def fit_local_maps(y: np.ndarray, refs: np.ndarray, nb: np.ndarray, evolve: int, order: int,
                    local_dim: int, ridge: float = RIDGE, cond_max: float | None = None,
-                   want_cond: bool = False) -> LocalFits:
+                   want_cond: bool = False, backward: bool = False
+                   ) -> LocalFits | tuple[LocalFits, LocalFits]:
     """Regularised local Taylor maps at ``y[refs]`` from neighbours ``nb`` (module notes).
 
     Parameters
@@ -235,10 +275,15 @@ def fit_local_maps(y: np.ndarray, refs: np.ndarray, nb: np.ndarray, evolve: int,
         highest lower order whose design passes (order 1 always kept).
     want_cond : bool
         Compute the condition numbers (``degenerate``) even without ``cond_max``.
+    backward : bool
+        Also fit the backward map ``y_i -> y_{i-evolve}`` on the same design
+        (the local maps of the time-reversed series, up to the reversal of
+        the coordinates, which leaves the exponents unchanged); needs
+        ``refs, nb >= evolve``.  Its error is that of the oldest coordinate.
 
     Returns
     -------
-    LocalFits
+    LocalFits, or (forward, backward) with ``backward``
     """
     refs = np.asarray(refs, dtype=np.int64)
     K = refs.size
@@ -247,20 +292,29 @@ def fit_local_maps(y: np.ndarray, refs: np.ndarray, nb: np.ndarray, evolve: int,
     jac = np.empty((K, dl, dl))
     err = np.empty(K)
     rel = np.empty(K)
+    if backward:
+        jac_b, err_b, rel_b = np.empty((K, dl, dl)), np.empty(K), np.empty(K)
     used = np.full(K, order, dtype=np.int64)
     degen = np.zeros(K, dtype=bool)
     check = want_cond or cond_max is not None
+    # without a refit the condition numbers are only counted: on every k-th reference
+    stride = 1 if cond_max is not None else max(1, K // COND_SAMPLE)
     for a in range(0, K, CHUNK):
         r, nbb = refs[a:a + CHUNK], nb[a:a + CHUNK]
         v = yl[nbb] - yl[r][:, None, :]
         z = yl[nbb + evolve] - yl[r + evolve][:, None, :]
+        if backward:
+            z = np.concatenate([z, yl[nbb - evolve] - yl[r - evolve][:, None, :]], axis=2)
         eps = np.sqrt(np.mean(np.sum(v * v, axis=2), axis=1))
         eps[eps == 0] = 1.0
         u = v / eps[:, None, None]
-        coef, cond = _solve(u, z, order, ridge, check)
-        if cond is not None:
-            bad = cond > (COND_MAX if cond_max is None else cond_max)
-            degen[a:a + CHUNK] = cond > COND_MAX
+        sub = (np.arange(0, r.size) if stride == 1 else
+               np.arange((-a) % stride, r.size, stride)) if check else None
+        coef, cond = _solve(u, z, order, ridge, sub)
+        if check:
+            degen[a + sub] = cond > COND_MAX
+            bad = np.zeros(r.size, dtype=bool)
+            bad[sub] = cond > (COND_MAX if cond_max is None else cond_max)
             if cond_max is not None and bad.any():
                 todo = np.flatnonzero(bad)
                 for o in range(order - 1, 0, -1):
@@ -273,8 +327,18 @@ def fit_local_maps(y: np.ndarray, refs: np.ndarray, nb: np.ndarray, evolve: int,
                     todo = todo[~ok]
                     if not todo.size:
                         break
-        jac[a:a + CHUNK] = np.transpose(coef[:, 1:1 + dl, :], (0, 2, 1)) / eps[:, None, None]
-        spread = np.sqrt(np.mean(z[:, :, -1] ** 2, axis=1))
-        err[a:a + CHUNK] = np.abs(coef[:, 0, -1])
+        jac[a:a + CHUNK] = np.transpose(coef[:, 1:1 + dl, :dl], (0, 2, 1)) / eps[:, None, None]
+        spread = np.sqrt(np.mean(z[:, :, dl - 1] ** 2, axis=1))
+        err[a:a + CHUNK] = np.abs(coef[:, 0, dl - 1])
         rel[a:a + CHUNK] = err[a:a + CHUNK] / np.maximum(spread, 1e-300)
-    return LocalFits(jac, err, rel, used, degen)
+        if backward:
+            jac_b[a:a + CHUNK] = (np.transpose(coef[:, 1:1 + dl, dl:], (0, 2, 1)) /
+                                  eps[:, None, None])
+            spread = np.sqrt(np.mean(z[:, :, dl] ** 2, axis=1))
+            err_b[a:a + CHUNK] = np.abs(coef[:, 0, dl])
+            rel_b[a:a + CHUNK] = err_b[a:a + CHUNK] / np.maximum(spread, 1e-300)
+    n_checked = 0 if not check else (K if stride == 1 else len(range(0, K, stride)))
+    fwd = LocalFits(jac, err, rel, used, degen, n_checked)
+    if backward:
+        return fwd, LocalFits(jac_b, err_b, rel_b, used, degen, n_checked)
+    return fwd

@@ -17,7 +17,7 @@ NAME = "lyapunov"
 DERIVATION_MODULES = ("symgait.lyapunov.derive", "symgait.lyapunov.printed",
                       "symgait.lyapunov.saltation", "symgait.lyapunov.localmaps",
                       "symgait.lyapunov.nsfd")
-CHECK_MODULES = ("symgait.lyapunov.checks",)
+CHECK_MODULES = ("symgait.lyapunov.checks", "symgait.lyapunov.checks_series")
 
 #: The thesis's model-based exponents (4.5.2, Tables 5.2-5.4).
 THESIS_EXPONENTS = (-10.3318, -18.0704)

@@ -78,10 +78,10 @@ def fit_autoregression(x: np.ndarray, horizon: int, max_order: int,
     target = x[t + horizon]
     # one Cholesky factor of the normal equations gives every nested order's residual:
     # the leading block of L is the factor of the leading block of A^T A
-    g = a.T @ a
+    g = np.einsum("ij,ik->jk", a, a)  # (a BLAS call here contends for threads on a busy host)
     g[np.diag_indices_from(g)] *= 1.0 + 1e-12
     chol = np.linalg.cholesky(g)
-    w = np.linalg.solve(chol, a.T @ target)
+    w = np.linalg.solve(chol, np.einsum("ij,i->j", a, target))
     rss_full = float(target @ target)
     csum = np.cumsum(w * w)
     best = None

@@ -123,8 +123,25 @@ def qr_log_chains(jacobians: np.ndarray, block: int | None = None) -> tuple[np.n
         prod = np.matmul(blocks[:, :, t], prod)
     q = np.broadcast_to(np.eye(d), (c, d, d)).copy()
     for t in range(nb):
-        qq, r = np.linalg.qr(np.matmul(prod[:, t], q))
-        dg = np.diagonal(r, axis1=1, axis2=2)
-        q = qq * np.where(dg < 0, -1.0, 1.0)[:, None, :]
-        out[:, t] = np.log(np.maximum(np.abs(dg), tiny))
+        q, out[:, t] = _mgs(np.matmul(prod[:, t], q), tiny)
     return out, b
+
+
+def _mgs(a: np.ndarray, tiny: float) -> tuple[np.ndarray, np.ndarray]:
+    """Modified Gram-Schmidt (2.6) of the columns of each ``a[c]`` (twice, for stability).
+
+    Returns the orthonormal frames and the log norms before normalisation
+    (``ln R_ii``, the R of a QR factorisation with a positive diagonal).
+    """
+    d = a.shape[-1]
+    cols = [a[:, :, i].copy() for i in range(d)]
+    logs = np.empty(a.shape[:1] + (d,))
+    for i in range(d):
+        v = cols[i]
+        for _ in range(2):  # re-orthogonalise once ("twice is enough")
+            for j in range(i):
+                v -= np.einsum("ci,ci->c", v, cols[j])[:, None] * cols[j]
+        nv = np.sqrt(np.einsum("ci,ci->c", v, v))
+        logs[:, i] = np.log(np.maximum(nv, tiny))
+        cols[i] = v / np.maximum(nv, tiny)[:, None]
+    return np.stack(cols, axis=2), logs

@@ -87,7 +87,7 @@ def truth_spectrum(system: Any, n: int | None = None) -> list[float]:
     list of float
     """
     if system.kind == "map":
-        return map_spectrum(system, n=n or 400_000)
+        return map_spectrum(system, n=n or 200_000)
     duration = min(max(2000.0, (n or 200_000) * system.dt), 20000.0)
     return list(_flow_truth(system.name, float(duration)))
 
@@ -141,3 +141,84 @@ def relative_error(est: float, truth: float, scale: float | None = None) -> floa
     """``|est - truth| / |truth|``, or ``/ scale`` when given (lambda_1 for a zero exponent)."""
     den = abs(truth) if scale is None else abs(scale)
     return abs(est - truth) / max(den, 1e-300) if math.isfinite(est) else math.inf
+
+
+def _flow_jacobian_numpy(system: Any):
+    """``(f, Df)`` of a flow as vectorised NumPy functions (SymPy ``lambdify``)."""
+    import sympy as sp
+
+    syms, exprs = system.rhs()
+    f = sp.lambdify([syms], list(exprs), "numpy")
+    df = sp.lambdify([syms], sp.Matrix(exprs).jacobian(sp.Matrix(syms)).tolist(), "numpy")
+    n = len(syms)
+
+    def field(X: np.ndarray) -> np.ndarray:
+        out = f(X.T)
+        return np.stack([np.broadcast_to(np.asarray(v, dtype=float), X.shape[:1]) for v in out],
+                        axis=1)
+
+    def jac(X: np.ndarray) -> np.ndarray:
+        rows = df(X.T)
+        J = np.empty((X.shape[0], n, n))
+        for i in range(n):
+            for j in range(n):
+                J[:, i, j] = np.broadcast_to(np.asarray(rows[i][j], dtype=float), X.shape[:1])
+        return J
+
+    return field, jac
+
+
+def tangent_maps(system: Any, orbit: np.ndarray, steps: int = 1) -> np.ndarray:
+    """Exact Jacobians of the map from ``orbit[i]`` to ``orbit[i + steps]``, for every ``i``.
+
+    Maps: products of the closed-form Jacobians.  Flows: the variational
+    equations ``Phi' = Df(x) Phi`` integrated by RK4 (the system's step)
+    from each sample, vectorised over the samples.
+    """
+    orbit = np.asarray(orbit, dtype=float)
+    n, d = orbit.shape
+    m = n - steps
+    if system.kind == "map":
+        out = np.broadcast_to(np.eye(d), (m, d, d)).copy()
+        for s in range(steps):
+            out = np.matmul(system.jacobian(orbit[s:s + m]), out)
+        return out
+    field, jac = _flow_jacobian_numpy(system)
+    sub = int(round(system.dt * steps / system.h))
+    h = system.dt * steps / sub
+    x = orbit[:m].copy()
+    P = np.broadcast_to(np.eye(d), (m, d, d)).copy()
+    for _ in range(sub):
+        k1x, k1p = field(x), jac(x) @ P
+        x2, p2 = x + h / 2 * k1x, P + h / 2 * k1p
+        k2x, k2p = field(x2), jac(x2) @ p2
+        x3, p3 = x + h / 2 * k2x, P + h / 2 * k2p
+        k3x, k3p = field(x3), jac(x3) @ p3
+        x4, p4 = x + h * k3x, P + h * k3p
+        k4x, k4p = field(x4), jac(x4) @ p4
+        x = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x)
+        P = P + h / 6 * (k1p + 2 * k2p + 2 * k3p + k4p)
+    return P
+
+
+def along_series_spectrum(system: Any, n: int) -> list[float]:
+    """The exact-Jacobian spectrum along the very ``n`` samples :meth:`System.series` returns.
+
+    The finite-time spectrum of that stretch of trajectory: the referee of a
+    method's error on that series (the ensemble value, :func:`truth_spectrum`,
+    differs from it by the finite-time fluctuation, a few percent for the
+    slowly mixing flows).
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.systems import SYSTEMS
+    >>> [round(v, 2) for v in along_series_spectrum(SYSTEMS["henon"], 5000)]
+    [0.42, -1.62]
+    """
+    from symgait.lyapunov.qr import qr_log_chains
+
+    orbit = system.orbit(n)
+    jac = tangent_maps(system, orbit)
+    logs, b = qr_log_chains(jac[None])
+    lam = logs[0].sum(axis=0) / (logs.shape[1] * b * system.dt)
+    return sorted((float(v) for v in lam), reverse=True)

@@ -9,7 +9,8 @@ references:
    the smallest mean *relative* prediction error (error over the spread of
    the neighbours' images) per sample of evolve time, i.e. the relative
    error of a Jacobian per unit time it spans (evaluated at the full
-   embedding dimension, orders 1-3, two neighbour counts);
+   embedding dimension, orders 1-3, three times as many neighbours as
+   coefficients);
 2. **local dimension** ``d_L`` (Brown, Bryant and Abarbanel 1991): the
    smallest dimension whose best mean absolute error is within 10 % of the
    best over all dimensions (the target, the newest coordinate of the
@@ -80,11 +81,15 @@ def coefficients(local_dim: int, order: int) -> int:
 
 
 def evolve_candidates(lag: int) -> list[int]:
-    """1, 2, 4, ... up to the delay, and the delay itself."""
-    out = [e for e in (1, 2, 4, 8, 16, 32, 64, 128, 256) if e <= max(1, lag)]
-    if lag not in out:
-        out.append(int(lag))
-    return out
+    """1, 2, 4, ... below three quarters of the delay, and the delay itself.
+
+    Examples
+    --------
+    >>> evolve_candidates(1), evolve_candidates(17), evolve_candidates(8)
+    ([1], [1, 2, 4, 8, 17], [1, 2, 4, 8])
+    """
+    out = [e for e in (1, 2, 4, 8, 16, 32, 64, 128, 256) if e < 0.75 * lag]
+    return sorted(set(out) | {max(1, int(lag))})
 
 
 def _k(f: float, m: int) -> int:
@@ -94,7 +99,8 @@ def _k(f: float, m: int) -> int:
 def choose_local_maps(y: np.ndarray, lag: int, exclusion: int, *, local_dim: int | None = None,
                       order: int | None = None, neighbours_: int | None = None,
                       evolve: int | None = None, n_refs: int = 300, seed: int = 0,
-                      k_max: int = K_MAX, min_local_dim: int = 1) -> LocalMapChoice:
+                      k_max: int = K_MAX, min_local_dim: int = 1,
+                      max_local_dim: int = LOCAL_DIM_MAX) -> LocalMapChoice:
     """Choose ``local_dim``, ``order``, ``neighbours``, ``evolve`` (module notes); any can be fixed.
 
     Parameters
@@ -113,9 +119,9 @@ def choose_local_maps(y: np.ndarray, lag: int, exclusion: int, *, local_dim: int
         Seed of the reference subsample.
     k_max : int
         Largest neighbour count tried.
-    min_local_dim : int
-        Smallest local dimension tried (2 for a sampled flow: one delay
-        coordinate cannot chart an orbit through its turning points).
+    min_local_dim, max_local_dim : int
+        Range of local dimensions tried (the smallest 2 for a sampled flow:
+        one delay coordinate cannot chart an orbit through its turning points).
 
     Returns
     -------
@@ -128,7 +134,7 @@ def choose_local_maps(y: np.ndarray, lag: int, exclusion: int, *, local_dim: int
     room = limit - 2 * exclusion - 1
     lo = min(max(1, int(min_local_dim)), dim)
     dls = ([int(local_dim)] if local_dim is not None else
-           list(range(lo, max(lo, min(dim, LOCAL_DIM_MAX)) + 1)))
+           list(range(lo, max(lo, min(dim, max_local_dim)) + 1)))
     orders = [int(order)] if order is not None else [1, 2, 3]
     k_cap = min(k_max if neighbours_ is None else int(neighbours_), room)
 
@@ -168,7 +174,7 @@ def choose_local_maps(y: np.ndarray, lag: int, exclusion: int, *, local_dim: int
     if len(evs) > 1:
         for e in evs:
             best = min(float(np.mean(errors(d_top, p, k, e)[1])) / e
-                       for p in orders for k in ks(d_top, p, (2.0, 5.0)) or ks(d_top, p))
+                       for p in orders for k in ks(d_top, p, (3.0,)) or ks(d_top, p))
             scores["evolve"][e] = best
         e_best = min(scores["evolve"], key=scores["evolve"].get)
         how["evolve"] = ("smallest relative one-step prediction error per sample of evolve "

@@ -318,7 +318,7 @@ def _map(name: str, maker: Callable, x0: tuple, note: str, dim: int = 2,
 def _sym(n: int):
     import sympy as sp
 
-    return sp.symbols(" ".join(f"u{i}" for i in range(n)))
+    return sp.symbols(" ".join(f"u{i}" for i in range(n)), real=True)
 
 
 def _lorenz():
@@ -419,3 +419,26 @@ SYSTEMS: dict[str, System] = _build()
 SUITE = ("henon", "lozi", "ikeda", "tinkerbell", "holmes", "logistic", "lorenz", "rossler",
          "chua")
 HELD_OUT = tuple(k for k in SYSTEMS if k not in SUITE)
+
+
+def ar2_series(n: int, r: float = 0.9, theta: float = math.pi / 5, noise: float = 0.05,
+               seed: int | None = 0) -> np.ndarray:
+    """A stable AR(2) process with complex roots ``r e^{+-i theta}``, plus measurement noise.
+
+    ``x_t = 2 r cos(theta) x_{t-1} - r^2 x_{t-2} + e_t`` (unit Gaussian
+    innovations, 500 samples of burn-in), then white Gaussian noise of
+    ``noise`` times the standard deviation.  Its exponents are ``ln r``
+    (twice); it is stochastic, not chaotic.
+
+    Examples
+    --------
+    >>> x = ar2_series(1000)
+    >>> x.shape
+    (1000,)
+    """
+    from scipy.signal import lfilter
+
+    rng = np.random.default_rng(seed)
+    e = rng.standard_normal(int(n) + 500)
+    x = lfilter([1.0], [1.0, -2.0 * r * math.cos(theta), r * r], e)[500:]
+    return x + noise * float(np.std(x)) * rng.standard_normal(x.size)

@@ -116,7 +116,8 @@ class SeriesSpectrum(Result):
     n_jacobians : int
         Local maps accumulated (forward).
     degenerate_fits : int
-        Local maps whose design was rank-deficient (condition > ``COND_MAX``).
+        Local maps whose design was rank-deficient (condition > ``COND_MAX``);
+        without ``cond_max`` estimated from about 1000 evenly spaced maps.
     dt : float
     work : dict
         samples, samples used, references, and the bounds ``max_refs``, ``max_pool``.
@@ -334,13 +335,12 @@ def series_spectrum(x, *, dim: int | None = None, lag: int | None = None,
 
     choice = choose_local_maps(y, emb.lag, exclusion, local_dim=local_dim, order=order,
                                neighbours_=neighbours, evolve=evolve, seed=seed,
-                               min_local_dim=2 if emb.lag > 1 else 1)
-    fwd = chain_spectrum(y, choice, exclusion, dt, max_refs, cond_max, ridge, chains=chains)
-    pred = prediction_test(xs, y, emb, choice, exclusion, seed)
-    rev = None
-    if reverse:
-        yr = delay_embed(xs[::-1].copy(), emb.dim, emb.lag)
-        rev = chain_spectrum(yr, choice, exclusion, dt, max_refs, cond_max, ridge, False, chains)
+                               min_local_dim=2 if emb.lag > 1 else 1,
+                               max_local_dim=6 if emb.unfolded else 3)
+    runs = chain_fits(y, choice, exclusion, max_refs, cond_max, ridge, reverse, chains)
+    pred = prediction_test(xs, emb, choice, runs[0]["refs"], runs[0]["errors"])
+    runs = accumulate(runs, choice.evolve, dt)
+    fwd, rev = runs[0], (runs[1] if reverse else None)
     status, why = classify(fwd, rev, choice.local_dim)
     verdict, vwhy, status, why = decide(fwd, status, why, pred, emb.unfolded)
     lam, se = fwd["exponents"], fwd["standard_errors"]
@@ -386,47 +386,87 @@ def _check_room(n_vec: int, exclusion: int, evolve: int | None, emb, dim_given: 
                      f"{exclusion} samples either side and 24 neighbours)")
 
 
-def chain_spectrum(y: np.ndarray, choice, exclusion: int, dt: float, max_refs: int,
-                   cond_max: float | None, ridge: float, count_degenerate: bool = True,
-                   chains: int | None = None) -> dict:
-    """Exponents and standard errors of the local maps along ``T_evol`` interleaved chains.
+def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: float | None,
+               ridge: float, reverse: bool, chains: int | None = None) -> list[dict]:
+    """Local maps along ``T_evol`` interleaved reference chains, forward (and reversed).
 
-    References: ``T_evol`` chains ``i, i + T_evol, ...`` over at most
-    ``max_refs`` consecutive vectors (the middle of the series); neighbours
-    from all of ``y``.
+    References: chains ``i, i + T_evol, ...`` over at most ``max_refs``
+    consecutive vectors in the middle of the series; neighbours from all
+    vectors that have an image both ways (``T_evol <= j < n - T_evol``).  The
+    delay vectors of the time-reversed series are those of the series with
+    their coordinates in reverse order (``y[::-1, ::-1]``), so the reversed
+    run reuses the neighbour sets.  Returns per run the Jacobians
+    ``(C, L, d, d)`` and diagnostics.
     """
     from scipy.spatial import cKDTree
 
+    e = choice.evolve
+    n = y.shape[0]
+    c = e if chains is None else min(int(chains), e)
+    lo, hi = e, n - e
+    per = min((hi - lo) // e, max(max_refs // c, 2))
+    start = lo + (hi - lo - per * e) // 2
+    refs = start + np.arange(c)[:, None] + e * np.arange(per)[None, :]  # (c, per)
+    tree = cKDTree(y[lo:hi])
+    nb = neighbours(y, refs.ravel(), choice.neighbours, exclusion, hi, tree=tree, offset=lo)
+    d = choice.local_dim
+    flat = refs.ravel()
+    if reverse and d == y.shape[1]:
+        # the reversed series' maps in the full embedding share the forward design: the
+        # backward maps y_i -> y_{i-e} (coordinates reversed, exponents unchanged)
+        fw, bw = fit_local_maps(y, flat, nb, e, choice.order, d, ridge=ridge,
+                                cond_max=cond_max, want_cond=True, backward=True)
+        fits = [(y, flat, fw), (None, None, bw)]
+    else:
+        fits = [(y, flat, fit_local_maps(y, flat, nb, e, choice.order, d, ridge=ridge,
+                                         cond_max=cond_max, want_cond=True))]
+        if reverse:  # the reversed chains run backwards through the same references
+            yr, rr = y[::-1, ::-1], (n - 1 - refs).ravel()
+            fits.append((yr, rr, fit_local_maps(yr, rr, n - 1 - nb, e, choice.order, d,
+                                                ridge=ridge, cond_max=cond_max)))
+    runs = []
+    for k, (yy, rf, f) in enumerate(fits):
+        jac = f.jacobians.reshape(c, per, d, d)
+        runs.append({"jacobians": jac if k == 0 else jac[:, ::-1],
+                     "n_jacobians": int(flat.size),
+                     "degenerate": int(round(np.count_nonzero(f.degenerate) * flat.size /
+                                             max(f.checked, 1))),
+                     "error": float(np.mean(f.error)), "errors": f.error, "refs": flat,
+                     "flow_transport": (velocity_transport(yy, rf, f.jacobians, e, d)
+                                        if k == 0 else math.inf)})
+    return runs
+
+
+def accumulate(runs: list[dict], evolve: int, dt: float) -> list[dict]:
+    """Exponents and batch-means standard errors of each run of :func:`chain_fits`.
+
+    The chains of all runs (forward and reversed) go through one blocked QR
+    loop (:func:`~symgait.lyapunov.qr.qr_log_chains`).
+    """
     from symgait.lyapunov.qr import qr_log_chains
 
-    e = choice.evolve
-    c = e if chains is None else min(int(chains), e)
-    limit = y.shape[0] - e
-    per = min(limit // e, max(max_refs // c, 2))
-    start = (limit - per * e) // 2
-    refs = (start + np.arange(c)[:, None] + e * np.arange(per)[None, :]).ravel()
-    tree = cKDTree(y[:limit])
-    nb = neighbours(y, refs, choice.neighbours, exclusion, limit, tree=tree)
-    fits = fit_local_maps(y, refs, nb, e, choice.order, choice.local_dim, ridge=ridge,
-                          cond_max=cond_max, want_cond=count_degenerate)
-    d = choice.local_dim
-    jac = fits.jacobians.reshape(c, per, d, d)
+    jac = np.concatenate([r["jacobians"] for r in runs])
     logs, block = qr_log_chains(jac)
-    per_block = logs.mean(axis=0) / (block * e * dt)  # (n_blocks, d)
-    lam = per_block.mean(axis=0)
-    nbk = per_block.shape[0]
-    nbatch = min(20, nbk)
-    if nbatch >= 2:
-        cut = (nbk // nbatch) * nbatch
-        bm = per_block[:cut].reshape(nbatch, -1, d).mean(axis=1)
-        se = bm.std(axis=0, ddof=1) / math.sqrt(nbatch)
-    else:
-        se = np.full(d, np.inf)
-    idx = np.argsort(lam)[::-1]
-    flow = velocity_transport(y, refs, fits.jacobians, e, d)
-    return {"exponents": lam[idx], "standard_errors": se[idx], "n_jacobians": int(refs.size),
-            "degenerate": int(np.count_nonzero(fits.degenerate)), "block": int(block),
-            "error": float(np.mean(fits.error)), "flow_transport": flow}
+    out, at = [], 0
+    for r in runs:
+        c = r["jacobians"].shape[0]
+        per_block = logs[at:at + c].mean(axis=0) / (block * evolve * dt)  # (n_blocks, d)
+        at += c
+        d = per_block.shape[1]
+        lam = per_block.mean(axis=0)
+        nbk = per_block.shape[0]
+        nbatch = min(20, nbk)
+        if nbatch >= 2:
+            cut = (nbk // nbatch) * nbatch
+            bm = per_block[:cut].reshape(nbatch, -1, d).mean(axis=1)
+            se = bm.std(axis=0, ddof=1) / math.sqrt(nbatch)
+        else:
+            se = np.full(d, np.inf)
+        idx = np.argsort(lam)[::-1]
+        res = {k: v for k, v in r.items() if k not in ("jacobians", "errors", "refs")}
+        res.update(exponents=lam[idx], standard_errors=se[idx], block=int(block))
+        out.append(res)
+    return out
 
 
 def velocity_transport(y: np.ndarray, refs: np.ndarray, jac: np.ndarray, evolve: int,
@@ -449,23 +489,26 @@ def velocity_transport(y: np.ndarray, refs: np.ndarray, jac: np.ndarray, evolve:
     return float(np.median(np.linalg.norm(pred - v1, axis=1) / den))
 
 
-def prediction_test(xs: np.ndarray, y: np.ndarray, emb, choice, exclusion: int, seed: int,
-                    n_refs: int = 1000) -> dict:
-    """Local maps against the best linear autoregression, ``T_evol`` samples ahead."""
+def prediction_test(xs: np.ndarray, emb, choice, refs: np.ndarray, errors: np.ndarray,
+                    n_max: int = 5000) -> dict:
+    """Local maps against the best linear autoregression, ``T_evol`` samples ahead.
+
+    ``errors`` are the out-of-sample prediction errors of the local maps at
+    ``refs`` (the newest coordinate of each reference's image); the linear
+    predictor is scored on the same targets.
+    """
     from symgait.lyapunov.prediction import fit_autoregression
 
     e = choice.evolve
-    limit = y.shape[0] - e
-    rng = np.random.default_rng(seed + 1)
-    refs = np.sort(rng.choice(limit, min(n_refs, limit), replace=False))
-    nb = neighbours(y, refs, choice.neighbours, exclusion, limit)
-    fits = fit_local_maps(y, refs, nb, e, choice.order, choice.local_dim)
+    if refs.size > n_max:
+        keep = np.linspace(0, refs.size - 1, n_max).astype(np.int64)
+        refs, errors = refs[keep], errors[keep]
     t = refs + (emb.dim - 1) * emb.lag  # index of the newest coordinate of y_i
     window = (emb.dim - 1) * emb.lag + 1
     ar = fit_autoregression(xs, e, max(2, min(60, window)))
     keep = t >= ar.order - 1
     err_ar = ar.predict(xs, t[keep]) - xs[t[keep] + e]
-    err_nl = fits.error[keep]
+    err_nl = errors[keep]
     d = err_nl**2 - err_ar**2
     mse_nl, mse_ar = float(np.mean(err_nl**2)), float(np.mean(err_ar**2))
     sd = float(np.std(d, ddof=1)) if d.size > 1 else math.inf
