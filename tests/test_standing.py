@@ -16,7 +16,7 @@ from symgait.cli import main
 from symgait.codegen.batch import compiler
 from symgait.standing.bounds import torque_bounds
 from symgait.standing.params import StandingParams
-from symgait.standing.referee import brute_force_interval, feasible_interval
+from symgait.standing.referees import brute_force_interval, feasible_interval
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "c" / "standing"
 
@@ -50,7 +50,8 @@ def test_closed_form_matches_constraint_functions(case):
     for mine, ref in ((b["tau_lower"], lo), (b["tau_upper"], up)):
         fin = both & np.isfinite(ref)
         assert np.all(np.abs(mine[fin] - ref[fin]) <= 1e-8 * scale[fin])
-    for k, v in b.items():
+    for k in b.keys():
+        v = b[k]
         if isinstance(v, np.ndarray) and v.dtype.kind == "f":
             assert not np.isnan(v).any(), k
 

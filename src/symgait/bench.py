@@ -1,7 +1,7 @@
 """``symgait bench``: our code against the baseline a user would reach for.
 
-Benchmarks live in ``benchmarks/bench_*.py`` of the source checkout.  Each
-module defines ``run(quick: bool) -> list[dict]`` returning rows with
+Benchmarks live in :mod:`symgait.benchmarks` (``bench_<area>.py``, shipped
+with the package).  Each module defines ``run(quick: bool) -> list[dict]`` returning rows with
 ``name``, ``ours_s``, ``baseline``, ``baseline_s`` and ``ratio``
 (``baseline_s / ours_s``; > 1 means we are faster), timed side by side in the
 same run as medians of repeats.
@@ -15,14 +15,11 @@ True
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 import statistics
 import time
 from collections.abc import Callable
-from pathlib import Path
 from typing import Any
-
-from symgait.errors import InputError
 
 
 def median_time(fn: Callable[[], Any], repeats: int = 5) -> float:
@@ -43,27 +40,122 @@ def row(name: str, ours_s: float, baseline: str, baseline_s: float, **extra: Any
     return out
 
 
-def bench_dir() -> Path:
-    """The ``benchmarks/`` folder of the source checkout."""
-    from symgait.cli import project_root
+def measure_process(argv: list[str]) -> tuple[float, float]:
+    """Wall time [s] and peak resident memory [MB] of the command ``argv``.
 
-    d = project_root() / "benchmarks"
-    if not d.is_dir():
-        raise InputError("bench", str(d), "needs the source checkout's benchmarks/ folder")
-    return d
+    The command runs in a grandchild so that the peak is its own (``RUSAGE_CHILDREN``);
+    standard output is discarded.
+
+    Parameters
+    ----------
+    argv : list of str
+        The command and its arguments.
+
+    Returns
+    -------
+    tuple of float
+        ``(seconds, megabytes)``.
+
+    Examples
+    --------
+    >>> import sys
+    >>> t, mb = measure_process([sys.executable, "-c", "pass"])
+    >>> t > 0 and mb > 1
+    True
+    """
+    import subprocess
+    import sys
+
+    code = ("import resource, subprocess, sys, time; t = time.perf_counter(); "
+            "r = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL); "
+            "print(time.perf_counter() - t, "
+            "resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, r.returncode)")
+    out = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True,
+                         check=True).stdout.split()
+    if out[2] != "0":
+        raise RuntimeError(f"{' '.join(argv)} exited {out[2]}")
+    return float(out[0]), float(out[1]) / 1024.0
+
+
+def measure_command(args: list[str]) -> tuple[float, float]:
+    """:func:`measure_process` of ``symgait ARGS`` (a fresh interpreter).
+
+    Parameters
+    ----------
+    args : list of str
+        The command line after ``symgait``.
+
+    Returns
+    -------
+    tuple of float
+        ``(seconds, megabytes)``.
+
+    Examples
+    --------
+    >>> t, mb = measure_command(["--version"])
+    >>> t > 0 and mb > 1
+    True
+    """
+    import sys
+
+    return measure_process([sys.executable, "-m", "symgait.cli", *args])
+
+
+def bench_modules() -> list[str]:
+    """Names of the benchmark modules shipped in :mod:`symgait.benchmarks`.
+
+    Returns
+    -------
+    list of str
+        Module names (``"bench_standing"``, ...), sorted.
+
+    Examples
+    --------
+    >>> "bench_standing" in bench_modules()
+    True
+    """
+    import pkgutil
+
+    import symgait.benchmarks as pkg
+
+    return sorted(m.name for m in pkgutil.iter_modules(pkg.__path__) if m.name.startswith("bench_"))
 
 
 def run_benchmarks(*, quick: bool = False, only: str | None = None) -> list[dict]:
-    """Run every ``benchmarks/bench_*.py`` (optionally filtered by ``only``)."""
+    """Run every benchmark module (optionally only those whose name contains ``only``).
+
+    Parameters
+    ----------
+    quick : bool
+        Smaller sizes (a smoke run).
+    only : str, optional
+        Run the modules whose name contains this text (``"standing"``).
+
+    Returns
+    -------
+    list of dict
+        The rows of every module run; a module whose baseline library is
+        missing gives one row with ``"skipped"`` saying what to install.
+
+    Examples
+    --------
+    >>> run_benchmarks(only="no-such-area")
+    []
+    """
     rows: list[dict] = []
-    for path in sorted(bench_dir().glob("bench_*.py")):
-        if only and only not in path.stem:
+    for name in bench_modules():
+        if only and only not in name:
             continue
-        spec = importlib.util.spec_from_file_location(f"symgait_bench_{path.stem}", path)
-        assert spec and spec.loader
-        mod = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(mod)
-        rows.extend(mod.run(quick))
+        try:
+            mod = importlib.import_module(f"symgait.benchmarks.{name}")
+            rows.extend(mod.run(quick))
+        except ModuleNotFoundError as exc:
+            if exc.name and exc.name.split(".")[0] == "symgait":
+                raise
+            rows.append({"name": f"{name.removeprefix('bench_')}: skipped", "ours_s": None,
+                         "baseline": exc.name, "baseline_s": None, "ratio": None,
+                         "skipped": f"baseline library {exc.name!r} is not installed "
+                                    '(pip install "symgait[bench]")'})
     return rows
 
 
@@ -72,6 +164,9 @@ def format_bench(rows: list[dict]) -> str:
     head = f"{'name':44s} {'ours [s]':>10s} {'baseline':34s} {'base [s]':>10s} {'ratio':>8s}"
     lines = [head]
     for r in rows:
+        if r.get("skipped"):
+            lines.append(f"{r['name'][:44]:44s} {r['skipped']}")
+            continue
         lines.append(f"{r['name'][:44]:44s} {r['ours_s']:10.4g} {r['baseline'][:34]:34s} "
                      f"{r['baseline_s']:10.4g} {r['ratio']:8.3g}")
     return "\n".join(lines)
