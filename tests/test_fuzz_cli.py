@@ -175,7 +175,7 @@ class Workspace:
                 x[i] = 3.9 * x[i - 1] * (1 - x[i - 1])
             self.n += 1
             path = self.root / f"series{self.n}.csv"
-            path.write_text("x\n" + "\n".join(f"{v!r}" for v in x) + "\n")
+            path.write_text("x\n" + "\n".join(f"{float(v)!r}" for v in x) + "\n")
             return str(path)
         return self.csv(["x"], kind)
 

@@ -168,5 +168,6 @@ def format_bench(rows: list[dict]) -> str:
             lines.append(f"{r['name'][:44]:44s} {r['skipped']}")
             continue
         lines.append(f"{r['name'][:44]:44s} {r['ours_s']:10.4g} {r['baseline'][:34]:34s} "
-                     f"{r['baseline_s']:10.4g} {r['ratio']:8.3g}")
+                     f"{r['baseline_s']:10.4g} {r['ratio']:8.3g}"
+                     + (f"  {r['note']}" if r.get("note") else ""))
     return "\n".join(lines)

@@ -42,10 +42,79 @@ def _python_rk4_gs(x0, h, n, kp=10000.0, kd=2000.0):
     return s / (n * h)
 
 
+def _series_rows(quick: bool) -> list[dict]:
+    """Default spectrum vs nolds.lyap_e and divergence vs nolds.lyap_r (defaults, same series).
+
+    Both errors (against the exact-Jacobian spectrum of the generating
+    system) go beside the times: fields ``ours_error`` / ``baseline_error``
+    and the ``note`` of the text table.
+    """
+    from symgait.lyapunov.divergence import divergence
+    from symgait.lyapunov.referees import nolds_lyap_e, nolds_lyap_r, truth_spectrum
+    from symgait.lyapunov.systems import SYSTEMS
+    from symgait.lyapunov.timeseries import series_spectrum
+    from symgait.lyapunov.validation import spectrum_errors
+
+    rows = []
+    for name in ("henon", "lorenz"):
+        s = SYSTEMS[name]
+        x = s.series(5000)
+        truth = truth_spectrum(s)
+        res = series_spectrum(x, dt=s.dt)
+        t_ours = median_time(lambda x=x, s=s: series_spectrum(x, dt=s.dt), repeats=3)
+        t_nolds = median_time(lambda x=x: nolds_lyap_e(x), repeats=1)
+        ne = [v / s.dt for v in nolds_lyap_e(x)]
+        eo = spectrum_errors([float(v) for v in res.exponents], truth, s.kind, s.dim)
+        en = spectrum_errors(ne, truth, s.kind, s.dim)
+        second = "negative" if s.kind == "map" else "zero"
+        note = (f"lambda_1 err ours {100 * eo['lambda1']:.1f} %, nolds {100 * en['lambda1']:.1f}"
+                f" %; {second} ours {100 * eo[second]:.1f} %, nolds {100 * en[second]:.1f} %")
+        rows.append(row(f"lyapunov series spectrum {name} 5000, defaults", t_ours,
+                        "nolds.lyap_e (its defaults, same series)", t_nolds,
+                        ours_error={"lambda1": eo["lambda1"], second: eo[second],
+                                    "spurious": eo["spurious"]},
+                        baseline_error={"lambda1": en["lambda1"], second: en[second],
+                                        "spurious": en["spurious"]},
+                        ours_exponents=[float(v) for v in res.exponents], nolds_exponents=ne,
+                        truth=truth, note=note))
+        d = divergence(x, dt=s.dt)
+        t_div = median_time(lambda x=x, s=s: divergence(x, dt=s.dt), repeats=3)
+        t_r = median_time(lambda x=x: nolds_lyap_r(x), repeats=1)
+        nr = nolds_lyap_r(x) / s.dt
+        e_ours = abs(d.rosenstein_exponent - truth[0]) / truth[0]
+        e_k = abs(d.kantz_exponent - truth[0]) / truth[0]
+        e_n = abs(nr - truth[0]) / truth[0]
+        rows.append(row(f"lyapunov divergence {name} 5000, defaults", t_div,
+                        "nolds.lyap_r (its defaults, same series)", t_r,
+                        ours_error={"rosenstein": e_ours, "kantz": e_k},
+                        baseline_error={"lambda1": e_n},
+                        note=f"lambda_1 err ours {100 * e_ours:.1f} % (Kantz {100 * e_k:.1f} %)"
+                        f", nolds {100 * e_n:.1f} %"))
+    rows.append(_million_row(quick))
+    return rows
+
+
+def _million_row(quick: bool) -> dict:
+    """``lyapunov series`` on 10^6 samples (CLI: read, choose, spectrum): time and peak memory."""
+    import os
+    import tempfile
+
+    from symgait.bench import measure_command
+    from symgait.lyapunov.systems import SYSTEMS
+
+    n = 100_000 if quick else 1_000_000
+    x = SYSTEMS["henon"].series(n)
+    with tempfile.TemporaryDirectory() as tmp:
+        src = os.path.join(tmp, "x.csv")
+        np.savetxt(src, x, fmt="%.17g", header="x", comments="")
+        t, peak = measure_command(["lyapunov", "series", src, "--json"])
+    return row(f"lyapunov series CLI on {n} samples (bounded work: 2e4 maps, 2e5 samples)", t,
+               "goal 5 s (issue 15: a few seconds, < 500 MB)", 5.0, peak_mb=peak, samples=n,
+               goal_peak_mb=500.0, note=f"peak {peak:.0f} MB")
+
+
 def run(quick: bool) -> list[dict]:
     from symgait.lyapunov.controller import simulate
-    from symgait.lyapunov.flows import henon_series
-    from symgait.lyapunov.timeseries import nolds_lyap_e, series_spectrum
 
     rows = []
     T = 10.0 if quick else 100.0
@@ -73,10 +142,7 @@ def run(quick: bool) -> list[dict]:
     rows.append(row(f"lyapunov model spectrum {T:g} s, h=5e-4, NSFD scheme", ours_nsfd,
                     "python RK4 + Gram-Schmidt loop (RK4, not NSFD: a scheme-for-scheme "
                     "baseline does not exist)", base * (T / (n_base * h))))
-    x = henon_series(5000)
-    t_ours = median_time(lambda: series_spectrum(x, dim=2, order=2), repeats=3)
-    t_nolds = median_time(lambda: nolds_lyap_e(x, emb_dim=4, matrix_dim=2), repeats=1)
-    rows.append(row("lyapunov series spectrum henon 5000", t_ours, "nolds.lyap_e", t_nolds))
+    rows += _series_rows(quick)
     from symgait.lyapunov.region import stability_region
 
     dth, dtd = (10.0, 0.25) if quick else (5.0, 0.1)

@@ -49,33 +49,26 @@ def cmd_model(args: argparse.Namespace) -> int:
     return 0
 
 
-SERIES_FLAGS = {"x": "FILE", "file": "FILE", "column": "--column", "dim": "--dim",
-                "lag": "--lag", "local_dim": "--local-dim", "order": "--order",
-                "evolve": "--evolve", "neighbours": "--neighbours", "theiler": "--theiler",
-                "dt": "--dt", "max_refs": "--max-refs", "period": "--period",
-                "horizon": "--horizon", "plot": "--plot"}
-"""Library parameter -> command-line flag, for the errors of ``series`` and ``divergence``."""
+def read_series(path: str, column: str | None) -> Any:
+    """One column of a CSV file (header optional; default the first column)."""
+    from symgait.io import read_csv
 
-
-def _flagged(exc: InputError) -> InputError:
-    return InputError(SERIES_FLAGS.get(exc.argument, exc.argument), exc.value, exc.allowed)
+    table = read_csv(path, [column] if column else None, argument="file", header="auto")
+    return table[column] if column else table.data[:, 0]
 
 
 def cmd_series(args: argparse.Namespace) -> int:
     """Spectrum of a time series read from a CSV file."""
-    from symgait.lyapunov.seriesio import read_series
     from symgait.lyapunov.timeseries import series_spectrum
+    from symgait.results import dumps
 
-    try:
-        x = read_series(args.file, args.column)
-        res = series_spectrum(x, dim=args.dim, lag=args.lag, local_dim=args.local_dim,
-                              order=args.order, evolve=args.evolve,
-                              neighbours=args.neighbours, theiler=args.theiler, dt=args.dt,
-                              reverse=args.reverse, max_refs=args.max_refs)
-    except InputError as exc:
-        raise _flagged(exc) from None
+    x = read_series(args.file, args.column)
+    res = series_spectrum(x, dim=args.dim, lag=args.lag, local_dim=args.local_dim,
+                          order=args.order, evolve=args.evolve, neighbours=args.neighbours,
+                          theiler=args.theiler, dt=args.dt, reverse=args.reverse,
+                          max_refs=args.max_refs)
     if args.json:
-        print(json.dumps(res.as_dict(), indent=1, allow_nan=False))
+        print(dumps(res.as_dict()))
     else:
         print(format_spectrum(res))
     return 0
@@ -112,22 +105,19 @@ def format_spectrum(res: Any) -> str:
 def cmd_divergence(args: argparse.Namespace) -> int:
     """Rosenstein and Kantz divergence curves of a CSV series."""
     from symgait.lyapunov.divergence import divergence
-    from symgait.lyapunov.seriesio import read_series
+    from symgait.results import dumps
 
-    try:
-        if args.plot and not str(args.plot).lower().endswith(".png"):
-            raise InputError("plot", args.plot, "must be a .png file name")
-        x = read_series(args.file, args.column)
-        res = divergence(x, dim=args.dim, lag=args.lag, theiler=args.theiler,
-                         period=args.period, dt=args.dt, horizon=args.horizon)
-        if args.plot:
-            from symgait.lyapunov.figures_series import plot_divergence
+    if args.plot and not str(args.plot).lower().endswith(".png"):
+        raise InputError("plot", args.plot, "must be a .png file name")
+    x = read_series(args.file, args.column)
+    res = divergence(x, dim=args.dim, lag=args.lag, theiler=args.theiler, period=args.period,
+                     dt=args.dt, horizon=args.horizon)
+    if args.plot:
+        from symgait.lyapunov.figures_series import plot_divergence
 
-            plot_divergence(res, args.plot)
-    except InputError as exc:
-        raise _flagged(exc) from None
+        plot_divergence(res, args.plot)
     if args.json:
-        print(json.dumps(res.as_dict(), indent=1, allow_nan=False))
+        print(dumps(res.as_dict()))
     else:
         print(format_divergence(res))
     return 0
@@ -153,7 +143,7 @@ def format_divergence(res: Any) -> str:
 
 def _series_file_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE.csv", help="CSV file (header row optional)")
-    p.add_argument("--column", help="column name or number (default: the first column)")
+    p.add_argument("--column", help="column name (default: the first column)")
     p.add_argument("--dt", type=float, default=1.0, help="sampling interval (exponents per "
                    "unit of dt; default: per sample)")
     p.add_argument("--dim", type=int, help="embedding dimension d_E (default: false nearest "
@@ -187,7 +177,7 @@ def add_cli(subparsers: Any) -> None:
                    help="time-reversal test of real/spurious exponents (default: on)")
     s.add_argument("--max-refs", dest="max_refs", type=int, default=20000,
                    help="bound on the local maps accumulated (default: %(default)s)")
-    s.set_defaults(func=cmd_series)
+    s.set_defaults(func=cmd_series, flag_map={"x": "FILE.csv"})
     d = sub.add_parser("divergence", help="largest exponent from Rosenstein and Kantz "
                        "divergence curves (CSV series)")
     _series_file_args(d)
@@ -196,7 +186,7 @@ def add_cli(subparsers: Any) -> None:
     d.add_argument("--horizon", type=int, help="samples followed (default: 10 periods, or "
                    "until saturation)")
     d.add_argument("--plot", help="write the curves with the fitted ranges as PNG")
-    d.set_defaults(func=cmd_divergence)
+    d.set_defaults(func=cmd_divergence, flag_map={"x": "FILE.csv"})
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:

@@ -38,7 +38,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symgait.errors import InputError
-from symgait.lyapunov.resultbase import Result, finite_or_none
+from symgait.lyapunov.timeseries import finite_or_none
+from symgait.results import Result
 
 RISE = (0.2, 0.7)
 """Fraction of the rise from the start to the plateau that bounds the fit range."""

@@ -36,7 +36,7 @@ import numpy as np
 
 from symgait.errors import InputError
 from symgait.lyapunov.localmaps import WORKERS
-from symgait.lyapunov.resultbase import Result
+from symgait.results import Result
 
 FNN_THRESHOLD = 0.01
 """Largest fraction of false nearest neighbours of an unfolded embedding."""

@@ -100,9 +100,10 @@ def ecg_series() -> np.ndarray:
     """The bundled 30 s ECG excerpt (MIT-BIH record 208, mV at 360 Hz; see data/README.md)."""
     from importlib.resources import files
 
-    from symgait.lyapunov.seriesio import read_series
+    from symgait.io import read_csv
 
-    return read_series(Path(str(files("symgait.lyapunov") / "data" / ECG_FILE)))
+    path = Path(str(files("symgait.lyapunov") / "data" / ECG_FILE))
+    return read_csv(path, ["ecg_mV"], argument="path")["ecg_mV"]
 
 
 def real_data_section(outdir: Path) -> str:

@@ -67,11 +67,16 @@ from symgait.lyapunov.localmaps import (
     neighbours,
     polynomial_features,
 )
-from symgait.lyapunov.resultbase import Result, finite_or_none
+from symgait.results import Result
 
 __all__ = ["COND_MAX", "SeriesSpectrum", "delay_embed", "local_jacobians",
            "monomial_exponents", "n_parameters", "polynomial_features", "series_spectrum",
            "thesis_fit"]
+
+def finite_or_none(v: float | None) -> float | None:
+    """``v`` as a float if finite, else ``None`` (JSON has no NaN)."""
+    return float(v) if v is not None and math.isfinite(v) else None
+
 
 MAX_REFS = 20000
 """Default bound on the Jacobians of one spectrum (references along the trajectory)."""
@@ -180,9 +185,9 @@ class SeriesSpectrum(Result):
 
 
 def _plain(d: dict) -> dict:
-    from symgait.lyapunov.resultbase import plain
+    from symgait.results import jsonable
 
-    out = plain(d)
+    out = jsonable(d)
     return {k: (finite_or_none(v) if isinstance(v, float) else v) for k, v in out.items()}
 
 

@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from symgait.lyapunov.resultbase import Result
+from symgait.results import Result
 
 BAR = {"lambda1": 0.05, "negative": 0.10, "zero": 0.15}
 """Issue 10's accuracy bar (relative errors; the zero exponent relative to lambda_1)."""
