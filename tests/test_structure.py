@@ -36,7 +36,7 @@ PUBLIC = [
 ]
 
 #: Packages not yet brought into the documented shape (issue 12); emptied as they are.
-NOT_YET = {"symgait.lyapunov", "symgait.walkers", "symgait.gait"}
+NOT_YET = {"symgait.walkers", "symgait.gait"}
 
 #: Import cycles that exist today (issue 12 removes them); the test fails on any other.
 KNOWN_CYCLES: set[frozenset[str]] = {

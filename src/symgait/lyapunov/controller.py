@@ -57,6 +57,12 @@ class Run:
         Number of located mode switches.
     events : list of (float, str)
         Located events (time, description).
+
+    Examples
+    --------
+    >>> run = simulate(0.05, -0.3, duration=1.0, record=False)
+    >>> run.outcome, len(run.exponents)
+    ('running', 2)
     """
 
     t: np.ndarray
@@ -173,6 +179,12 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
     Returns
     -------
     Run
+
+    Examples
+    --------
+    >>> run = simulate(0.02, -0.1, duration=20.0, transient=5.0, record=False)
+    >>> [round(float(v), 2) for v in run.exponents]  # the upright linearisation's eigenvalues
+    [-7.19, -12.86]
     """
     from scipy.optimize import brentq
 

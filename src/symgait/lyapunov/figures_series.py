@@ -156,20 +156,24 @@ def series_section(outdir: Path, full: bool) -> str:
               "mode, all in the full report):", "",
               table_markdown([r for r in rows5 if r.system not in ("henon", "lorenz")]
                              + quick_nolds, nolds=True)]
-    rows20 = run_suite(SUITE if full else ("henon", "lorenz"), 20000, (0.0,), nolds=full)
+    rows20 = run_suite(SUITE if full else ("henon", "lorenz"), 20000, (0.0,))
     note = "" if full else " (quick mode: two systems; full: all)"
-    parts += [f"**N = 20000, noise-free**{note}:", "", table_markdown(rows20, nolds=full)]
-    figrows = rows20 + quick_nolds
+    parts += [f"**N = 20000, noise-free**{note} (nolds' O(N^2) loops take minutes here; "
+              "they are compared at 5000):", "", table_markdown(rows20, nolds=False)]
+    figrows = quick_nolds
     if full:
-        noisy = run_suite(SUITE, 20000, (0.01, 0.05), nolds=True)
-        noisy5 = run_suite(SUITE, 5000, (0.01, 0.05), nolds=True)
-        held = run_suite(HELD_OUT, 20000, (0.0,), nolds=True)
-        parts += ["**Measurement noise 1 % and 5 %, N = 20000** (no bar; the exponents are "
-                  "biased toward zero by noise):", "", table_markdown(noisy, nolds=True),
-                  "**Measurement noise, N = 5000**:", "", table_markdown(noisy5, nolds=True),
-                  "**Held-out systems** (never used to choose a rule or constant), N = 20000, "
-                  "noise-free:", "", table_markdown(held, nolds=True)]
-        figrows = rows20 + noisy + held
+        nolds5 = run_suite(SUITE, 5000, (0.0, 0.01, 0.05), nolds=True)
+        noisy = run_suite(SUITE, 20000, (0.01, 0.05))
+        held = run_suite(HELD_OUT, 20000, (0.0,))
+        held5 = run_suite(HELD_OUT, 5000, (0.0,), nolds=True)
+        parts += ["**N = 5000 with nolds, noise-free and 1 %, 5 % noise**:", "",
+                  table_markdown(nolds5, nolds=True),
+                  "**Measurement noise 1 % and 5 %, N = 20000** (no bar; noise biases the "
+                  "exponents toward zero):", "", table_markdown(noisy, nolds=False),
+                  "**Held-out systems** (never used to choose a rule or constant), N = 20000 "
+                  "and 5000 (with nolds), noise-free:", "", table_markdown(held, nolds=False),
+                  table_markdown(held5, nolds=True)]
+        figrows = nolds5 + held5
     fig_validation(figrows, outdir / "lyapunov_series_validation.png",
                    "time-series exponents: error per exponent")
     parts += ["![validation](lyapunov_series_validation.png)", ""]

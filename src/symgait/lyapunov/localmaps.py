@@ -23,7 +23,7 @@ Examples
 >>> from symgait.lyapunov.embedding import delay_embed
 >>> y = delay_embed(SYSTEMS["henon"].series(2000), 2, 1)
 >>> fit = fit_local_maps(y, np.arange(10, 20), neighbours(y, np.arange(10, 20), 12, 1, 1998),
-...                      1, 2, 2)
+...                      1, 2, 2, ridge=0.0)
 >>> bool(np.max(np.abs(fit.jacobians[:, 0] - [0.3, 0.0])) < 1e-6)  # the exact row (0.3, 0)
 True
 """
@@ -142,8 +142,8 @@ def neighbours(y: np.ndarray, refs: np.ndarray, k: int, theiler: int, limit: int
     Examples
     --------
     >>> y = np.arange(10.0)[:, None]
-    >>> neighbours(y, np.array([5]), 2, 1, 10).tolist()
-    [[3, 7]]
+    >>> sorted(neighbours(y, np.array([5]), 2, 1, 10)[0].tolist())
+    [3, 7]
     """
     from scipy.spatial import cKDTree
 

@@ -85,6 +85,12 @@ def truth_spectrum(system: Any, n: int | None = None) -> list[float]:
     Returns
     -------
     list of float
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.systems import SYSTEMS
+    >>> round(truth_spectrum(SYSTEMS["logistic"], n=20000)[0], 2)  # ln 2
+    0.69
     """
     if system.kind == "map":
         return map_spectrum(system, n=n or 200_000)

@@ -108,6 +108,13 @@ class FlowSpectrum:
         Running exponents (in frame order) at ``times``.
     x_final : ndarray
         Final state.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> round(float(benettin([-2 * x], [x], [1.0], h=0.01, duration=1.0).exponents[0]), 6)
+    -2.0
     """
 
     exponents: np.ndarray
@@ -156,6 +163,18 @@ def benettin(exprs: Sequence[Any], syms: Sequence[Any], x0: Sequence[float], *, 
         Parameter symbols in ``exprs`` and their values.
     chunk : int
         Steps per compiled call.
+
+    Returns
+    -------
+    FlowSpectrum
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.flows import lorenz_rhs
+    >>> xs, f = lorenz_rhs()
+    >>> res = benettin(f, xs, (1.0, 1.0, 20.0), h=0.01, duration=100.0, transient=10.0)
+    >>> round(float(res.exponents[0]), 1), round(float(res.exponents[2]), 0)
+    (0.9, -15.0)
     """
     n = len(syms)
     field = _sx_field(exprs, syms, params)

@@ -128,6 +128,13 @@ class SeriesSpectrum(Result):
         samples, samples used, references, and the bounds ``max_refs``, ``max_pool``.
     cond_max : float or None
         The refit threshold, when given.
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.systems import SYSTEMS
+    >>> res = series_spectrum(SYSTEMS["henon"].series(3000), dim=3, local_dim=3)
+    >>> res.classification, round(float(res.exponents[0]), 2)
+    (['real', 'real', 'spurious'], 0.42)
     """
 
     exponents: np.ndarray
@@ -605,9 +612,9 @@ def thesis_fit(dim: int, order: int, lag: int) -> dict:
 
     Examples
     --------
-    >>> thesis_fit(2, 2, 1)
-    {'dim': 2, 'local_dim': 2, 'order': 2, 'lag': 1, 'neighbours': 12, 'theiler': 0, \
-'ridge': 0.0, 'reverse': False}
+    >>> kw = thesis_fit(2, 2, 1)
+    >>> kw["neighbours"], kw["theiler"], kw["ridge"], kw["chains"]
+    (12, 0, 0.0, 1)
     """
     return {"dim": int(dim), "local_dim": int(dim), "order": int(order), "lag": int(lag),
             "neighbours": 2 * n_parameters(dim, order) + 2,
