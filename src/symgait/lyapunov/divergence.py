@@ -168,6 +168,7 @@ def _line(k: np.ndarray, c: np.ndarray) -> tuple[float, float, float]:
 
 
 def divergence(x, *, dim: int | None = None, lag: int | None = None,
+               # long: validation, horizon search, two curves
                theiler: int | None = None, period: float | None = None, dt: float = 1.0,
                horizon: int | None = None, max_refs: int = 1000, max_pool: int = 200000,
                seed: int = 0) -> DivergenceResult:

@@ -24,7 +24,7 @@ Examples
 >>> y = delay_embed(SYSTEMS["henon"].series(2000), 2, 1)
 >>> fit = fit_local_maps(y, np.arange(10, 20), neighbours(y, np.arange(10, 20), 12, 1, 1998),
 ...                      1, 2, 2, ridge=0.0)
->>> bool(np.max(np.abs(fit.jacobians[:, 0] - [0.3, 0.0])) < 1e-6)  # the exact row (0.3, 0)
+>>> bool(np.allclose(fit.jacobians[:, 0], [0.0, 1.0]) and np.allclose(fit.jacobians[:, 1, 0], 0.3))
 True
 """
 
@@ -249,6 +249,7 @@ def _solve(u: np.ndarray, z: np.ndarray, order: int, ridge: float,
 
 
 def fit_local_maps(y: np.ndarray, refs: np.ndarray, nb: np.ndarray, evolve: int, order: int,
+                   # long: one vectorised batch loop (fit, refit, forward and backward outputs)
                    local_dim: int, ridge: float = RIDGE, cond_max: float | None = None,
                    want_cond: bool = False, backward: bool = False
                    ) -> LocalFits | tuple[LocalFits, LocalFits]:

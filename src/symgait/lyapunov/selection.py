@@ -97,6 +97,7 @@ def _k(f: float, m: int) -> int:
 
 
 def choose_local_maps(y: np.ndarray, lag: int, exclusion: int, *, local_dim: int | None = None,
+                      # long: the three stages share one cache of candidate fits
                       order: int | None = None, neighbours_: int | None = None,
                       evolve: int | None = None, n_refs: int = 300, seed: int = 0,
                       k_max: int = K_MAX, min_local_dim: int = 1,
