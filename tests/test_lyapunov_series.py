@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from symgait.errors import InputError
 from symgait.lyapunov.divergence import divergence
-from symgait.lyapunov.embedding import choose_embedding, delay_embed, mutual_information
+from symgait.lyapunov.embedding import choose_embedding, mutual_information
 from symgait.lyapunov.qr import qr_log_chains
 from symgait.lyapunov.referees import tangent_maps, truth_spectrum
 from symgait.lyapunov.systems import SYSTEMS
