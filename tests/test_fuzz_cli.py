@@ -56,6 +56,7 @@ BASE: dict[str, list[str]] = {
     "floquet study": ["--multiplier", "0.5", "--M", "20", "--reps", "20", "--out", "{out}"],
     "lyapunov model": ["--theta0", "0.05", "--thetadot0", "0", "--duration", "0.5", "--json"],
     "lyapunov series": ["{series}", "--json"],
+    "lyapunov divergence": ["{series}", "--json"],
     "walker floquet": ["--model", "compass", "--json"],
     "walker strides": ["--model", "compass", "--n", "20", "--noise", "1e-4", "--seed", "1",
                        "--out", "{out}", "--quiet"],
@@ -83,7 +84,6 @@ EXCLUDED = {
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
     "standing simulate", "standing region",
-    "lyapunov model", "lyapunov series",
     "walker floquet", "walker strides", "walker continue", "walker codegen", "walker record",
     "gait strides", "gait floquet", "gait placement",
 }

@@ -30,7 +30,16 @@ from typing import Any
 
 import numpy as np
 
-from symgait.errors import InputError, require_finite, require_positive
+from symgait.errors import (
+    InputError,
+    require_finite,
+    require_finite_result,
+    require_positive,
+    require_work,
+)
+
+MAX_STEPS = 1e8
+"""Largest number of integration steps of one run (checked before it starts)."""
 
 H_DEFAULT = 5e-4
 
@@ -191,18 +200,28 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
     from symgait.lyapunov.saltation import saltation_matrix
     from symgait.lyapunov.spectrum import pack, unpack
 
-    th0 = require_finite("--theta0", theta0)
+    th0 = require_finite("theta0", theta0)
     if not abs(th0) < math.pi / 2:
-        raise InputError("--theta0", theta0, "must satisfy |theta0| < pi/2")
-    td0 = require_finite("--thetadot0", thetadot0)
-    duration = require_positive("--duration", duration)
+        raise InputError("theta0", theta0, "must satisfy |theta0| < pi/2")
+    td0 = require_finite("thetadot0", thetadot0)
+    duration = require_positive("duration", duration)
     h = require_positive("h", h)
+    if h > duration:  # name the one the user most likely changed
+        if h == H_DEFAULT:
+            raise InputError("duration", duration, f"must be at least one step h = {h:g} s (a "
+                             "shorter run gives no exponent)")
+        raise InputError("h", h, f"must be <= duration = {duration:g} s (a step longer than the "
+                         "run gives no exponent)")
+    require_work("duration/h", duration / h, MAX_STEPS, "integration steps (bounded so that no "
+                 "input can run for hours)", value=f"{duration:g} / {h:g}")
+    require_finite("kp", kp)
+    require_finite("kd", kd)
     if not 0 <= transient < duration:
         raise InputError("transient", transient, f"must be in [0, duration = {duration})")
     from symgait.lyapunov.nsfd import SCHEMES
 
     if scheme not in SCHEMES:
-        raise InputError("--scheme", scheme, "must be one of " + ", ".join(SCHEMES))
+        raise InputError("scheme", scheme, "must be one of " + ", ".join(SCHEMES))
     fn = _functions(int(chunk), scheme)
     p = loop_params(params, kp, kd)
     n = 2
@@ -337,6 +356,10 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
         lam = s_end / max(t, 1e-300)
     ht = np.array(hist_t)
     hh = np.array(hist) / np.maximum(ht, 1e-300)[:, None] if hist else None
+    inputs = {"theta0": th0, "thetadot0": td0, "kp": kp, "kd": kd, "h": h, "params": params}
+    require_finite_result("the Lyapunov exponents and final state", np.r_[lam, w[:n]], inputs,
+                          hint="the parameters take the model outside the range it can be "
+                          "integrated in")
     return Run(np.concatenate(ts), np.concatenate(xs), np.concatenate(ms).astype(int), outcome, t,
                np.sort(lam)[::-1], n_sw, events, ht, hh)
 
