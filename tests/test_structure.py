@@ -42,7 +42,6 @@ NOT_YET = {"symgait.walkers", "symgait.gait"}
 KNOWN_CYCLES: set[frozenset[str]] = {
     frozenset({"symgait.walkers.continuation", "symgait.walkers.poincare"}),
     frozenset({"symgait.walkers.checks", "symgait.walkers.checks_fivelink"}),
-    frozenset({"symgait.lyapunov.figures", "symgait.lyapunov.model"}),
 }
 
 #: Private names imported across modules today (issue 12 removes them).
@@ -50,7 +49,6 @@ KNOWN_PRIVATE = {
     "symgait.walkers.gaitopt: from symgait.walkers.poincare import _newton",
     "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _complex_step_jac",
     "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _jacobian_checks",
-    "symgait.lyapunov.checks: from symgait.lyapunov.controller import _indicator_gradient",
 }
 
 

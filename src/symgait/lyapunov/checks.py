@@ -73,7 +73,7 @@ def lorenz_benettin():
 def upright_spectrum():
     """Settled at upright, the model-based exponents equal the closed-form eigenvalues."""
     from symgait.lyapunov.controller import simulate
-    from symgait.lyapunov.model import upright_eigenvalues
+    from symgait.lyapunov.linearisation import upright_eigenvalues
 
     run = simulate(0.05, -0.3, duration=60.0, transient=10.0, record=False)
     ev = upright_eigenvalues()
@@ -88,7 +88,7 @@ def upright_spectrum():
 def thesis_exponents_base2():
     """The thesis's -10.3318, -18.0704 as base-2 rates of the 100 s run from (pi/36, -0.1)."""
     from symgait.lyapunov.controller import simulate
-    from symgait.lyapunov.model import THESIS_EXPONENTS
+    from symgait.lyapunov.linearisation import THESIS_EXPONENTS
 
     run = simulate(math.pi / 36, -0.1, duration=100.0, record=False)
     bits = run.exponents / math.log(2.0)
@@ -159,7 +159,7 @@ def tangent_map_vs_finite_differences():
 def saltation_is_identity():
     """Numeric saltation matrices at located switches equal the identity (D.saltation_biped)."""
     from symgait.lyapunov.closedloop import closed_loop
-    from symgait.lyapunov.controller import _indicator_gradient, loop_params, simulate
+    from symgait.lyapunov.controller import indicator_gradient, loop_params, simulate
     from symgait.lyapunov.saltation import saltation_matrix
 
     run = simulate(0.0, -0.45, duration=3.0)
@@ -176,7 +176,7 @@ def saltation_is_identity():
         p0[-1], p1[-1] = old, new
         S = saltation_matrix(np.asarray(loop.field(x, p0)[0]).ravel(),
                              np.asarray(loop.field(x, p1)[0]).ravel(),
-                             _indicator_gradient(x, p0, old, new))
+                             indicator_gradient(x, p0, old, new))
         worst = max(worst, float(np.max(np.abs(S - np.eye(2)))))
         n += 1
     return CheckResult(f"{MODEL}.biped.saltation_identity", MODEL,

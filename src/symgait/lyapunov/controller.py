@@ -324,7 +324,7 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
             p_new[-1] = new_mode
             f_old = np.asarray(fn["field"](xe, p_old)[0]).ravel()
             f_new = np.asarray(fn["field"](xe, p_new)[0]).ravel()
-            H = _indicator_gradient(xe, p, mode, new_mode)
+            H = indicator_gradient(xe, p, mode, new_mode)
             if scheme == "nsfd":  # the thesis's switch-point schemes (4.40)-(4.99), derived
                 from symgait.lyapunov.nsfd import nsfd_jump
 
@@ -364,7 +364,7 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
                np.sort(lam)[::-1], n_sw, events, ht, hh)
 
 
-def _indicator_gradient(x: np.ndarray, p: np.ndarray, old: int, new: int) -> np.ndarray:
+def indicator_gradient(x: np.ndarray, p: np.ndarray, old: int, new: int) -> np.ndarray:
     """Gradient of the switching indicator ``tau_old - tau_new`` at ``x`` (central differences
     of the compiled torque expressions would lose digits; use CasADi's exact Jacobian)."""
     J = np.asarray(_taus_jacobian_fn()(x, p))

@@ -184,7 +184,7 @@ def inertia_threshold(params, lo: float = 1.0, hi: float = 18.93, iters: int = 1
 def table_inertia(full: bool) -> str:
     """Fig 4.2's recovery from (0, -0.6 rad/s) against the pendulum inertia I."""
     from symgait.lyapunov.controller import simulate
-    from symgait.lyapunov.model import THESIS_EXPONENTS
+    from symgait.lyapunov.linearisation import THESIS_EXPONENTS
     from symgait.standing.params import StandingParams
 
     sets = {"Table 3.3": StandingParams.table33(),
@@ -218,7 +218,7 @@ def table_inertia(full: bool) -> str:
 def table_schemes() -> str:
     """Model-based exponents over 100 s from (pi/36, -0.1): RK4, the thesis's NSFD, printed."""
     from symgait.lyapunov.controller import simulate
-    from symgait.lyapunov.model import THESIS_EXPONENTS, upright_eigenvalues
+    from symgait.lyapunov.linearisation import THESIS_EXPONENTS, upright_eigenvalues
 
     ln2 = math.log(2.0)
     rows = ["### Model-based exponents, 100 s from (pi/36, -0.1 rad/s), h = 5e-4", "",
