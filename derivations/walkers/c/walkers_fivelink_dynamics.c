@@ -65,17 +65,9 @@ CASADI_SYMBOL_EXPORT int walkers_fivelink_dynamics_casadi_real_size(void) { retu
 static const casadi_int casadi_s0[3] = {10, 1, 1};
 static const casadi_int casadi_s1[3] = {1, 1, 1};
 static const casadi_int casadi_s2[3] = {4, 1, 1};
-static const casadi_int casadi_s3[59] = 
-  {100, 1, 0, 55, 5, 16, 27, 38,
-  49, 50, 51, 52, 53, 54, 55, 56,
-  57, 58, 59, 60, 61, 62, 63, 64,
-  65, 66, 67, 68, 69, 70, 71, 72,
-  73, 74, 75, 76, 77, 78, 79, 80,
-  81, 82, 83, 84, 85, 86, 87, 88,
-  89, 90, 91, 92, 93, 94, 95, 96,
-  97, 98, 99};
+static const casadi_int casadi_s3[3] = {100, 1, 1};
 
-/* walkers_fivelink_dynamics:(x[10],p)->(xdot[10],u[4],jac_xdot_x[100x1,55nz]) */
+/* walkers_fivelink_dynamics:(x[10],p)->(xdot[10],u[4],jac_xdot_x[100]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
@@ -1243,11 +1235,57 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[1]!=0) res[1][1]=a341;
   if (res[1]!=0) res[1][2]=a340;
   if (res[1]!=0) res[1][3]=a336;
-  if (res[2]!=0) res[2][0]=a131;
-  if (res[2]!=0) res[2][1]=a131;
-  if (res[2]!=0) res[2][2]=a131;
-  if (res[2]!=0) res[2][3]=a131;
-  if (res[2]!=0) res[2][4]=a131;
+  a342=0.;
+  if (res[2]!=0) res[2][0]=a342;
+  if (res[2]!=0) res[2][1]=a342;
+  if (res[2]!=0) res[2][2]=a342;
+  if (res[2]!=0) res[2][3]=a342;
+  if (res[2]!=0) res[2][4]=a342;
+  if (res[2]!=0) res[2][5]=a131;
+  if (res[2]!=0) res[2][6]=a342;
+  if (res[2]!=0) res[2][7]=a342;
+  if (res[2]!=0) res[2][8]=a342;
+  if (res[2]!=0) res[2][9]=a342;
+  if (res[2]!=0) res[2][10]=a342;
+  if (res[2]!=0) res[2][11]=a342;
+  if (res[2]!=0) res[2][12]=a342;
+  if (res[2]!=0) res[2][13]=a342;
+  if (res[2]!=0) res[2][14]=a342;
+  if (res[2]!=0) res[2][15]=a342;
+  if (res[2]!=0) res[2][16]=a131;
+  if (res[2]!=0) res[2][17]=a342;
+  if (res[2]!=0) res[2][18]=a342;
+  if (res[2]!=0) res[2][19]=a342;
+  if (res[2]!=0) res[2][20]=a342;
+  if (res[2]!=0) res[2][21]=a342;
+  if (res[2]!=0) res[2][22]=a342;
+  if (res[2]!=0) res[2][23]=a342;
+  if (res[2]!=0) res[2][24]=a342;
+  if (res[2]!=0) res[2][25]=a342;
+  if (res[2]!=0) res[2][26]=a342;
+  if (res[2]!=0) res[2][27]=a131;
+  if (res[2]!=0) res[2][28]=a342;
+  if (res[2]!=0) res[2][29]=a342;
+  if (res[2]!=0) res[2][30]=a342;
+  if (res[2]!=0) res[2][31]=a342;
+  if (res[2]!=0) res[2][32]=a342;
+  if (res[2]!=0) res[2][33]=a342;
+  if (res[2]!=0) res[2][34]=a342;
+  if (res[2]!=0) res[2][35]=a342;
+  if (res[2]!=0) res[2][36]=a342;
+  if (res[2]!=0) res[2][37]=a342;
+  if (res[2]!=0) res[2][38]=a131;
+  if (res[2]!=0) res[2][39]=a342;
+  if (res[2]!=0) res[2][40]=a342;
+  if (res[2]!=0) res[2][41]=a342;
+  if (res[2]!=0) res[2][42]=a342;
+  if (res[2]!=0) res[2][43]=a342;
+  if (res[2]!=0) res[2][44]=a342;
+  if (res[2]!=0) res[2][45]=a342;
+  if (res[2]!=0) res[2][46]=a342;
+  if (res[2]!=0) res[2][47]=a342;
+  if (res[2]!=0) res[2][48]=a342;
+  if (res[2]!=0) res[2][49]=a131;
   a342=(a027/a011);
   a343=6.4106864999999988e+00;
   a343=(a343*a009);
@@ -2961,7 +2999,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a360=(a360+a358);
   a422=(a422+a360);
   a422=(a422-a354);
-  if (res[2]!=0) res[2][5]=a422;
+  if (res[2]!=0) res[2][50]=a422;
   a005=(a005*a008);
   a008=(a005/a011);
   a343=(a343*a005);
@@ -4527,7 +4565,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a423=(a423+a471);
   a486=(a486+a423);
   a486=(a486-a433);
-  if (res[2]!=0) res[2][6]=a486;
+  if (res[2]!=0) res[2][51]=a486;
   a014=(a012*a014);
   a015=(a015*a014);
   a015=(a015/a351);
@@ -5803,7 +5841,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a233=(a233+a150);
   a390=(a390+a233);
   a390=(a390-a212);
-  if (res[2]!=0) res[2][7]=a390;
+  if (res[2]!=0) res[2][52]=a390;
   a019=(a017*a019);
   a020=(a020*a019);
   a020=(a020/a351);
@@ -7100,7 +7138,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a150=(a150-a012);
   a254=(a254+a150);
   a254=(a254-a451);
-  if (res[2]!=0) res[2][8]=a254;
+  if (res[2]!=0) res[2][53]=a254;
   a024=(a022*a024);
   a025=(a025*a024);
   a025=(a025/a351);
@@ -8395,7 +8433,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a034=(a034+a364);
   a361=(a361+a034);
   a361=(a361-a246);
-  if (res[2]!=0) res[2][9]=a361;
+  if (res[2]!=0) res[2][54]=a361;
   a361=(a435*a176);
   a246=(a170*a361);
   a034=(a459*a140);
@@ -8552,7 +8590,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a488=(a272*a487);
   a361=(a361+a488);
   a361=(a361-a034);
-  if (res[2]!=0) res[2][10]=a361;
+  if (res[2]!=0) res[2][55]=a361;
   a435=(a435*a176);
   a170=(a170*a435);
   a176=(a459*a152);
@@ -8706,7 +8744,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a262=(a272*a459);
   a268=(a268+a262);
   a268=(a268-a209);
-  if (res[2]!=0) res[2][11]=a268;
+  if (res[2]!=0) res[2][56]=a268;
   a268=(a345*a002);
   a213=(a213*a268);
   a268=(a054*a213);
@@ -8820,7 +8858,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a153=(a272*a342);
   a045=(a045+a153);
   a045=(a045-a213);
-  if (res[2]!=0) res[2][12]=a045;
+  if (res[2]!=0) res[2][57]=a045;
   a045=(a347*a003);
   a217=(a217*a045);
   a045=(a054*a217);
@@ -8945,7 +8983,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a229=(a272*a213);
   a347=(a347+a229);
   a347=(a347-a217);
-  if (res[2]!=0) res[2][13]=a347;
+  if (res[2]!=0) res[2][58]=a347;
   a347=(a349*a004);
   a221=(a221*a347);
   a054=(a054*a221);
@@ -9070,7 +9108,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a272=(a272*a335);
   a029=(a029+a272);
   a029=(a029-a028);
-  if (res[2]!=0) res[2][14]=a029;
+  if (res[2]!=0) res[2][59]=a029;
   a420=(a253*a420);
   a029=(a130*a430);
   a420=(a420+a029);
@@ -9087,7 +9125,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a380=(a380+a368);
   a420=(a420+a380);
   a420=(a420-a372);
-  if (res[2]!=0) res[2][15]=a420;
+  if (res[2]!=0) res[2][60]=a420;
   a420=(a130*a131);
   a507=(a253*a507);
   a420=(a420-a507);
@@ -9104,7 +9142,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a366=(a366+a446);
   a420=(a420+a366);
   a420=(a420-a489);
-  if (res[2]!=0) res[2][16]=a420;
+  if (res[2]!=0) res[2][61]=a420;
   a400=(a253*a400);
   a420=(a130*a481);
   a400=(a400+a420);
@@ -9121,7 +9159,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a462=(a462+a164);
   a400=(a400+a462);
   a400=(a400-a490);
-  if (res[2]!=0) res[2][17]=a400;
+  if (res[2]!=0) res[2][62]=a400;
   a352=(a253*a352);
   a400=(a130*a179);
   a352=(a352+a400);
@@ -9138,7 +9176,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a225=(a225-a235);
   a352=(a352+a225);
   a352=(a352-a135);
-  if (res[2]!=0) res[2][18]=a352;
+  if (res[2]!=0) res[2][63]=a352;
   a417=(a253*a417);
   a352=(a130*a438);
   a417=(a417+a352);
@@ -9155,7 +9193,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a022=(a022+a050);
   a417=(a417+a022);
   a417=(a417-a355);
-  if (res[2]!=0) res[2][19]=a417;
+  if (res[2]!=0) res[2][64]=a417;
   a417=(a130*a174);
   a355=(a278*a246);
   a417=(a417+a355);
@@ -9164,7 +9202,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a355=(a182*a487);
   a417=(a417+a355);
   a417=(a417-a364);
-  if (res[2]!=0) res[2][20]=a417;
+  if (res[2]!=0) res[2][65]=a417;
   a417=(a130*a083);
   a364=(a278*a170);
   a417=(a417+a364);
@@ -9173,7 +9211,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a364=(a182*a459);
   a417=(a417+a364);
   a417=(a417-a176);
-  if (res[2]!=0) res[2][21]=a417;
+  if (res[2]!=0) res[2][66]=a417;
   a417=(a130*a226);
   a176=(a278*a262);
   a417=(a417+a176);
@@ -9182,7 +9220,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a176=(a182*a342);
   a417=(a417+a176);
   a417=(a417-a268);
-  if (res[2]!=0) res[2][22]=a417;
+  if (res[2]!=0) res[2][67]=a417;
   a417=(a130*a038);
   a268=(a278*a087);
   a417=(a417+a268);
@@ -9191,7 +9229,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a268=(a182*a213);
   a417=(a417+a268);
   a417=(a417-a045);
-  if (res[2]!=0) res[2][23]=a417;
+  if (res[2]!=0) res[2][68]=a417;
   a130=(a130*a169);
   a278=(a278*a293);
   a130=(a130+a278);
@@ -9200,7 +9238,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a182=(a182*a335);
   a130=(a130+a182);
   a130=(a130-a054);
-  if (res[2]!=0) res[2][24]=a130;
+  if (res[2]!=0) res[2][69]=a130;
   a418=(a253*a418);
   a130=(a129*a430);
   a418=(a418+a130);
@@ -9217,7 +9255,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a387=(a387+a384);
   a418=(a418+a387);
   a418=(a418-a468);
-  if (res[2]!=0) res[2][25]=a418;
+  if (res[2]!=0) res[2][70]=a418;
   a506=(a253*a506);
   a418=(a129*a131);
   a506=(a506+a418);
@@ -9234,7 +9272,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a397=(a397+a370);
   a506=(a506+a397);
   a506=(a506-a147);
-  if (res[2]!=0) res[2][26]=a506;
+  if (res[2]!=0) res[2][71]=a506;
   a399=(a253*a399);
   a506=(a129*a481);
   a399=(a399+a506);
@@ -9251,7 +9289,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a167=(a167+a157);
   a399=(a399+a167);
   a399=(a399-a199);
-  if (res[2]!=0) res[2][27]=a399;
+  if (res[2]!=0) res[2][72]=a399;
   a428=(a253*a428);
   a399=(a129*a179);
   a428=(a428+a399);
@@ -9268,7 +9306,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a378=(a378+a434);
   a428=(a428+a378);
   a428=(a428-a502);
-  if (res[2]!=0) res[2][28]=a428;
+  if (res[2]!=0) res[2][73]=a428;
   a037=(a253*a037);
   a428=(a129*a438);
   a037=(a037+a428);
@@ -9285,7 +9323,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a070=(a070+a057);
   a037=(a037+a070);
   a037=(a037-a071);
-  if (res[2]!=0) res[2][29]=a037;
+  if (res[2]!=0) res[2][74]=a037;
   a037=(a129*a174);
   a071=(a281*a246);
   a037=(a037+a071);
@@ -9294,7 +9332,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a071=(a270*a487);
   a037=(a037+a071);
   a037=(a037-a276);
-  if (res[2]!=0) res[2][30]=a037;
+  if (res[2]!=0) res[2][75]=a037;
   a037=(a129*a083);
   a276=(a281*a170);
   a037=(a037+a276);
@@ -9303,7 +9341,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a276=(a270*a459);
   a037=(a037+a276);
   a037=(a037-a114);
-  if (res[2]!=0) res[2][31]=a037;
+  if (res[2]!=0) res[2][76]=a037;
   a037=(a129*a226);
   a114=(a281*a262);
   a037=(a037+a114);
@@ -9312,7 +9350,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a114=(a270*a342);
   a037=(a037+a114);
   a037=(a037-a209);
-  if (res[2]!=0) res[2][32]=a037;
+  if (res[2]!=0) res[2][77]=a037;
   a037=(a129*a038);
   a209=(a281*a087);
   a037=(a037+a209);
@@ -9321,7 +9359,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a209=(a270*a213);
   a037=(a037+a209);
   a037=(a037-a118);
-  if (res[2]!=0) res[2][33]=a037;
+  if (res[2]!=0) res[2][78]=a037;
   a129=(a129*a169);
   a281=(a281*a293);
   a129=(a129+a281);
@@ -9330,7 +9368,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a270=(a270*a335);
   a129=(a129+a270);
   a129=(a129-a079);
-  if (res[2]!=0) res[2][34]=a129;
+  if (res[2]!=0) res[2][79]=a129;
   a416=(a253*a416);
   a129=(a128*a430);
   a416=(a416+a129);
@@ -9347,7 +9385,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a401=(a401+a398);
   a416=(a416+a401);
   a416=(a416-a348);
-  if (res[2]!=0) res[2][35]=a416;
+  if (res[2]!=0) res[2][80]=a416;
   a505=(a253*a505);
   a416=(a128*a131);
   a505=(a505+a416);
@@ -9364,7 +9402,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a499=(a499+a498);
   a505=(a505+a499);
   a505=(a505-a412);
-  if (res[2]!=0) res[2][36]=a505;
+  if (res[2]!=0) res[2][81]=a505;
   a136=(a253*a136);
   a505=(a128*a481);
   a136=(a136+a505);
@@ -9381,7 +9419,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a491=(a491+a155);
   a136=(a136+a491);
   a136=(a136-a009);
-  if (res[2]!=0) res[2][37]=a136;
+  if (res[2]!=0) res[2][82]=a136;
   a343=(a253*a343);
   a136=(a128*a179);
   a343=(a343+a136);
@@ -9398,7 +9436,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a269=(a269+a208);
   a343=(a343+a269);
   a343=(a343-a014);
-  if (res[2]!=0) res[2][38]=a343;
+  if (res[2]!=0) res[2][83]=a343;
   a415=(a253*a415);
   a343=(a128*a438);
   a415=(a415+a343);
@@ -9415,7 +9453,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a033=(a033+a047);
   a415=(a415+a033);
   a415=(a415-a466);
-  if (res[2]!=0) res[2][39]=a415;
+  if (res[2]!=0) res[2][84]=a415;
   a415=(a128*a174);
   a466=(a280*a246);
   a415=(a415-a466);
@@ -9424,7 +9462,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a466=(a203*a487);
   a415=(a415+a466);
   a415=(a415-a310);
-  if (res[2]!=0) res[2][40]=a415;
+  if (res[2]!=0) res[2][85]=a415;
   a415=(a128*a083);
   a310=(a280*a170);
   a415=(a415-a310);
@@ -9433,7 +9471,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a310=(a203*a459);
   a415=(a415+a310);
   a415=(a415-a248);
-  if (res[2]!=0) res[2][41]=a415;
+  if (res[2]!=0) res[2][86]=a415;
   a415=(a128*a226);
   a248=(a280*a262);
   a415=(a415-a248);
@@ -9442,7 +9480,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a248=(a203*a342);
   a415=(a415+a248);
   a415=(a415-a002);
-  if (res[2]!=0) res[2][42]=a415;
+  if (res[2]!=0) res[2][87]=a415;
   a415=(a128*a038);
   a002=(a280*a087);
   a415=(a415-a002);
@@ -9451,7 +9489,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a002=(a203*a213);
   a415=(a415+a002);
   a415=(a415-a250);
-  if (res[2]!=0) res[2][43]=a415;
+  if (res[2]!=0) res[2][88]=a415;
   a128=(a128*a169);
   a280=(a280*a293);
   a128=(a128-a280);
@@ -9460,7 +9498,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a203=(a203*a335);
   a128=(a128+a203);
   a128=(a128-a110);
-  if (res[2]!=0) res[2][44]=a128;
+  if (res[2]!=0) res[2][89]=a128;
   a414=(a253*a414);
   a430=(a127*a430);
   a414=(a414+a430);
@@ -9477,7 +9515,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a379=(a379+a441);
   a414=(a414+a379);
   a414=(a414-a375);
-  if (res[2]!=0) res[2][45]=a414;
+  if (res[2]!=0) res[2][90]=a414;
   a443=(a253*a443);
   a131=(a127*a131);
   a443=(a443+a131);
@@ -9494,7 +9532,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a440=(a440+a146);
   a443=(a443+a440);
   a443=(a443-a358);
-  if (res[2]!=0) res[2][46]=a443;
+  if (res[2]!=0) res[2][91]=a443;
   a445=(a253*a445);
   a481=(a127*a481);
   a445=(a445+a481);
@@ -9511,7 +9549,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=(a005+a423);
   a445=(a445+a005);
   a445=(a445-a200);
-  if (res[2]!=0) res[2][47]=a445;
+  if (res[2]!=0) res[2][92]=a445;
   a449=(a253*a449);
   a179=(a127*a179);
   a449=(a449+a179);
@@ -9528,7 +9566,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a015=(a015+a233);
   a449=(a449+a015);
   a449=(a449-a228);
-  if (res[2]!=0) res[2][48]=a449;
+  if (res[2]!=0) res[2][93]=a449;
   a253=(a253*a413);
   a438=(a127*a438);
   a253=(a253+a438);
@@ -9545,7 +9583,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a336=(a336+a301);
   a253=(a253+a336);
   a253=(a253-a024);
-  if (res[2]!=0) res[2][49]=a253;
+  if (res[2]!=0) res[2][94]=a253;
   a174=(a127*a174);
   a246=(a279*a246);
   a174=(a174+a246);
@@ -9554,7 +9592,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a487=(a204*a487);
   a174=(a174+a487);
   a174=(a174-a288);
-  if (res[2]!=0) res[2][50]=a174;
+  if (res[2]!=0) res[2][95]=a174;
   a083=(a127*a083);
   a170=(a279*a170);
   a083=(a083+a170);
@@ -9563,7 +9601,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a459=(a204*a459);
   a083=(a083+a459);
   a083=(a083-a058);
-  if (res[2]!=0) res[2][51]=a083;
+  if (res[2]!=0) res[2][96]=a083;
   a226=(a127*a226);
   a262=(a279*a262);
   a226=(a226+a262);
@@ -9572,7 +9610,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a342=(a204*a342);
   a226=(a226+a342);
   a226=(a226-a345);
-  if (res[2]!=0) res[2][52]=a226;
+  if (res[2]!=0) res[2][97]=a226;
   a038=(a127*a038);
   a087=(a279*a087);
   a038=(a038+a087);
@@ -9581,7 +9619,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a213=(a204*a213);
   a038=(a038+a213);
   a038=(a038-a062);
-  if (res[2]!=0) res[2][53]=a038;
+  if (res[2]!=0) res[2][98]=a038;
   a127=(a127*a169);
   a279=(a279*a293);
   a127=(a127+a279);
@@ -9590,7 +9628,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a204=(a204*a335);
   a127=(a127+a204);
   a127=(a127-a126);
-  if (res[2]!=0) res[2][54]=a127;
+  if (res[2]!=0) res[2][99]=a127;
   return 0;
 }
 
@@ -9687,7 +9725,7 @@ CASADI_SYMBOL_EXPORT int walkers_fivelink_dynamics_batch(long long n, const doub
     arg[1] = in[1] + i * in_stride[1];
     res[0] = out[0] + i * 10;
     res[1] = out[1] + i * 4;
-    res[2] = out[2] + i * 55;
+    res[2] = out[2] + i * 100;
     if (walkers_fivelink_dynamics(arg, res, iw, w, 0)) return 1;
   }
   return 0;

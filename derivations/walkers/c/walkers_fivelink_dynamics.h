@@ -41,7 +41,7 @@ int walkers_fivelink_dynamics_casadi_real_size(void);
 
 /* symgait: five-link biped, closed loop (HZD controller): xdot = f(x), joint torques u, jac_xdot_x = df/dx row-major
  * Inputs: x[10], p[1]
- * Outputs: xdot[10], u[4], jac_xdot_x[55]
+ * Outputs: xdot[10], u[4], jac_xdot_x[100]
  * Jacobian outputs jac_<out>_<in> are row-major (len(out) x len(in)).
  * Batch: in[k] holds n rows of NIN_k doubles (in_stride[k] = NIN_k) or one
  * shared row (in_stride[k] = 0); out[j] receives n rows of NOUT_j doubles. */
@@ -51,7 +51,7 @@ int walkers_fivelink_dynamics_casadi_real_size(void);
 #define WALKERS_FIVELINK_DYNAMICS_NIN_1 1  /* input p */
 #define WALKERS_FIVELINK_DYNAMICS_NOUT_0 10  /* output xdot */
 #define WALKERS_FIVELINK_DYNAMICS_NOUT_1 4  /* output u */
-#define WALKERS_FIVELINK_DYNAMICS_NOUT_2 55  /* output jac_xdot_x */
+#define WALKERS_FIVELINK_DYNAMICS_NOUT_2 100  /* output jac_xdot_x */
 int walkers_fivelink_dynamics_batch(long long n, const double** in, const long long* in_stride, double** out);
 
 #ifdef __cplusplus

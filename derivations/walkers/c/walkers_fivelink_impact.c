@@ -56,6 +56,7 @@ extern "C" {
 #define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s16 CASADI_PREFIX(s16)
+#define casadi_s17 CASADI_PREFIX(s17)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -366,9 +367,7 @@ static const casadi_int casadi_s10[6] = {1, 5, 6, 7, 8, 9};
 static const casadi_int casadi_s11[6] = {1, 8, 18, 28, 38, 48};
 static const casadi_int casadi_s12[6] = {0, 5, 6, 7, 8, 9};
 static const casadi_int casadi_s13[6] = {0, 9, 19, 29, 39, 49};
-static const casadi_int casadi_s14[3] = {10, 1, 1};
-static const casadi_int casadi_s15[3] = {1, 1, 1};
-static const casadi_int casadi_s16[59] = 
+static const casadi_int casadi_s14[59] = 
   {100, 1, 0, 55, 4, 13, 22, 31,
   40, 50, 51, 52, 53, 54, 55, 56,
   57, 58, 59, 60, 61, 62, 63, 64,
@@ -377,6 +376,9 @@ static const casadi_int casadi_s16[59] =
   81, 82, 83, 84, 85, 86, 87, 88,
   89, 90, 91, 92, 93, 94, 95, 96,
   97, 98, 99};
+static const casadi_int casadi_s15[3] = {10, 1, 1};
+static const casadi_int casadi_s16[3] = {1, 1, 1};
+static const casadi_int casadi_s17[3] = {100, 1, 1};
 
 static const casadi_real casadi_zeros[10] = 
   {0.};
@@ -6539,7 +6541,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* walkers_fivelink_impact:(x[10],p)->(x_plus[10],jac_x_plus_x[100x1,55nz]) */
+/* walkers_fivelink_impact:(x[10],p)->(x_plus[10],jac_x_plus_x[100]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real **res1=res+2, *rr, *w00=w+1023, *w01=w+1033, *w02=w+1043, w04, w05, w06, w07, w08, w09, w10;
@@ -6649,8 +6651,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   for (rr=w25, cs=w23+5; cs!=w23+10; cs+=1) *rr++ = *cs;
   /* #38: (@2[14:64:10] = @25) */
   for (rr=w02+14, cs=w25; rr!=w02+64; rr+=10) *rr = *cs++;
-  /* #39: output[1][0] = @2 */
-  casadi_copy(w02, 55, res[1]);
+  /* #39: @2 = vec(@2) */
+  /* #40: @15 = dense(@2) */
+  casadi_densify(w02, casadi_s14, w15, 0);
+  /* #41: output[1][0] = @15 */
+  casadi_copy(w15, 100, res[1]);
   return 0;
 }
 
@@ -6700,16 +6705,16 @@ CASADI_SYMBOL_EXPORT const char* walkers_fivelink_impact_name_out(casadi_int i) 
 
 CASADI_SYMBOL_EXPORT const casadi_int* walkers_fivelink_impact_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
-    case 1: return casadi_s15;
+    case 0: return casadi_s15;
+    case 1: return casadi_s16;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* walkers_fivelink_impact_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
-    case 1: return casadi_s16;
+    case 0: return casadi_s15;
+    case 1: return casadi_s17;
     default: return 0;
   }
 }
@@ -6744,7 +6749,7 @@ CASADI_SYMBOL_EXPORT int walkers_fivelink_impact_batch(long long n, const double
     arg[0] = in[0] + i * in_stride[0];
     arg[1] = in[1] + i * in_stride[1];
     res[0] = out[0] + i * 10;
-    res[1] = out[1] + i * 55;
+    res[1] = out[1] + i * 100;
     if (walkers_fivelink_impact(arg, res, iw, w, 0)) return 1;
   }
   return 0;

@@ -41,7 +41,7 @@ int walkers_fivelink_impact_casadi_real_size(void);
 
 /* symgait: five-link biped heel strike: x_plus = Delta(x-), jac_x_plus_x row-major
  * Inputs: x[10], p[1]
- * Outputs: x_plus[10], jac_x_plus_x[55]
+ * Outputs: x_plus[10], jac_x_plus_x[100]
  * Jacobian outputs jac_<out>_<in> are row-major (len(out) x len(in)).
  * Batch: in[k] holds n rows of NIN_k doubles (in_stride[k] = NIN_k) or one
  * shared row (in_stride[k] = 0); out[j] receives n rows of NOUT_j doubles. */
@@ -50,7 +50,7 @@ int walkers_fivelink_impact_casadi_real_size(void);
 #define WALKERS_FIVELINK_IMPACT_NIN_0 10  /* input x */
 #define WALKERS_FIVELINK_IMPACT_NIN_1 1  /* input p */
 #define WALKERS_FIVELINK_IMPACT_NOUT_0 10  /* output x_plus */
-#define WALKERS_FIVELINK_IMPACT_NOUT_1 55  /* output jac_x_plus_x */
+#define WALKERS_FIVELINK_IMPACT_NOUT_1 100  /* output jac_x_plus_x */
 int walkers_fivelink_impact_batch(long long n, const double** in, const long long* in_stride, double** out);
 
 #ifdef __cplusplus

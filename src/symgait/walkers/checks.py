@@ -244,6 +244,20 @@ def compass_scipy_referee() -> list[CheckResult]:
     return _referee_check("compass", None)
 
 
+def saltation_jacobian(sm: Any, x0: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """``DDelta (I - f g_x / (g_x f)) Phi_x`` at the strike from ``x0``: the continuous-time
+    saltation formula with the vector field ``f`` (not the discrete step's derivative) and
+    the flow's Jacobian ``Phi_x`` at a fixed time (CasADi's functions, evaluated here)."""
+    b = sm.strides(np.asarray(x0, dtype=float)[None, :], p, flow_jacobian=True)
+    xe, Phi = b.x_minus[0], b.flow_jacobian[0]
+    n = len(xe)
+    f = np.asarray(sm.casadi["rhs"](xe, p), dtype=float).ravel()
+    gx = np.asarray(sm.casadi["guard_dx"](xe, p), dtype=float).ravel()
+    D = np.asarray(sm.casadi["impact"](xe, p)[1], dtype=float).reshape(n, n)
+    S = np.eye(n) - np.outer(f, gx) / (gx @ f)
+    return D @ S @ Phi
+
+
 def _jacobian_checks(model: str, params: dict | None) -> list[CheckResult]:
     from symgait.walkers.poincare import find_gait, parameter_vector, stride_map
 
@@ -254,7 +268,7 @@ def _jacobian_checks(model: str, params: dict | None) -> list[CheckResult]:
     fd = np.column_stack([(sm.step_only(g.fixed_point + h * e, p)[0]
                            - sm.step_only(g.fixed_point - h * e, p)[0]) / (2 * h)
                           for e in np.eye(len(g.fixed_point))])
-    salt = np.asarray(sm.casadi["saltation"](g.fixed_point, g.period, p))
+    salt = saltation_jacobian(sm, g.fixed_point, p)
     out = [
         CheckResult(f"walkers.{model}.jacobian_fd", MODEL,
                     f"{model}: stride-map Jacobian by AD vs central differences of the same map "

@@ -117,14 +117,12 @@ def cmd_codegen(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from symgait.io import atomic_write_text
-    from symgait.walkers.poincare import fivelink_c_sources, stride_c_sources
+    from symgait.walkers.compiled import stride_sources
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError("--out", args.out, "must be a directory (or a path to create)")
-    files = stride_c_sources(args.model)
-    if args.model == "fivelink":  # its dynamics, impact and guard are not in a spec set
-        files.update(fivelink_c_sources())
+    files = stride_sources(args.model)
     for name, text in files.items():
         atomic_write_text(out / name, text)
     print(f"wrote {', '.join(sorted(files))} to {out}")

@@ -119,8 +119,7 @@ def strike_rate(model: str, gait: Any) -> float:
 
     sm = stride_map(model)
     p = parameter_vector(sm.info, gait.params)
-    _, g_T, _ = sm.fn["event"](gait.fixed_point, gait.period, p)
-    return float(g_T)
+    return float(sm.strides(gait.fixed_point[None, :], p).strike_rate[0])
 
 
 def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,

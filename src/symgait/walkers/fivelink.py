@@ -276,7 +276,8 @@ def stride_functions(alpha: tuple[tuple[float, ...], ...] | None = None) -> tupl
     xp = ol["impact"](x)
     # the impact with its row-major Jacobian, the guard single-output, as for the passive walkers
     imp = ca.Function("walkers_fivelink_impact", [x, p],
-                      [xp, ca.reshape(ca.jacobian(xp, x).T, -1, 1)], ["x", "p"],
+                      [ca.densify(xp), ca.densify(ca.reshape(ca.jacobian(xp, x).T, -1, 1))],
+                      ["x", "p"],
                       ["x_plus", "jac_x_plus_x"])
     xg, pg = ca.SX.sym("x", 10), ca.SX.sym("p", 1)
     gam = pg[0]
@@ -286,5 +287,6 @@ def stride_functions(alpha: tuple[tuple[float, ...], ...] | None = None) -> tupl
 
     s = (ca.dot(ca.DM(C_PHASE), xg[:5]) - d["theta_plus"]) / (d["theta_minus"] - d["theta_plus"])
     gv = ca.vertcat(-height(ol["foot"](xg[:5])), 0.5 - s, height(ol["hip"](xg[:5])))
-    grd = ca.Function("walkers_fivelink_guard", [xg, pg], [gv], ["x", "p"], ["guard"])
+    grd = ca.Function("walkers_fivelink_guard", [xg, pg], [ca.densify(gv)], ["x", "p"],
+                      ["guard"])
     return f, imp, grd

@@ -199,20 +199,24 @@ def published_number_errata() -> list:
 
 
 def extra_files(ds: Any) -> dict[str, str]:
-    """C of each walker's stride map and its Jacobian, for ``derivations/walkers/c/``.
+    """C of each walker's compiled stride, for ``derivations/walkers/c/``.
 
-    The passive walkers' dynamics, impact and guard C come from their function
-    specifications; the five-link biped's (a controlled walker with its own
-    cached derivation) from :func:`~symgait.walkers.poincare.fivelink_c_sources`.
+    The pieces of :mod:`symgait.walkers.compiled` and the hand-written driver
+    (the passive walkers' dynamics, impact and guard come from their function
+    specifications, which the derivation writes itself).
 
     See ``docs/walkers.md`` ("Generated C") for how to call it.
     """
-    from symgait.walkers.poincare import MODELS, fivelink_c_sources, stride_c_sources
+    from symgait.walkers.compiled import SPEC_PIECES, build_sources
+    from symgait.walkers.stridemap import MODELS
 
-    files = {f"c/{name}": text for m in MODELS
-             for name, text in sorted(stride_c_sources(m, ds).items())}
-    files.update({f"c/{name}": text for name, text in sorted(fivelink_c_sources().items())})
-    return files
+    files: dict[str, str] = {}
+    for m in MODELS:
+        skip = set() if m == "fivelink" else {f"walkers_{m}_{k}.{e}" for k in SPEC_PIECES
+                                               for e in ("c", "h")}
+        files.update({f"c/{name}": text for name, text in build_sources(m, ds).items()
+                      if name not in skip})
+    return dict(sorted(files.items()))
 
 
 def report_section(outdir: Path, full: bool) -> str:

@@ -131,8 +131,8 @@ def stride_batch(
     """``reps`` independent series of ``n`` noisy strides, ``(reps, n, n_state)``.
 
     Replication ``r`` is exactly ``stride_data(model, n, noise, dist,
-    seed=seed + r)`` (the same noise draws), but all replications advance
-    together: one compiled event-time Newton solve per stride for all of them.
+    seed=seed + r)`` (the same noise draws and the same strides), but all
+    replications advance together: one batched compiled call per stride.
 
     Examples
     --------
@@ -156,26 +156,15 @@ def stride_batch(
     dim = len(gait.fixed_point)
     E = np.stack([unit_noise(dist, np.random.default_rng(seed + r), (n, dim))
                   for r in range(reps)])
-    dTdx = _event_time_gradient(sm, gait.fixed_point, p)
     out = np.empty((reps, n, dim))
     x = gait.fixed_point + sd * E[:, 0]
     out[:, 0] = x
     for k in tqdm(range(1, n), desc=f"{model} strides", disable=not progress, unit="stride"):
-        try:
-            x = sm.step_batch(x, p, gait.period + (x - gait.fixed_point) @ dTdx)
-        except GaitFailure as exc:
-            raise GaitFailure("--noise", noise,
-                              f"stride {k}: {exc.allowed}; lower the noise") from None
-        x = x + sd * E[:, k]
+        b = sm.strides(x, p)
+        if not b.ok.all():
+            r = int(np.flatnonzero(~b.ok)[0])
+            raise GaitFailure("--noise", noise, f"stride {k}: {b.message(r, sm.info.t_max)} "
+                              f"(replication {r}); lower the noise")
+        x = b.x_next + sd * E[:, k]
         out[:, k] = x
     return out, gait
-
-
-def _event_time_gradient(sm: Any, x: np.ndarray, p: np.ndarray, h: float = 1e-6) -> np.ndarray:
-    """Central differences of the heel-strike time at ``x`` (a warm start only)."""
-    grad = np.empty(len(x))
-    for i in range(len(x)):
-        e = np.zeros(len(x))
-        e[i] = h
-        grad[i] = (sm.event_time(x + e, p) - sm.event_time(x - e, p)) / (2 * h)
-    return grad

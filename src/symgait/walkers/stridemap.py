@@ -1,0 +1,469 @@
+"""The stride (Poincaré) map of a walker, batched, with a status per row and its exact Jacobian.
+
+One stride from the state ``x0`` just after heel strike: fixed steps of
+length ``h`` of the 8th-order Runge-Kutta method :mod:`~symgait.walkers.rk8`
+on the derived swing dynamics, the guard evaluated after each step, the
+heel strike located inside the step where it occurs (Newton on the length
+``tau`` of the last, partial step) and the derived impact map applied:
+
+``P(x0) = Delta(Phi_tau(x_k))``, ``g(Phi_tau(x_k)) = 0``, ``x_k`` = ``k`` whole steps.
+
+The exact Jacobian is forward-mode differentiation of that discrete map
+through the steps, the event time (implicit function theorem, which is the
+saltation correction) and the impact:
+``DP = DDelta (S - v g_x S / (g_x v))`` with ``S = d Phi_tau(x_k) / d x0`` and
+``v = d Phi_tau(x_k) / d tau``.  Statuses per row: ``strike``, ``fall`` (the
+hip reached the ground), ``no strike`` (none by ``t_max``; a swing that came
+close and left again is *grazing*, reported with its closest approach) and
+``diverged``.
+
+Two implementations of the same definition: the compiled one
+(:mod:`~symgait.walkers.compiled`, C from end to end, batched) and a Python
+event search on CasADi's virtual machine (``backend="casadi"``; no compiler
+needed; its derivatives by CasADi's own differentiation of the step), which
+the tests hold against each other row by row.
+
+Examples
+--------
+>>> import numpy as np
+>>> sm = stride_map("simplest")
+>>> p = parameter_vector(sm.info, {"gamma": 0.009})
+>>> b = sm.strides(np.array([sm.info.guess, [0.3, 0.6, 0.4, 0.0]]), p)
+>>> b.status_names
+['strike', 'fall']
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from symgait.errors import InputError
+from symgait.walkers.compiled import STATUS
+
+#: Models with a stride map.
+MODELS = ("simplest", "compass", "fivelink")
+STRIKE, FALL, NO_STRIKE, DIVERGED = range(4)
+
+
+class GaitFailure(InputError):
+    """No heel strike, a fall, or a Newton iteration that did not converge.
+
+    It is an :class:`~symgait.errors.InputError` naming the argument whose
+    value led there (``--guess``, ``--gamma``, ``--noise``...), so the command
+    line reports it in one line and exits with status 2.
+    """
+
+
+@dataclass(frozen=True)
+class ModelInfo:
+    """Numerical settings of one walker.
+
+    ``h`` is the step length of the stride's Runge-Kutta steps (the simplest
+    walker in units of ``sqrt(l/g)``, the others in s); strikes before
+    ``t_min`` are ignored (the start of the step); none by ``t_max`` is a
+    failure.
+    """
+
+    name: str
+    state: tuple[str, ...]
+    params: tuple[str, ...]
+    defaults: dict[str, float]
+    guess: tuple[float, ...]
+    h: float
+    t_min: float
+    t_max: float
+
+    @property
+    def opts(self) -> tuple[float, float, float]:
+        """``(h, t_min, t_max)`` as the C driver takes them."""
+        return (self.h, self.t_min, self.t_max)
+
+
+def model_info(model: str) -> ModelInfo:
+    """Settings of ``model`` (one of :data:`MODELS`).
+
+    Step lengths: the stride's end state agrees with SciPy's DOP853 at
+    tolerance 1e-13 to ~1e-12 (simplest, compass) and ~4e-11 (five-link) at
+    and around the gaits (``docs/walkers.md``).
+    """
+    if model == "simplest":
+        from symgait.walkers import simplest as m
+
+        return ModelInfo("simplest", m.STATE, m.PARAMS, dict(m.DEFAULT_PARAMS), m.GUESS,
+                         h=0.125, t_min=0.3, t_max=12.0)
+    if model == "compass":
+        from symgait.walkers import compass as c
+
+        return ModelInfo("compass", c.STATE, c.PARAMS, dict(c.DEFAULT_PARAMS), c.GUESS,
+                         h=0.02, t_min=0.05, t_max=3.0)
+    if model == "fivelink":
+        from symgait.walkers import fivelink as g5
+
+        return ModelInfo("fivelink", g5.STATE, g5.PARAMS, dict(g5.DEFAULT_PARAMS), g5.GUESS,
+                         h=0.0125, t_min=0.05, t_max=3.0)
+    raise InputError("--model", model, "must be one of " + ", ".join(MODELS))
+
+
+def parameter_vector(info: ModelInfo, params: dict[str, float] | None) -> np.ndarray:
+    """Defaults overridden by ``params``, validated, in the order of ``info.params``."""
+    from symgait.errors import require_positive, require_range
+
+    vals = dict(info.defaults)
+    for k, v in (params or {}).items():
+        if k not in info.params:
+            raise InputError(k, v, f"is not a parameter of {info.name} ({', '.join(info.params)})")
+        vals[k] = v
+    out = []
+    for k in info.params:
+        if k == "gamma":
+            out.append(require_range("--gamma", vals[k], -0.5, 0.5))
+        else:
+            out.append(require_positive(k, vals[k]))
+    return np.array(out)
+
+
+def fmt_state(x: Any) -> str:
+    """A state as ``[a, b, ...]`` with 6 significant digits (for messages)."""
+    return "[" + ", ".join(f"{float(v):.6g}" for v in np.ravel(x)) + "]"
+
+
+@dataclass(frozen=True)
+class StrideBatch:
+    """Strides of ``R`` rows: outcome, states and (on request) Jacobians.
+
+    Attributes
+    ----------
+    x_next : ndarray (R, n)
+        ``P(x0)``, the state just after the next heel strike (NaN where the
+        stride failed).
+    T : ndarray (R,)
+        Stride time; for a failure the time it failed (``t_max`` for no strike).
+    status : ndarray (R,) of int
+        Index into :data:`~symgait.walkers.compiled.STATUS`.
+    x_minus : ndarray (R, n)
+        State just before the impact.
+    g_peak : ndarray (R,)
+        Closest approach of the heel-strike function to zero from below
+        during the swing (``-inf`` if none): finite with no strike = grazing.
+    strike_rate : ndarray (R,)
+        ``dg/dt`` at the strike (``g_x f``; > 0 for a transversal strike).
+    jacobian, flow_jacobian : ndarray (R, n, n) or None
+        ``DP(x0)``, and ``d x- / d x0`` at a fixed event time.
+    """
+
+    x_next: np.ndarray
+    T: np.ndarray
+    status: np.ndarray
+    x_minus: np.ndarray
+    g_peak: np.ndarray
+    strike_rate: np.ndarray
+    jacobian: np.ndarray | None = None
+    flow_jacobian: np.ndarray | None = None
+
+    @property
+    def ok(self) -> np.ndarray:
+        """Rows that ended in a heel strike."""
+        return self.status == STRIKE
+
+    @property
+    def status_names(self) -> list[str]:
+        """The status of each row by name."""
+        return [STATUS[int(s)] for s in self.status]
+
+    def message(self, r: int, t_max: float) -> str:
+        """Why row ``r`` failed, in words (empty for a strike)."""
+        return failure_message(int(self.status[r]), float(self.T[r]), float(self.g_peak[r]),
+                               t_max)
+
+
+def failure_message(status: int, t: float, g_peak: float, t_max: float) -> str:
+    """The words of a failed stride (``status`` as in :data:`STATUS`)."""
+    graze = (f"the swing foot approached the ground (heel-strike function peaked at "
+             f"{g_peak:.3g} < 0) and left it again (grazing)") if math.isfinite(g_peak) else ""
+    if status == FALL:
+        return f"the walker falls (hip reaches the ground at t = {t:.3g})"
+    if status == NO_STRIKE:
+        return f"no heel strike within t = {t_max:g}" + (f": {graze}" if graze else "")
+    if status == DIVERGED:
+        if graze:
+            return f"no heel strike: {graze}; the motion then diverged"
+        return "the stride diverged (no finite motion)"
+    return ""
+
+
+class StrideMap:
+    """Stride map of one walker (built once per model and backend).
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    backend : {"auto", "c", "casadi"}
+        ``"c"``: the compiled stride (:mod:`~symgait.walkers.compiled`;
+        ``"auto"`` when a compiler exists); ``"casadi"``: the Python event
+        search on CasADi's virtual machine.
+    ds : DerivationSet, optional
+        The walkers' derivation (default: the cached one).
+    functions : tuple, optional
+        ``(f, impact, guard)`` replacing the model's (the five-link biped
+        under another controller design); the ``"casadi"`` backend is used.
+    """
+
+    def __init__(self, model: str, backend: str = "auto", ds: Any = None,
+                 functions: tuple[Any, Any, Any] | None = None) -> None:
+        if backend not in ("auto", "c", "casadi"):
+            raise ValueError("backend must be 'auto', 'c' or 'casadi'")
+        self.info = model_info(model)
+        self._ds, self._functions = ds, functions
+        self.compiled = None
+        if functions is None and backend != "casadi":
+            from symgait.codegen.batch import compiler
+
+            if backend == "c" or compiler() is not None:
+                from symgait.walkers.compiled import compiled_stride
+
+                self.compiled = compiled_stride(model)
+        self.backend = "c" if self.compiled is not None else "casadi"
+
+    @functools.cached_property
+    def casadi(self) -> dict[str, Any]:
+        """CasADi functions: the pieces (``rhs``, ``dynamics``, ``guard``, ``guard_dx``,
+        ``delta``, ``impact``) and ``step`` ``(x, h, p) -> x_next``, ``step_sens``
+        ``(x, h, p) -> (x_next, d/dx, d/dh)`` of one Runge-Kutta step."""
+        import casadi as ca
+
+        from symgait.walkers import rk8
+        from symgait.walkers.compiled import model_functions
+
+        fns = model_functions(self.info.name, self._ds, self._functions)
+        n, n_p = len(self.info.state), len(self.info.params)
+        step = rk8.casadi_step(fns["rhs"], n, n_p)
+        x, h, p = ca.MX.sym("x", n), ca.MX.sym("h"), ca.MX.sym("p", n_p)
+        out = step(x, h, p)
+        fns["step"] = step
+        fns["step_sens"] = ca.Function("rk8_step_sens", [x, h, p],
+                                       [out, ca.jacobian(out, x), ca.jacobian(out, h)])
+        return fns
+
+    # ----------------------------------------------------------------- batches
+    def strides(self, X0: Any, p: Any, *, jacobian: bool = False, flow_jacobian: bool = False,
+                threads: int | None = None) -> StrideBatch:
+        """One stride from each row of ``X0`` (``(R, n)``).
+
+        Parameters
+        ----------
+        X0 : array (R, n)
+            States just after heel strike.
+        p : array (n_p,) or (R, n_p)
+            Parameters, shared or one row per state (e.g. a slope per row).
+        jacobian, flow_jacobian : bool
+            Also the Jacobians (see :class:`StrideBatch`).
+        threads : int, optional
+            Threads of the compiled batch (default: CPU count for large
+            batches, 1 for small ones).
+
+        Returns
+        -------
+        StrideBatch
+        """
+        X0 = np.atleast_2d(np.asarray(X0, dtype=float))
+        n = len(self.info.state)
+        if X0.shape[1] != n:
+            raise InputError("x0", X0.shape,
+                             f"must have {n} columns ({', '.join(self.info.state)})")
+        P = np.asarray(p, dtype=float)
+        if P.ndim == 2 and P.shape != (X0.shape[0], len(self.info.params)):
+            raise InputError("p", P.shape, "must be (n_params,) or (rows, n_params)")
+        if self.compiled is not None:
+            if threads is None:
+                from symgait.walkers.compiled import default_threads
+
+                threads = default_threads() if X0.shape[0] >= 256 else 1
+            r = self.compiled(X0, P, self.info.opts, jacobian=jacobian,
+                              flow_jacobian=flow_jacobian, threads=threads)
+        else:
+            r = self._python_strides(X0, P, jacobian or flow_jacobian)
+        return StrideBatch(r["x_next"], r["T"], r["status"].astype(int), r["x_minus"],
+                           r["info"][:, 0], r["info"][:, 1],
+                           r.get("jacobian") if jacobian else None,
+                           r.get("flow_jacobian") if flow_jacobian else None)
+
+    def _one(self, x0: Any, p: Any, jacobian: bool) -> tuple[StrideBatch, np.ndarray]:
+        x0 = np.asarray(x0, dtype=float)
+        b = self.strides(x0[None, :], p, jacobian=jacobian)
+        if b.status[0] != STRIKE:
+            raise GaitFailure("--guess", fmt_state(x0), b.message(0, self.info.t_max))
+        return b, x0
+
+    def __call__(self, x0: Any, p: Any) -> tuple[np.ndarray, np.ndarray, float]:
+        """``(P(x0), DP(x0), T)`` for one stride; :class:`GaitFailure` if it fails."""
+        b, _ = self._one(x0, p, True)
+        return b.x_next[0], b.jacobian[0], float(b.T[0])
+
+    def step_only(self, x0: Any, p: Any) -> tuple[np.ndarray, float]:
+        """``(P(x0), T)`` without the Jacobian."""
+        b, _ = self._one(x0, p, False)
+        return b.x_next[0], float(b.T[0])
+
+    def event_time(self, x0: Any, p: Any) -> float:
+        """Heel-strike time from ``x0``; :class:`GaitFailure` on a fall or no strike."""
+        return self.step_only(x0, p)[1]
+
+    def trajectory(self, x0: Any, p: Any, T: float, n: int = 200
+                   ) -> tuple[np.ndarray, np.ndarray]:
+        """Times and states of one stride of duration ``T`` (``n`` equal Runge-Kutta steps)."""
+        step = self.casadi["step"]
+        xs = [np.asarray(x0, dtype=float)]
+        for _ in range(n):
+            xs.append(np.asarray(step(xs[-1], T / n, p)).ravel())
+        return np.linspace(0.0, T, n + 1), np.array(xs)
+
+    # ----------------------------------------------------- the Python event search
+    def _python_strides(self, X0: np.ndarray, P: np.ndarray, want_jac: bool) -> dict:
+        R, n = X0.shape
+        out = {"x_next": np.full((R, n), np.nan), "T": np.zeros(R),
+               "status": np.zeros(R, np.int32), "x_minus": np.full((R, n), np.nan),
+               "info": np.tile([-np.inf, np.nan], (R, 1))}
+        if want_jac:
+            out["jacobian"] = np.full((R, n, n), np.nan)
+            out["flow_jacobian"] = np.full((R, n, n), np.nan)
+        for r in range(R):
+            p = P if P.ndim == 1 else P[r]
+            res = self._python_stride(X0[r], p, want_jac)
+            out["status"][r], out["T"][r], out["info"][r, 0] = res["status"], res["T"], res["peak"]
+            if res["status"] == STRIKE:
+                out["x_next"][r], out["x_minus"][r] = res["x_next"], res["x_minus"]
+                out["info"][r, 1] = res["rate"]
+                if want_jac:
+                    out["jacobian"][r], out["flow_jacobian"][r] = res["jac"], res["flow"]
+        return out
+
+    def _eval(self, key: str, *args: Any) -> Any:
+        """Evaluate a CasADi piece: one flat array per output (matrices row-major)."""
+        res = [np.asarray(r, dtype=float).ravel() for r in self.casadi[key].call(list(args))]
+        return res[0] if len(res) == 1 else res
+
+    def _rate(self, x: np.ndarray, p: np.ndarray) -> float:
+        return float(self._eval("guard_dx", x, p) @ self._eval("rhs", x, p))
+
+    def _locate(self, xk: np.ndarray, b: float, ga: float, gb: float, p: np.ndarray
+                ) -> tuple[float, np.ndarray, float]:
+        """The partial step to the strike in ``(0, b]`` (safeguarded Newton, as the C)."""
+        a, scale = 0.0, b
+        tau = b * ga / (ga - gb)
+        for _ in range(60):
+            xe = self._eval("step", xk, tau, p)
+            g = self._eval("guard", xe, p)[0]
+            rate = self._rate(xe, p)
+            if g == 0.0:
+                break
+            if g < 0:
+                a = tau
+            else:
+                b = tau
+            nxt = tau - g / rate if rate > 0 else 0.5 * (a + b)
+            if not a < nxt < b:
+                nxt = 0.5 * (a + b)
+            if abs(nxt - tau) <= 1e-15 * scale or b - a <= 1e-15 * scale:
+                break
+            tau = nxt
+        return tau, xe, rate
+
+    def _peak(self, xk: np.ndarray, h: float, d0: float, d1: float, p: np.ndarray
+              ) -> tuple[float, float]:
+        """Largest guard value inside a step where it rose then fell (Illinois on the rate),
+        stopping at the first value >= 0; ``(tau, g)`` of the largest value found."""
+        a, b, da, db, side = 0.0, h, d0, d1, 0
+        best = (0.0, -math.inf)
+        for _ in range(8):
+            tau = (a * db - b * da) / (db - da)
+            x = self._eval("step", xk, tau, p)
+            g = float(self._eval("guard", x, p)[0])
+            if g > best[1]:
+                best = (tau, g)
+            if g >= 0:
+                break
+            d = self._rate(x, p)
+            if d > 0:
+                a, da = tau, d
+                if side == 1:
+                    db *= 0.5
+                side = 1
+            else:
+                b, db = tau, d
+                if side == -1:
+                    da *= 0.5
+                side = -1
+            if b - a <= 1e-9 * h:
+                break
+        return best
+
+    def _python_stride(self, x0: np.ndarray, p: np.ndarray, want_jac: bool) -> dict:
+        info = self.info
+        h, t_min = info.h, info.t_min
+        res: dict[str, Any] = {"status": DIVERGED, "T": 0.0, "peak": -math.inf}
+        x, S = np.array(x0, dtype=float), np.eye(len(x0))
+        if not np.all(np.isfinite(x)):
+            return res
+        g, d = self._eval("guard", x, p), self._rate(x, p)
+        for k in range(math.ceil(info.t_max / h)):
+            t0, t1 = k * h, (k + 1) * h
+            res["T"] = t1
+            if want_jac:
+                xn, Jx, _ = self._eval("step_sens", x, h, p)
+                Sn = Jx.reshape(len(x), len(x)) @ S
+            else:
+                xn = self._eval("step", x, h, p)
+            if not np.all(np.isfinite(xn)):
+                return res
+            gn, dn = self._eval("guard", xn, p), self._rate(xn, p)
+            if not (np.all(np.isfinite(gn)) and math.isfinite(dn)):
+                return res
+            if gn[2] <= 0:
+                return {**res, "status": FALL}
+            b = gb = 0.0
+            if t1 >= t_min and g[0] < 0:
+                if gn[0] >= 0:
+                    b, gb = h, float(gn[0])
+                elif d > 0 > dn:  # the guard peaks inside the step
+                    tau_pk, g_pk = self._peak(x, h, d, dn, p)
+                    if g_pk >= 0:
+                        b, gb = tau_pk, g_pk
+                    elif t0 + tau_pk >= t_min:
+                        res["peak"] = max(res["peak"], g_pk)
+            if b > 0:
+                tau, xe, rate = self._locate(x, b, float(g[0]), gb, p)
+                if t0 + tau >= t_min and self._eval("guard", xe, p)[1] < 0:
+                    res.update(status=STRIKE, T=t0 + tau, x_minus=xe, rate=rate)
+                    if not want_jac:
+                        res["x_next"] = self._eval("delta", xe, p)
+                    else:
+                        res.update(self._python_jacobian(x, tau, p, S, xe))
+                    if not np.all(np.isfinite(res["x_next"])):
+                        res["status"] = DIVERGED
+                    return res
+            x, g, d = xn, gn, dn
+            if want_jac:
+                S = Sn
+        return {**res, "status": NO_STRIKE, "T": info.t_max}
+
+    def _python_jacobian(self, xk: np.ndarray, tau: float, p: np.ndarray, S: np.ndarray,
+                         xe: np.ndarray) -> dict:
+        n = len(xk)
+        _, Jx, v = self._eval("step_sens", xk, tau, p)
+        Se = Jx.reshape(n, n) @ S
+        gx = self._eval("guard_dx", xe, p)
+        dxe = Se - np.outer(v, gx @ Se) / (gx @ v)
+        xp, D = self._eval("impact", xe, p)
+        return {"x_next": xp, "jac": D.reshape(n, n) @ dxe, "flow": Se}
+
+
+@functools.lru_cache(maxsize=8)
+def stride_map(model: str, backend: str = "auto") -> StrideMap:
+    """The (cached) :class:`StrideMap` of ``model``."""
+    return StrideMap(model, backend)
