@@ -15,7 +15,7 @@ Examples
 --------
 >>> import numpy as np
 >>> step = numpy_step(lambda x: -x)            # x' = -x, one step of 0.1
->>> abs(float(step(np.array([1.0]), 0.1)[0]) - np.exp(-0.1)) < 1e-15
+>>> bool(abs(float(step(np.array([1.0]), 0.1)[0]) - np.exp(-0.1)) < 1e-15)
 True
 """
 
