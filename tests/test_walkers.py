@@ -117,7 +117,7 @@ def test_compass_impact_laws(compass_fns, p, ts, tsd, tnsd):
        gamma=st.floats(0, 0.05))
 def test_simplest_impact_matches_published_on_guard(ds, th, thd, phd, gamma):
     from symgait.codegen import compile_function
-    from symgait.walkers.checks import simplest_referee_impact
+    from symgait.walkers.referees import simplest_referee_impact
 
     imp = compile_function(ds.function("walkers_simplest_impact"))
     x = np.array([th, 2 * th, thd, phd])

@@ -18,16 +18,18 @@
  * strike accepted only where g[1] < 0, hip height g[2]; gx = d g[0] / dx).
  *
  * The stride from the state x0 just after heel strike: explicit Runge-Kutta steps
- * of fixed length h from t = 0; after each step the guard is evaluated.  A fall is
- * a step that ends with the hip height g[2] <= 0.  A heel strike is the first
- * upward zero of g[0] inside a step (g[0] < 0 at its start, >= 0 at its end) at a
- * time t >= t_min with g[1] < 0 there; it is located by a safeguarded Newton
- * iteration on the length tau of the last, partial step (derivative
- * dg/dtau ~ g_x f; bisection inside the bracket when Newton leaves it), and the
- * impact map is applied.  No strike by t_max: "no strike"; a non-finite state:
- * "diverged".  g_peak records the closest approach of the swing foot (local
- * maximum of g[0] < 0 at a step end after t_min, with g[1] < 0), -HUGE_VAL if none:
- * a finite g_peak with no strike is a grazing swing.
+ * of fixed length h from t = 0; after each step the guard g and its rate d = g_x f
+ * are evaluated.  A fall is a step that ends with the hip height g[2] <= 0.  A heel
+ * strike is the first upward zero of g[0] inside a step ending at t >= t_min (g[0] < 0
+ * at its start and >= 0 at its end; or, if g[0] < 0 at both ends but rising at the
+ * start and falling at the end, >= 0 at the largest value inside the step, found by
+ * regula falsi on the rate: both crossings within one step), at a time >= t_min with
+ * g[1] < 0 there.  It is located by a safeguarded Newton iteration on the length tau
+ * of the last, partial step (derivative dg/dtau ~ g_x f; bisection inside the bracket
+ * when Newton leaves it), and the impact map is applied.  No strike by t_max: "no
+ * strike"; a non-finite state: "diverged".  g_peak records the closest approach of
+ * the swing foot (the largest g[0] < 0 inside a step where the guard peaked after
+ * t_min), -HUGE_VAL if none: a finite g_peak with no strike is a grazing swing.
  *
  * The exact Jacobian of this discrete stride map is forward-mode differentiation
  * of the Runge-Kutta steps (the sensitivity S = dx/dx0 carried through every
@@ -67,11 +69,12 @@ static int wk_finite(const double* v, int n) {
   return 1;
 }
 
-/* one step of length h: out = x + h sum_s b_s K_s */
-static void wk_step(const double* x, double h, const double* p, double* out) {
+/* one step of length h: out = x + h sum_s b_s K_s; f0 = f(x) (the first stage) */
+static void wk_step(const double* x, const double* f0, double h, const double* p, double* out) {
   double K[WK_STAGES][WK_N], X[WK_N];
   int s, j, i;
-  for (s = 0; s < WK_STAGES; ++s) {
+  memcpy(K[0], f0, sizeof X);
+  for (s = 1; s < WK_STAGES; ++s) {
     for (i = 0; i < WK_N; ++i) X[i] = x[i];
     for (j = 0; j < s; ++j) {
       const double a = h * wk_a[s][j];
@@ -147,34 +150,109 @@ static double wk_dot(const double* a, const double* b) {
   return acc;
 }
 
-/* Zero of g[0] along a partial step from xk: g(xk) = ga < 0 <= g(step(xk, h)) = gb.
- * Writes tau, the state xe and the rate g_x f at xe; returns the number of steps taken. */
-static int wk_locate(const double* xk, double h, double ga, double gb, const double* p,
-                     double* tau_out, double* xe, double* rate) {
-  double a = 0.0, b = h, tau = h * ga / (ga - gb), g3[3], f[WK_N], gx[WK_N];
+/* guard and its rate g_x f at x (f = f(x) given) */
+static double wk_rate(const double* x, const double* f, const double* p) {
+  double gx[WK_N];
+  wk_guard_dx(x, p, gx);
+  return wk_dot(gx, f);
+}
+
+/* Zero of g[0] along a partial step from xk (f0 = f(xk)) inside (0, b]:
+ * g(xk) = ga < 0 <= gb = g(step(xk, b)).  Safeguarded Newton on tau with the rate g_x f
+ * (bisection when Newton leaves the bracket).  Writes tau, the state xe, f(xe) and the
+ * rate at xe. */
+static void wk_locate(const double* xk, const double* f0, double b, double ga, double gb,
+                      const double* p, double* tau_out, double* xe, double* fe, double* rate) {
+  double a = 0.0, tau = b * ga / (ga - gb), g3[3];
+  const double scale = b;
   int it;
-  for (it = 1; it <= WK_NEWTON_MAX; ++it) {
-    double gt, next;
-    wk_step(xk, tau, p, xe);
+  for (it = 0; it < WK_NEWTON_MAX; ++it) {
+    double next;
+    wk_step(xk, f0, tau, p, xe);
     wk_guard(xe, p, g3);
-    wk_rhs(xe, p, f);
-    wk_guard_dx(xe, p, gx);
-    gt = wk_dot(gx, f);
-    *rate = gt;
+    wk_rhs(xe, p, fe);
+    *rate = wk_rate(xe, fe, p);
     if (g3[0] == 0.0) break;
     if (g3[0] < 0.0) a = tau; else b = tau;
-    next = gt > 0.0 ? tau - g3[0] / gt : 0.5 * (a + b);
+    next = *rate > 0.0 ? tau - g3[0] / *rate : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (fabs(next - tau) <= 1e-15 * h || b - a <= 1e-15 * h) break;
+    if (fabs(next - tau) <= 1e-15 * scale || b - a <= 1e-15 * scale) break;
     tau = next;
   }
   *tau_out = tau;
-  return it;
+}
+
+/* A step whose guard rose at its start (d0 > 0) and fell at its end (d1 < 0), both ends
+ * below zero: the largest g inside it, by regula falsi (Illinois) on the rate, stopping
+ * as soon as g >= 0 (a strike inside the step: both crossings within one step).  Writes
+ * the tau and g of the largest value found. */
+static void wk_peak(const double* xk, const double* f0, double h, double d0, double d1,
+                    const double* p, double* tau_out, double* g_out) {
+  double a = 0.0, b = h, da = d0, db = d1, x[WK_N], f[WK_N], g3[3];
+  int it, side = 0;
+  *g_out = -HUGE_VAL;
+  *tau_out = 0.0;
+  for (it = 0; it < 8; ++it) {
+    const double tau = (a * db - b * da) / (db - da);
+    double d;
+    wk_step(xk, f0, tau, p, x);
+    wk_guard(x, p, g3);
+    if (g3[0] > *g_out) { *g_out = g3[0]; *tau_out = tau; }
+    if (g3[0] >= 0.0) return;
+    wk_rhs(x, p, f);
+    d = wk_rate(x, f, p);
+    if (d > 0.0) {
+      a = tau; da = d;
+      if (side == 1) db *= 0.5;
+      side = 1;
+    } else {
+      b = tau; db = d;
+      if (side == -1) da *= 0.5;
+      side = -1;
+    }
+    if (b - a <= 1e-9 * h) return;
+  }
 }
 
 static void wk_fill(double* v, int n, double value) {
   int i;
   for (i = 0; i < n; ++i) v[i] = value;
+}
+
+/* the strike found in a step: Jacobian, impact and outputs; returns the status */
+static int wk_strike(const double* x, const double* S, double tau, const double* xe,
+                     const double* p, double* x_next, double* jac, double* flow_jac) {
+  double Se[WK_N * WK_N], v[WK_N], xe2[WK_N], gx[WK_N], gS[WK_N], D[WK_N * WK_N];
+  double dxe[WK_N * WK_N], gv;
+  int r, c, i;
+  if (!S) {
+    wk_delta(xe, p, x_next);
+    return wk_finite(x_next, WK_N) ? WK_STRIKE : WK_DIVERGED;
+  }
+  /* the partial step again, with derivatives (xe2 equals xe up to rounding) */
+  wk_step_sens(x, tau, p, S, xe2, Se, v);
+  wk_guard_dx(xe, p, gx);
+  gv = wk_dot(gx, v);
+  for (c = 0; c < WK_N; ++c) {
+    double acc = 0.0;
+    for (r = 0; r < WK_N; ++r) acc += gx[r] * Se[r * WK_N + c];
+    gS[c] = acc;
+  }
+  for (r = 0; r < WK_N; ++r) {
+    for (c = 0; c < WK_N; ++c) dxe[r * WK_N + c] = Se[r * WK_N + c] - v[r] * gS[c] / gv;
+  }
+  if (flow_jac) memcpy(flow_jac, Se, sizeof Se);
+  wk_impact_jac(xe, p, x_next, D);
+  if (jac) {
+    for (r = 0; r < WK_N; ++r) {
+      for (c = 0; c < WK_N; ++c) {
+        double acc = 0.0;
+        for (i = 0; i < WK_N; ++i) acc += D[r * WK_N + i] * dxe[i * WK_N + c];
+        jac[r * WK_N + c] = acc;
+      }
+    }
+  }
+  return wk_finite(x_next, WK_N) ? WK_STRIKE : WK_DIVERGED;
 }
 
 /* one stride; outputs as in the batch interface, for one row */
@@ -183,7 +261,7 @@ static int wk_stride(const double* x0, const double* p, double h, double t_min, 
                      double* x_minus, double* info) {
   const int want_jac = jac != 0 || flow_jac != 0;
   const long long n_steps = (long long)ceil(t_max / h);
-  double x[WK_N], xn[WK_N], g[3], gn[3], g_pp = NAN, g_peak = -HUGE_VAL;
+  double x[WK_N], xn[WK_N], f[WK_N], fn[WK_N], g[3], gn[3], d, dn, g_peak = -HUGE_VAL;
   double S[WK_N * WK_N], Sn[WK_N * WK_N];
   long long k;
   int i;
@@ -197,67 +275,53 @@ static int wk_stride(const double* x0, const double* p, double h, double t_min, 
   if (jac) wk_fill(jac, WK_N * WK_N, NAN);
   if (flow_jac) wk_fill(flow_jac, WK_N * WK_N, NAN);
   if (info) { info[0] = -HUGE_VAL; info[1] = NAN; }
-  if (!wk_finite(x, WK_N)) { *T = 0.0; return WK_DIVERGED; }
+  *T = 0.0;
+  if (!wk_finite(x, WK_N)) return WK_DIVERGED;
+  wk_rhs(x, p, f);
   wk_guard(x, p, g);
+  d = wk_rate(x, f, p);
   for (k = 0; k < n_steps; ++k) {
     const double t0 = (double)k * h, t1 = (double)(k + 1) * h;
+    double b = 0.0, gb = 0.0;
     if (want_jac) wk_step_sens(x, h, p, S, xn, Sn, 0);
-    else wk_step(x, h, p, xn);
-    if (!wk_finite(xn, WK_N)) { *T = t1; if (info) info[0] = g_peak; return WK_DIVERGED; }
+    else wk_step(x, f, h, p, xn);
+    *T = t1;
+    if (!wk_finite(xn, WK_N)) break;
+    wk_rhs(xn, p, fn);
     wk_guard(xn, p, gn);
-    if (!wk_finite(gn, 3)) { *T = t1; if (info) info[0] = g_peak; return WK_DIVERGED; }
-    if (k >= 1 && t0 >= t_min && g_pp < g[0] && g[0] > gn[0] && g[0] < 0.0 && g[1] < 0.0
-        && g[0] > g_peak) g_peak = g[0];
-    if (gn[2] <= 0.0) { *T = t1; if (info) info[0] = g_peak; return WK_FALL; }
-    if (g[0] < 0.0 && gn[0] >= 0.0 && t1 >= t_min) {
-      double tau, xe[WK_N], rate, ge[3];
-      wk_locate(x, h, g[0], gn[0], p, &tau, xe, &rate);
+    dn = wk_rate(xn, fn, p);
+    if (!wk_finite(fn, WK_N) || !wk_finite(gn, 3) || !isfinite(dn)) break;
+    if (gn[2] <= 0.0) { if (info) info[0] = g_peak; return WK_FALL; }
+    if (t1 >= t_min && g[0] < 0.0) {
+      if (gn[0] >= 0.0) {
+        b = h; gb = gn[0];
+      } else if (d > 0.0 && dn < 0.0) {  /* the guard peaks inside the step */
+        double tau_pk, g_pk;
+        wk_peak(x, f, h, d, dn, p, &tau_pk, &g_pk);
+        if (g_pk >= 0.0) { b = tau_pk; gb = g_pk; }
+        else if (t0 + tau_pk >= t_min && g_pk > g_peak) g_peak = g_pk;
+      }
+    }
+    if (b > 0.0) {
+      double tau, xe[WK_N], fe[WK_N], rate, ge[3];
+      wk_locate(x, f, b, g[0], gb, p, &tau, xe, fe, &rate);
       wk_guard(xe, p, ge);
       if (t0 + tau >= t_min && ge[1] < 0.0) {
         *T = t0 + tau;
         if (x_minus) memcpy(x_minus, xe, sizeof xe);
         if (info) { info[0] = g_peak; info[1] = rate; }
-        if (!want_jac) {
-          wk_delta(xe, p, x_next);
-        } else {
-          double Se[WK_N * WK_N], v[WK_N], xe2[WK_N], gx[WK_N], gS[WK_N], D[WK_N * WK_N];
-          double dxe[WK_N * WK_N], gv;
-          int r, c;
-          /* same partial step with derivatives (xe2 equals xe up to rounding) */
-          wk_step_sens(x, tau, p, S, xe2, Se, v);
-          wk_guard_dx(xe, p, gx);
-          gv = wk_dot(gx, v);
-          for (c = 0; c < WK_N; ++c) {
-            double acc = 0.0;
-            for (r = 0; r < WK_N; ++r) acc += gx[r] * Se[r * WK_N + c];
-            gS[c] = acc;
-          }
-          for (r = 0; r < WK_N; ++r) {
-            for (c = 0; c < WK_N; ++c) dxe[r * WK_N + c] = Se[r * WK_N + c] - v[r] * gS[c] / gv;
-          }
-          if (flow_jac) memcpy(flow_jac, Se, sizeof Se);
-          wk_impact_jac(xe, p, x_next, D);
-          if (jac) {
-            for (r = 0; r < WK_N; ++r) {
-              for (c = 0; c < WK_N; ++c) {
-                double acc = 0.0;
-                for (i = 0; i < WK_N; ++i) acc += D[r * WK_N + i] * dxe[i * WK_N + c];
-                jac[r * WK_N + c] = acc;
-              }
-            }
-          }
-        }
-        if (!wk_finite(x_next, WK_N)) return WK_DIVERGED;
-        return WK_STRIKE;
+        return wk_strike(x, want_jac ? S : 0, tau, xe, p, x_next, jac, flow_jac);
       }
     }
-    g_pp = g[0];
     memcpy(x, xn, sizeof x);
+    memcpy(f, fn, sizeof f);
     memcpy(g, gn, sizeof g);
+    d = dn;
     if (want_jac) memcpy(S, Sn, sizeof S);
   }
-  *T = t_max;
   if (info) info[0] = g_peak;
+  if (k < n_steps) return WK_DIVERGED;
+  *T = t_max;
   return WK_NO_STRIKE;
 }
 

@@ -15,172 +15,25 @@ Referees, each independent of what it checks:
 * the decay of a perturbation over 30 simulated strides against the spectral
   radius.
 
-Examples
---------
->>> from symgait.walkers.checks import compass_referee_rhs
->>> import numpy as np
->>> p = dict(gamma=0.05, m_H=10.0, m=5.0, a=0.5, b=0.5, g=9.81)
->>> compass_referee_rhs(np.zeros(4), p).tolist()
-[0.0, 0.0, 0.0, 0.0]
+The referees themselves are :mod:`symgait.walkers.referees`.
 """
 
 from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 from symgait.verify.checks import CheckResult, check
+from symgait.walkers.referees import (
+    compass_referee_impact,
+    compass_referee_rhs,
+    referee_gait,
+)
 
 MODEL = "walkers"
-
-
-# ----------------------------------------------------------------- referees typed in by hand
-def simplest_referee_rhs(x: np.ndarray, gamma: float) -> np.ndarray:
-    """Garcia et al.'s printed equations (typed in; not from the derivation)."""
-    th, ph, thd, _ = x
-    return np.array([x[2], x[3], math.sin(th - gamma),
-                     math.sin(ph) * (thd**2 - math.cos(th - gamma)) + math.sin(th - gamma)])
-
-
-def simplest_referee_impact(x: np.ndarray, gamma: float) -> np.ndarray:
-    """Garcia et al.'s printed heel-strike map (valid on ``phi = 2 theta``)."""
-    th, _, thd, _ = x
-    c = math.cos(2 * th)
-    return np.array([-th, -2 * th, c * thd, c * (1 - c) * thd])
-
-
-def compass_referee_rhs(x: np.ndarray, p: dict) -> np.ndarray:
-    """Compass gait in the textbook form (Goswami et al.), typed in by hand."""
-    ts, tns, tsd, tnsd = x
-    m, mH, a, b, g = p["m"], p["m_H"], p["a"], p["b"], p["g"]
-    l = a + b
-    c, s = math.cos(ts - tns), math.sin(ts - tns)
-    M = np.array([[m * a**2 + (mH + m) * l**2, -m * l * b * c], [-m * l * b * c, m * b**2]])
-    C = np.array([-m * l * b * s * tnsd**2, m * l * b * s * tsd**2])
-    G = np.array([-(m * a + mH * l + m * l) * g * math.sin(ts), m * b * g * math.sin(tns)])
-    return np.concatenate([[tsd, tnsd], np.linalg.solve(M, -C - G)])
-
-
-def _compass_points(qe: np.ndarray, p: dict) -> list[tuple[float, np.ndarray]]:
-    ts, tns, xf, yf = qe
-    a, b = p["a"], p["b"]
-    l = a + b
-    up = np.array([-np.sin(ts), np.cos(ts)])
-    down = np.array([np.sin(tns), -np.cos(tns)])
-    foot = np.array([xf, yf])
-    hip = foot + l * up
-    return [(p["m"], foot + a * up), (p["m_H"], hip), (p["m"], hip + b * down),
-            (0.0, hip + l * down)]
-
-
-def _complex_step_jac(fun: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> np.ndarray:
-    h = 1e-30
-    cols = []
-    for k in range(len(x)):
-        z = x.astype(complex)
-        z[k] += 1j * h
-        cols.append(np.imag(fun(z)) / h)
-    return np.column_stack(cols)
-
-
-def compass_referee_impact(x: np.ndarray, p: dict) -> np.ndarray:
-    """Heel strike by the extended-coordinate impulse method, then relabelling."""
-    qe = np.array([x[0], x[1], 0.0, 0.0])
-    qde = np.array([x[2], x[3], 0.0, 0.0])
-    pts = _compass_points(qe, p)
-    D = np.zeros((4, 4))
-    for k, (mass, _) in enumerate(pts):
-        J = _complex_step_jac(lambda z, k=k: _compass_points(z, p)[k][1], qe)
-        D += mass * J.T @ J
-    E = _complex_step_jac(lambda z: _compass_points(z, p)[3][1], qe)
-    A = np.block([[D, -E.T], [E, np.zeros((2, 2))]])
-    sol = np.linalg.solve(A, np.concatenate([D @ qde, np.zeros(2)]))
-    return np.array([x[1], x[0], sol[1], sol[0]])
-
-
-def scipy_stride(model: str, params: dict, tol: float = 1e-13) -> Any:
-    """One stride by SciPy: ``P(x) -> (x_next, T, x_minus)`` (DOP853 + event location).
-
-    The passive walkers run on the hand-typed equations and impacts above; the
-    five-link biped on its compiled closed-loop field (the controller is a
-    design, not a law of physics to be re-derived) with its guard and impact.
-    The heel strike is the first upward zero of the guard after ``t_min``.
-    The one SciPy stride of the checks and of the benchmark baseline.
-    """
-    from scipy.integrate import solve_ivp
-
-    gam = params["gamma"]
-    if model == "fivelink":
-        from symgait.walkers.fivelink import stride_functions
-
-        f, imp_f, grd = stride_functions()
-
-        def rhs(t: float, y: np.ndarray) -> np.ndarray:
-            return np.asarray(f(y, gam)[0]).ravel()
-
-        def impact(y: np.ndarray) -> np.ndarray:
-            return np.asarray(imp_f(y, gam)[0]).ravel()
-
-        def ev(t: float, y: np.ndarray) -> float:
-            return float(np.asarray(grd(y, gam))[0, 0])
-
-        t_min, t_max = 0.1, 1.0
-    elif model == "simplest":
-
-        def rhs(t: float, y: np.ndarray) -> np.ndarray:
-            return simplest_referee_rhs(y, gam)
-
-        def impact(y: np.ndarray) -> np.ndarray:
-            return simplest_referee_impact(y, gam)
-
-        def ev(t: float, y: np.ndarray) -> float:
-            return y[1] - 2 * y[0]
-
-        t_min, t_max = 1.0, 12.0
-    else:
-
-        def rhs(t: float, y: np.ndarray) -> np.ndarray:
-            return compass_referee_rhs(y, params)
-
-        def impact(y: np.ndarray) -> np.ndarray:
-            return compass_referee_impact(y, params)
-
-        def ev(t: float, y: np.ndarray) -> float:
-            return -(y[0] + y[1] + 2 * gam)
-
-        t_min, t_max = 0.05, 3.0
-    ev.direction = 1  # type: ignore[attr-defined]
-    ev.terminal = True  # type: ignore[attr-defined]
-    opts = dict(method="DOP853", rtol=tol, atol=tol)
-
-    def P(x: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
-        s1 = solve_ivp(rhs, (0.0, t_min), x, **opts)
-        s = solve_ivp(rhs, (t_min, t_max), s1.y[:, -1], events=ev, **opts)
-        xm = s.y_events[0][0]
-        return impact(xm), float(s.t_events[0][0]), xm
-
-    P.rhs, P.guard = rhs, ev  # type: ignore[attr-defined]
-    return P
-
-
-def referee_gait(model: str, params: dict, guess: np.ndarray, tol: float = 1e-13
-                 ) -> tuple[np.ndarray, np.ndarray, float]:
-    """Fixed point, multipliers and period by SciPy (:func:`scipy_stride`, fsolve, central
-    differences)."""
-    from scipy.optimize import fsolve
-
-    from symgait.walkers.poincare import sorted_eigvals
-
-    P = scipy_stride(model, params, tol)
-    xs = fsolve(lambda z: P(z)[0] - z, guess, xtol=tol)
-    h = 1e-6
-    J = np.column_stack([(P(xs + h * e)[0] - P(xs - h * e)[0]) / (2 * h)
-                         for e in np.eye(len(xs))])
-    return xs, sorted_eigvals(J), P(xs)[1]
 
 
 # ----------------------------------------------------------------- checks
@@ -466,7 +319,3 @@ def estimator_bias_laws() -> list[CheckResult]:
                                "vaah/first-order over yw (passes below 1: error = ratio - 0.01)",
                                ratio, "< 1", max(ratio - 0.01, 0.0), 0.98))
     return out
-
-
-# the five-link biped's checks live in their own module; importing it registers them
-from symgait.walkers import checks_fivelink as _checks_fivelink  # noqa: E402,F401

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from symgait.verify.checks import CheckResult, check
-from symgait.walkers.checks import _complex_step_jac
+from symgait.walkers.referees import complex_step_jac
 
 MODEL = "walkers"
 
@@ -65,10 +65,10 @@ def referee_impact(x: np.ndarray) -> np.ndarray:
     Me = np.zeros((7, 7))
     for i in range(5):
         m, inertia = _points(qe)[i][:2]
-        J = _complex_step_jac(lambda z, i=i: _points(z)[i][2], qe)
+        J = complex_step_jac(lambda z, i=i: _points(z)[i][2], qe)
         Me += m * J.T @ J
         Me[2 + i, 2 + i] += inertia
-    E = _complex_step_jac(_swing_foot, qe)
+    E = complex_step_jac(_swing_foot, qe)
     K = np.block([[Me, -E.T], [E, np.zeros((2, 2))]])
     sol = np.linalg.solve(K, np.concatenate([Me @ np.concatenate([[0.0, 0.0], qd]), [0, 0]]))
     qdp = sol[2:7]
@@ -99,8 +99,8 @@ def fivelink_impact() -> CheckResult:
 @check(MODEL)
 def fivelink_scipy_referee() -> list[CheckResult]:
     """Gait of the five-link biped: compiled RK4 + AD vs SciPy DOP853 + differences."""
-    from symgait.walkers.checks import referee_gait
     from symgait.walkers.poincare import find_gait
+    from symgait.walkers.referees import referee_gait
 
     g = find_gait("fivelink")
     xs, ev, T = referee_gait("fivelink", g.params, g.fixed_point + 1e-4, tol=1e-12)
@@ -266,9 +266,9 @@ def fivelink_downhill_grazing() -> list[CheckResult]:
     """Downhill the five-link family ends at a grazing heel strike: the swing foot's approach
     speed at the strike falls towards zero along the family; SciPy's event location on the
     same closed-loop field gives the same speed at the last gait found."""
-    from symgait.walkers.checks import scipy_stride
     from symgait.walkers.continuation import continue_gait, family_end, strike_rate
     from symgait.walkers.poincare import find_gait
+    from symgait.walkers.referees import scipy_stride
 
     fam = continue_gait("fivelink", np.linspace(0.0, 0.006, 7))
     level = strike_rate("fivelink", find_gait("fivelink"))

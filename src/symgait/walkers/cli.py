@@ -113,6 +113,63 @@ def cmd_design(args: argparse.Namespace) -> int:
     return 0
 
 
+#: Library parameter -> flag of ``walker basin`` (errors name the flag).
+_BASIN_FLAGS = {"grid": "--grid", "span": "--span", "points": "--points", "strides": "--strides",
+                "tol": "--tol", "columns": "--points", "gamma": "--gamma",
+                "scheduler": "--scheduler"}
+
+
+def _span(text: str | None) -> list[float] | None:
+    if text is None:
+        return None
+    try:
+        return [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise InputError("--span", text, "must be four numbers lo1,hi1,lo2,hi2") from None
+
+
+def cmd_basin(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from symgait.walkers.basin import basin, read_points
+    from symgait.walkers.figures import basin_figure
+
+    if args.out is not None:
+        out = Path(args.out)
+        if out.suffix.lower() != ".png" or out.is_dir():
+            raise InputError("--out", args.out, "must be a PNG file name (FILE.png)")
+    if (args.grid is None) == (args.points is None):
+        raise InputError("--grid", args.grid, "give exactly one of --grid N and --points FILE")
+    columns = points = None
+    if args.points is not None:
+        columns, points = read_points(args.points, args.model, argument="--points")
+    try:
+        r = basin(args.model, _params(args), grid=args.grid, span=_span(args.span),
+                  points=points, columns=columns, strides=args.strides, tol=args.tol,
+                  scheduler=args.scheduler, progress=not args.json)
+    except InputError as exc:
+        if exc.argument in _BASIN_FLAGS:
+            raise InputError(_BASIN_FLAGS[exc.argument], exc.value, exc.allowed) from None
+        raise
+    if args.out is not None:
+        basin_figure(r, Path(args.out))
+    d = r.as_dict()
+    if args.json:
+        print(json.dumps(d, indent=1, allow_nan=False))
+        return 0
+    where = ", ".join(f"{k} = {v:.6g}" for k, v in d["params"].items())
+    print(f"{args.model} walker, {where}: basin of the period-one gait "
+          f"({d['n_points']} states, {d['strides_limit']} strides, tol {d['tol']:g})")
+    print("fixed point (section): " + ", ".join(f"{k} = {v:.10f}"
+                                                for k, v in d["fixed_point_section"].items()))
+    print("outcomes: " + ", ".join(f"{k} {v}" for k, v in d["counts"].items()))
+    if d["area_fraction"] is not None:
+        print(f"area fraction of the grid: {d['area_fraction']:.6f}")
+    if args.out is not None:
+        print(f"wrote {args.out}")
+    return 0
+
+
 def cmd_codegen(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -130,7 +187,7 @@ def cmd_codegen(args: argparse.Namespace) -> int:
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait walker {floquet,strides,continue,design,codegen}``."""
+    """Register ``symgait walker {floquet,strides,continue,design,basin,codegen}``."""
     w = subparsers.add_parser("walker", help="walking models with exact Floquet multipliers")
     ws = w.add_subparsers(dest="walker_command", metavar="SUBCOMMAND")
     w.set_defaults(func=lambda a: (w.print_help(), 0)[1])
@@ -138,7 +195,8 @@ def add_cli(subparsers: Any) -> None:
     def common(p: argparse.ArgumentParser) -> None:
         p.add_argument("--model", required=True, choices=_MODELS)
         p.add_argument("--gamma", type=float, help="slope in rad (default: the model's)")
-        p.add_argument("--guess", help="comma-separated state just after heel strike")
+        p.add_argument("--guess", help="comma-separated state just after heel strike (simplest: "
+                       "also theta,thetadot, the section state)")
 
     f = ws.add_parser("floquet", help="period-one gait: fixed point, period, multipliers")
     common(f)
@@ -172,6 +230,22 @@ def add_cli(subparsers: Any) -> None:
     d.add_argument("--max-iter", type=int, default=200, help="IPOPT iteration limit")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=cmd_design)
+
+    b = ws.add_parser("basin", help="basin of attraction of the period-one gait (grid or points)")
+    b.add_argument("--model", required=True, choices=_MODELS)
+    b.add_argument("--gamma", type=float, help="slope in rad (default: the model's)")
+    b.add_argument("--grid", type=int, metavar="N", help="N x N grid over --span")
+    b.add_argument("--span", metavar="LO1,HI1,LO2,HI2",
+                   help="grid span in the section plane (default: the model's)")
+    b.add_argument("--points", metavar="FILE.csv",
+                   help="CSV of states just after heel strike; the header names the state "
+                        "columns given (simplest: theta,thetadot; the rest from the gait)")
+    b.add_argument("--strides", type=int, default=100, help="strides allowed to reach the gait")
+    b.add_argument("--tol", type=float, default=1e-6, help="distance to the gait (max norm)")
+    b.add_argument("--out", metavar="FILE.png", help="figure of the basin")
+    b.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address")
+    b.add_argument("--json", action="store_true", help="JSON output")
+    b.set_defaults(func=cmd_basin)
 
     g = ws.add_parser("codegen", help="write the C source of the stride map and its Jacobian")
     g.add_argument("--model", required=True, choices=_MODELS)

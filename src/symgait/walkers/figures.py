@@ -11,6 +11,7 @@ Examples
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -90,6 +91,46 @@ def multipliers_figure(path: Path, n: int = 24) -> Path:
         ax.set_xlabel("slope gamma [rad]" + (" (< 0: uphill)" if model == "fivelink" else ""))
         ax.set_title(f"{model}: multipliers of the period-one gait", fontsize=9)
         ax.legend(fontsize=7)
+    return save_figure(fig, path)
+
+
+def basin_figure(result: Any, path: Path) -> Path:
+    """The basin in its section plane, coloured by strides to converge (Schwab and Wisse 2001).
+
+    Points that fail are white (not converged within the limit: light grey);
+    the gait's fixed point is marked.  A grid is drawn as an image, given
+    points as a scatter.
+    """
+    plt = pyplot()
+    r = result
+    fig, ax = plt.subplots(figsize=(6.4, 5.0))
+    conv = np.where(r.recoverable, r.strides, np.nan).astype(float)
+    vmax = max(1.0, float(np.nanmax(conv))) if r.recoverable.any() else 1.0
+    if r.grid is not None:
+        n = r.grid
+        lo1, hi1, lo2, hi2 = r.span
+        extent = (lo1, hi1, lo2, hi2)
+        undecided = (r.outcome == 4).reshape(n, n)
+        ax.imshow(np.where(undecided, 1.0, np.nan), origin="lower", extent=extent,
+                  aspect="auto", cmap="Greys", vmin=0, vmax=4, interpolation="nearest")
+        im = ax.imshow(conv.reshape(n, n), origin="lower", extent=extent, aspect="auto",
+                       cmap="viridis", vmin=0, vmax=vmax, interpolation="nearest")
+    else:
+        ok = r.recoverable
+        ax.scatter(r.points[~ok, 0], r.points[~ok, 1], s=4, c="0.85", label="fails")
+        im = ax.scatter(r.points[ok, 0], r.points[ok, 1], s=6, c=conv[ok], cmap="viridis",
+                        vmin=0, vmax=vmax)
+    fig.colorbar(im, ax=ax, label="strides to reach the gait")
+    c1, c2 = r.columns[0], r.columns[1]
+    ax.plot(r.fixed_point[r.state.index(c1)], r.fixed_point[r.state.index(c2)], "rx", ms=9,
+            mew=2, label="fixed point")
+    ax.set_xlabel(c1)
+    ax.set_ylabel(c2)
+    frac = "" if r.area_fraction is None else f", area fraction {r.area_fraction:.4f}"
+    ax.set_title(f"{r.model}: basin of the period-one gait, gamma = {r.params['gamma']:.4g}"
+                 f"\n({len(r.recoverable)} states, {r.strides_limit} strides, tol {r.tol:g}"
+                 f"{frac})", fontsize=9)
+    ax.legend(fontsize=7, loc="best")
     return save_figure(fig, path)
 
 

@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from symgait.walkers import model
->>> model.NAME, model.CHECK_MODULES
-('walkers', ('symgait.walkers.checks',))
+>>> model.NAME, model.CHECK_MODULES[0]
+('walkers', 'symgait.walkers.checks')
 """
 
 from __future__ import annotations
@@ -19,7 +19,8 @@ DERIVATION_MODULES = (
     "symgait.walkers.compass",
     "symgait.walkers.printed",
 )
-CHECK_MODULES = ("symgait.walkers.checks",)
+CHECK_MODULES = ("symgait.walkers.checks", "symgait.walkers.checks_fivelink",
+                 "symgait.walkers.checks_basin")
 
 _NOTES = """\
 Walkers whose Floquet multipliers are known exactly (issue 6).  Swing dynamics

@@ -106,7 +106,9 @@ def find_gait(
         Parameters overriding the model's defaults (e.g. ``{"gamma": 0.01}``).
     guess : sequence of float, optional
         State just after heel strike (default: the model's published guess,
-        which belongs to the default slope).
+        which belongs to the default slope); for the simplest walker also
+        the section state ``(theta, thetadot)`` of Garcia et al. (1998),
+        completed by ``phi = 2 theta``, ``phidot = thetadot (1 - cos 2 theta)``.
     tol : float
         Convergence tolerance on the Newton step and the residual.
     max_iter : int
@@ -134,10 +136,7 @@ def find_gait(
     sm = stride_map(model, backend)
     info = sm.info
     p = parameter_vector(info, params)
-    x = np.array(info.guess if guess is None else guess, dtype=float)
-    if x.shape != (len(info.state),) or not np.all(np.isfinite(x)):
-        raise InputError("--guess", guess,
-                         f"must be {len(info.state)} finite numbers ({', '.join(info.state)})")
+    x = full_guess(info, guess)
     where = ", ".join(f"{k} = {v:.6g}" for k, v in zip(info.params, p, strict=True))
     try:
         return _newton(sm, x, p, tol, max_iter, guess)
@@ -164,6 +163,35 @@ def find_gait(
                               "another gait there")
     raise GaitFailure(failure.argument, failure.value,
                       f"{failure.allowed} ({model} walker at {where}; {hint})")
+
+
+def full_guess(info: ModelInfo, guess: Any) -> np.ndarray:
+    """The full state of a Newton guess (the model's default for ``None``).
+
+    The simplest walker accepts the section state ``(theta, thetadot)`` too
+    (:func:`symgait.walkers.simplest.guess_from`).
+
+    Examples
+    --------
+    >>> from symgait.walkers.stridemap import model_info
+    >>> full_guess(model_info("simplest"), [0.2, -0.2]).round(5).tolist()
+    [0.2, 0.4, -0.2, -0.01579]
+    """
+    n = len(info.state)
+    sizes = f"{n} finite numbers ({', '.join(info.state)})"
+    if info.name == "simplest":
+        sizes += " or 2 (theta, thetadot: the section state just after heel strike)"
+    try:
+        x = np.array(info.guess if guess is None else guess, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError("--guess", guess, f"must be {sizes}") from None
+    if info.name == "simplest" and x.shape == (2,) and np.all(np.isfinite(x)):
+        from symgait.walkers.simplest import guess_from
+
+        x = np.array(guess_from(float(x[0]), float(x[1])))
+    if x.shape != (n,) or not np.all(np.isfinite(x)):
+        raise InputError("--guess", guess, f"must be {sizes}")
+    return x
 
 
 def _newton(sm: StrideMap, x: np.ndarray, p: np.ndarray, tol: float, max_iter: int,

@@ -1,0 +1,447 @@
+"""Basins of attraction of the walkers' period-one gaits.
+
+A state just after heel strike is *recoverable* when its sequence of strides
+reaches the period-one gait within ``strides`` strides to ``tol`` (max norm
+over the whole state); it fails when a stride ends in a fall, without a heel
+strike (grazing included) or diverges.  States are given in a section plane:
+for the simplest walker ``(theta, thetadot)`` with ``phi = 2 theta`` and
+``phidot = thetadot (1 - cos 2 theta)`` completed (the state just after a
+heel strike, as in Garcia et al. 1998 and Schwab and Wisse 2001); for the
+others the named state columns, the rest taken from the gait's fixed point.
+
+Every point's strides are the compiled, batched stride map
+(:mod:`~symgait.walkers.stridemap`); large sets run in chunks, in-process,
+over local processes or on a Dask cluster (:mod:`symgait.lyapunov.sweep`),
+each finished chunk stored in symgait's cache so that an interrupted run
+resumes; every route gives the same result as the serial one (each point's
+strides do not depend on the others).
+
+Examples
+--------
+>>> r = basin("simplest", grid=3, span=(0.199, 0.201, -0.201, -0.199), strides=60)
+>>> int(r.recoverable.sum()), r.area_fraction, r.status[0]
+(9, 1.0, 'converged')
+>>> int(basin("simplest", points=[[0.5, -0.1]]).strides[0]), basin("simplest", points=[[0.5, -0.1]]).status
+(1, ['fall'])
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from symgait.errors import InputError, require_choice
+
+#: Default section plane of each walker (state columns of a grid).
+SECTION = {"simplest": ("theta", "thetadot"), "compass": ("theta_sdot", "theta_nsdot"),
+           "fivelink": ("th1dot", "th2dot")}
+#: Default span of a grid ``(lo1, hi1, lo2, hi2)`` in the section plane, at the default slope.
+SPAN = {"simplest": (0.1, 0.8, -0.8, -0.1), "compass": (-2.5, -0.5, -3.5, 3.5),
+        "fivelink": (-6.0, 0.0, -3.0, 5.0)}
+#: Outcome of a point, by code: converged to the gait, or how it failed.
+OUTCOMES = ("converged", "fall", "no strike", "diverged", "not converged")
+CONVERGED, NOT_CONVERGED = 0, 4
+#: Points per chunk of a large basin.
+CHUNK = 16384
+#: Largest grid side, number of points and strides per point.
+MAX_GRID, MAX_POINTS, MAX_STRIDES = 3000, 10_000_000, 10_000
+#: Largest total number of strides of one basin (points x strides).
+MAX_WORK = 2e9
+
+
+@dataclass(frozen=True)
+class BasinResult:
+    """A basin of attraction of a walker's period-one gait.
+
+    Attributes
+    ----------
+    model : str
+        The walker.
+    params : dict
+        Its parameters (``gamma`` ...).
+    columns : tuple of str
+        The state columns of ``points`` (the section plane).
+    points : ndarray (P, k)
+        The points, in ``columns``.
+    states : ndarray (P, n)
+        The completed states just after heel strike.
+    recoverable : ndarray (P,) of bool
+        Reached the gait within ``strides_limit`` strides to ``tol``.
+    strides : ndarray (P,) of int
+        Strides to convergence, or to the failure; ``strides_limit`` if neither.
+    outcome : ndarray (P,) of int
+        Index into :data:`OUTCOMES`.
+    state : tuple of str
+        Names of the state components.
+    fixed_point : ndarray (n,)
+        The gait's fixed point (state just after heel strike).
+    strides_limit : int
+        The ``strides`` argument.
+    tol : float
+        Convergence tolerance (max norm).
+    grid : int or None
+        Points per axis of a grid (``None`` for given points).
+    span : tuple or None
+        ``(lo1, hi1, lo2, hi2)`` of a grid.
+    """
+
+    model: str
+    params: dict[str, float]
+    columns: tuple[str, ...]
+    points: np.ndarray
+    states: np.ndarray
+    recoverable: np.ndarray
+    strides: np.ndarray
+    outcome: np.ndarray
+    state: tuple[str, ...]
+    fixed_point: np.ndarray
+    strides_limit: int
+    tol: float
+    grid: int | None = None
+    span: tuple[float, float, float, float] | None = None
+
+    @property
+    def area_fraction(self) -> float | None:
+        """Share of a grid's points that are recoverable (``None`` for given points)."""
+        return float(self.recoverable.mean()) if self.grid is not None else None
+
+    @property
+    def status(self) -> list[str]:
+        """The outcome of each point by name."""
+        return [OUTCOMES[int(c)] for c in self.outcome]
+
+    def as_dict(self) -> dict[str, Any]:
+        """Plain-JSON form (the CLI's ``--json``)."""
+        section = {c: float(self.fixed_point[self.state.index(c)]) for c in self.columns}
+        counts = {name: int(np.sum(self.outcome == k)) for k, name in enumerate(OUTCOMES)}
+        return {
+            "model": self.model,
+            "params": {k: float(v) for k, v in self.params.items()},
+            "columns": list(self.columns),
+            "fixed_point": {k: float(v) for k, v in zip(self.state, self.fixed_point,
+                                                          strict=True)},
+            "fixed_point_section": section,
+            "strides_limit": int(self.strides_limit),
+            "tol": float(self.tol),
+            "grid": self.grid,
+            "span": None if self.span is None else [float(v) for v in self.span],
+            "n_points": int(len(self.recoverable)),
+            "area_fraction": self.area_fraction,
+            "counts": counts,
+            "points": self.points.tolist(),
+            "recoverable": [bool(v) for v in self.recoverable],
+            "strides": [int(v) for v in self.strides],
+            "status": self.status,
+        }
+
+
+def _int(name: str, value: Any, lo: int, hi: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float)) \
+            or not float(value).is_integer():
+        raise InputError(name, value, f"must be an integer in [{lo}, {hi}]")
+    if not lo <= int(value) <= hi:
+        raise InputError(name, value, f"must be an integer in [{lo}, {hi}]")
+    return int(value)
+
+
+def grid_points(span: Sequence[float], grid: int) -> np.ndarray:
+    """``grid x grid`` points covering ``span = (lo1, hi1, lo2, hi2)``, the first axis fastest.
+
+    Examples
+    --------
+    >>> grid_points((0, 1, 0, 2), 2).tolist()
+    [[0.0, 0.0], [1.0, 0.0], [0.0, 2.0], [1.0, 2.0]]
+    """
+    a = np.linspace(span[0], span[1], grid)
+    b = np.linspace(span[2], span[3], grid)
+    A, B = np.meshgrid(a, b)
+    return np.column_stack([A.ravel(), B.ravel()])
+
+
+def _check_span(span: Any) -> tuple[float, float, float, float]:
+    try:
+        vals = tuple(float(v) for v in span)
+    except (TypeError, ValueError):
+        raise InputError("span", span, "must be four numbers lo1, hi1, lo2, hi2") from None
+    if len(vals) != 4 or not all(math.isfinite(v) for v in vals):
+        raise InputError("span", span, "must be four finite numbers lo1, hi1, lo2, hi2")
+    if not (vals[0] < vals[1] and vals[2] < vals[3]):
+        raise InputError("span", span, "must have lower < upper on both axes (lo1 < hi1, "
+                         "lo2 < hi2)")
+    return vals  # type: ignore[return-value]
+
+
+def _check_columns(model: str, columns: Any, state: tuple[str, ...]) -> tuple[str, ...]:
+    cols = tuple(columns)
+    bad = [c for c in cols if c not in state]
+    if not cols or bad or len(set(cols)) != len(cols):
+        raise InputError("columns", list(cols), f"must be distinct state names of {model} "
+                         f"({', '.join(state)})")
+    return cols
+
+
+def _check_points(points: Any, width: int) -> np.ndarray:
+    try:
+        P = np.array(points, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError("points", "...", "must be an array of numbers") from None
+    if P.ndim == 1 and width == 1:
+        P = P[:, None]
+    if P.ndim != 2 or P.shape[1] != width:
+        raise InputError("points", f"array of shape {P.shape}",
+                         f"must have shape (rows, {width}): one value per column")
+    if P.shape[0] < 1 or P.shape[0] > MAX_POINTS:
+        raise InputError("points", f"{P.shape[0]} rows", f"must have 1 to {MAX_POINTS} rows")
+    bad = np.argwhere(~np.isfinite(P))
+    if len(bad):
+        r, c = bad[0]
+        raise InputError("points", f"row {r + 1}, column {c + 1}: {P[r, c]}", "must be finite")
+    return P
+
+
+def read_points(path: Any, model: str, *, argument: str = "points"
+                ) -> tuple[tuple[str, ...], np.ndarray]:
+    """Points of a CSV file whose header names state columns of ``model``.
+
+    Returns ``(columns, array)``.  Every header name must be a state name of
+    the model (a misspelt column is an error, not silently completed from the
+    gait); rows must be complete and finite.
+    """
+    import csv
+    from pathlib import Path
+
+    from symgait.io import read_csv_columns
+    from symgait.walkers.stridemap import model_info
+
+    state = model_info(model).state
+    try:
+        with Path(path).open(newline="") as fh:
+            header = next((r for r in csv.reader(fh) if any(c.strip() for c in r)), [])
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise InputError(argument, str(path), f"must be a readable CSV file ({exc})") from None
+    cols = tuple(h.strip() for h in header)
+    bad = [c for c in cols if c not in state]
+    if not cols or bad or len(set(cols)) != len(cols):
+        raise InputError(argument, str(path), f"must have a header of distinct state names of "
+                         f"{model} ({', '.join(state)}); unknown: {bad}")
+    return cols, read_csv_columns(path, cols, argument=argument)
+
+
+def complete_states(model: str, columns: Sequence[str], points: np.ndarray,
+                    fixed_point: np.ndarray, state: Sequence[str]) -> np.ndarray:
+    """Full states just after heel strike from section points.
+
+    Named columns are taken; for the simplest walker a missing ``phi`` is
+    ``2 theta`` and a missing ``phidot`` is ``thetadot (1 - cos 2 theta)``
+    (the heel-strike surface and the impact map's image); every other missing
+    component is the fixed point's.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = complete_states("simplest", ("theta", "thetadot"), np.array([[0.2, -0.2]]),
+    ...                     np.zeros(4), ("theta", "phi", "thetadot", "phidot"))
+    >>> np.round(x, 5).tolist()
+    [[0.2, 0.4, -0.2, -0.01579]]
+    """
+    X = np.tile(np.asarray(fixed_point, dtype=float), (len(points), 1))
+    idx = {c: state.index(c) for c in columns}
+    for j, c in enumerate(columns):
+        X[:, idx[c]] = points[:, j]
+    if model == "simplest":
+        th, thd = X[:, 0], X[:, 2]
+        if "phi" not in idx:
+            X[:, 1] = 2 * th
+        if "phidot" not in idx:
+            X[:, 3] = thd * (1 - np.cos(2 * th))
+    return X
+
+
+def iterate(model: str, params: dict[str, float] | None, states: np.ndarray,
+            fixed_point: np.ndarray, strides: int, tol: float, *, threads: int | None = None,
+            progress: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Outcome codes and stride counts of each state's stride sequence (see :data:`OUTCOMES`).
+
+    The stride map is applied to all unfinished states at once (one batched
+    compiled call per stride); a state finishes when it is within ``tol`` of
+    ``fixed_point`` (max norm, checked before the first stride too) or a
+    stride fails.
+    """
+    from tqdm.auto import tqdm
+
+    from symgait.walkers.stridemap import parameter_vector, stride_map
+
+    sm = stride_map(model)
+    p = parameter_vector(sm.info, params)
+    X = np.array(states, dtype=float)
+    x_star = np.asarray(fixed_point, dtype=float)
+    outcome = np.full(len(X), NOT_CONVERGED, dtype=np.int8)
+    count = np.full(len(X), strides, dtype=np.int64)
+    close = np.max(np.abs(X - x_star), axis=1) < tol
+    outcome[close], count[close] = CONVERGED, 0
+    active = np.flatnonzero(~close)
+    for k in tqdm(range(1, strides + 1), desc=f"{model} basin", unit="stride",
+                  disable=None if progress else True):
+        if not len(active):
+            break
+        b = sm.strides(X[active], p, threads=threads)
+        failed = ~b.ok
+        outcome[active[failed]], count[active[failed]] = b.status[failed], k
+        X[active] = b.x_next
+        near = b.ok & (np.max(np.abs(b.x_next - x_star), axis=1) < tol)
+        outcome[active[near]], count[active[near]] = CONVERGED, k
+        active = active[~failed & ~near]
+    return outcome, count
+
+
+def basin_chunk(model: str, params: dict[str, float], states: list[list[float]],
+                fixed_point: list[float], strides: int, tol: float, code: str) -> dict:
+    """One chunk of a basin (JSON in and out, for process pools and Dask).
+
+    ``code`` identifies the compiled stride (it only keys stored results).  In the main
+    thread of the main process the batch runs on all CPUs (threads of the compiled
+    call); in a pool's or a cluster's worker on one.
+    """
+    import multiprocessing
+    import threading
+
+    from symgait.walkers.compiled import default_threads
+
+    del code
+    main = (multiprocessing.current_process().name == "MainProcess"
+            and threading.current_thread() is threading.main_thread())
+    outcome, count = iterate(model, params, np.array(states, dtype=float),
+                             np.array(fixed_point, dtype=float), strides, tol,
+                             threads=default_threads() if main else 1)
+    return {"outcome": outcome.tolist(), "strides": count.tolist()}
+
+
+def _code_key(model: str) -> str:
+    from symgait.walkers.stridemap import stride_map
+
+    sm = stride_map(model)
+    if sm.compiled is None:
+        return f"casadi:{model}"
+    from symgait.walkers.compiled import stride_sources
+
+    text = json.dumps(stride_sources(model), sort_keys=True)
+    return "c:" + hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+def _run_chunks(model: str, params: dict[str, float], X: np.ndarray, x_star: np.ndarray,
+                strides: int, tol: float, workers: int | None, scheduler: Any,
+                progress: bool) -> tuple[np.ndarray, np.ndarray]:
+    from symgait.lyapunov.sweep import run_sweep
+    from symgait.symbolic.cache import cache_dir
+
+    code = _code_key(model)
+    cells = [{"model": model, "params": params, "states": X[i:i + CHUNK].tolist(),
+              "fixed_point": x_star.tolist(), "strides": strides, "tol": tol, "code": code}
+             for i in range(0, len(X), CHUNK)]
+    res = run_sweep("symgait.walkers.basin:basin_chunk", cells,
+                    store=cache_dir() / "walkers_basin", workers=workers or 1, scheduler=scheduler,
+                    progress=progress, desc=f"{model} basin chunks")
+    outcome = np.concatenate([np.asarray(r["outcome"], dtype=np.int8) for r in res])
+    count = np.concatenate([np.asarray(r["strides"], dtype=np.int64) for r in res])
+    return outcome, count
+
+
+def basin(
+    model: str,
+    params: dict[str, float] | None = None,
+    *,
+    grid: int | None = None,
+    span: Sequence[float] | None = None,
+    points: Any = None,
+    columns: Sequence[str] | None = None,
+    strides: int = 100,
+    tol: float = 1e-6,
+    workers: int | None = None,
+    scheduler: Any = None,
+    progress: bool = False,
+) -> BasinResult:
+    """The basin of attraction of ``model``'s period-one gait on a grid or at given points.
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    params : dict, optional
+        Walker parameters (e.g. ``{"gamma": 0.009}``); the gait is found by
+        :func:`~symgait.walkers.poincare.find_gait`.
+    grid : int, optional
+        ``grid x grid`` points over ``span`` in the section plane ``columns``
+        (default :data:`SECTION`).  Exactly one of ``grid`` and ``points``.
+    span : sequence of 4 float, optional
+        ``(lo1, hi1, lo2, hi2)`` of the grid (default :data:`SPAN`).
+    points : array (P, len(columns)), optional
+        The points, in ``columns``.
+    columns : sequence of str, optional
+        State columns of the points (default :data:`SECTION`; a grid needs two).
+    strides : int
+        Strides allowed to reach the gait (1 to 10000).
+    tol : float
+        Distance to the fixed point (max norm) that counts as reached, in (0, 1).
+    workers : int, optional
+        Local processes for the chunks of :data:`CHUNK` points of a large
+        basin (default 1: the chunks run in this process, each on all CPUs
+        through the threads of the compiled batch, which is usually the
+        fastest on one machine).
+    scheduler : str or distributed.Client, optional
+        Dask scheduler address: the chunks run on that cluster.
+    progress : bool
+        Progress bars on stderr.
+
+    Returns
+    -------
+    BasinResult
+
+    Raises
+    ------
+    InputError
+        For a bad argument (named), or if the walker has no gait at ``params``.
+    """
+    from symgait.errors import require_positive
+    from symgait.walkers.poincare import find_gait, model_info
+
+    require_choice("model", model, tuple(SECTION))
+    info = model_info(model)
+    cols = _check_columns(model, SECTION[model] if columns is None else columns, info.state)
+    if (grid is None) == (points is None):
+        raise InputError("grid", grid, "give exactly one of grid and points")
+    strides = _int("strides", strides, 1, MAX_STRIDES)
+    tol = require_positive("tol", tol)
+    if not tol < 1:
+        raise InputError("tol", tol, "must be in (0, 1) (a distance to the fixed point)")
+    box = None
+    if grid is not None:
+        grid = _int("grid", grid, 1, MAX_GRID)
+        if len(cols) != 2:
+            raise InputError("columns", list(cols), "must name two state columns for a grid")
+        box = _check_span(SPAN[model] if span is None else span)
+        P = grid_points(box, grid)
+    else:
+        if span is not None:
+            raise InputError("span", span, "applies to a grid only (not to given points)")
+        P = _check_points(points, len(cols))
+    if len(P) * strides > MAX_WORK:
+        raise InputError("strides", strides, f"times {len(P)} points must be at most "
+                         f"{MAX_WORK:.0e} strides (bounded work)")
+    if workers is not None:
+        workers = _int("workers", workers, 1, 1024)
+    gait = find_gait(model, params)
+    X = complete_states(model, cols, P, gait.fixed_point, info.state)
+    if len(X) <= CHUNK and scheduler is None and (workers or 1) == 1:
+        outcome, count = iterate(model, gait.params, X, gait.fixed_point, strides, tol,
+                                 progress=progress)
+    else:
+        outcome, count = _run_chunks(model, gait.params, X, gait.fixed_point, strides, tol,
+                                     workers, scheduler, progress)
+    return BasinResult(model, dict(gait.params), cols, P, X, outcome == CONVERGED, count,
+                       outcome, info.state, gait.fixed_point, strides, tol, grid, box)
