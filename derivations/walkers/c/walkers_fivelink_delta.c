@@ -304,7 +304,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
   casadi_real a36;
   a00=2.0000000000000001e-01;
-  a01=3.4888607999999990e+00;
+  a01=3.4888607999999994e+00;
   a02=arg[0]? arg[0][4] : 0;
   a03=cos(a02);
   a04=casadi_sq(a03);
@@ -314,7 +314,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=casadi_sq(a05);
   a01=(a01*a06);
   a04=(a04+a01);
-  a01=3.2053432499999990e+00;
+  a01=3.2053432499999994e+00;
   a06=arg[0]? arg[0][3] : 0;
   a07=cos(a06);
   a08=(a01*a07);
@@ -558,7 +558,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=casadi_sq(a06);
   a03=(a03*a20);
   a14=(a14+a03);
-  a20=-9.1411199999999984e-02;
+  a20=-9.1411199999999998e-02;
   a18=(a20*a08);
   a15=cos(a23);
   a13=casadi_sq(a15);
@@ -579,16 +579,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=casadi_sq(a02);
   a20=(a20*a26);
   a14=(a14+a20);
-  a20=3.3517439999999992e+00;
-  a26=(a20*a08);
-  a26=(a26*a15);
-  a26=(a26*a07);
-  a14=(a14+a26);
-  a20=(a20*a08);
-  a20=(a20*a23);
-  a20=(a20*a02);
-  a14=(a14+a20);
-  a20=2.6018864999999995e+00;
+  a20=2.6018864999999991e+00;
   a26=(a20*a22);
   a26=(a26*a12);
   a26=(a26*a19);
@@ -597,7 +588,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20*a17);
   a20=(a20*a06);
   a14=(a14+a20);
-  a09=2.9768152499999991e+00;
+  a09=2.9768152499999996e+00;
   a31=(a09*a08);
   a31=(a31*a15);
   a31=(a31*a19);
@@ -612,6 +603,15 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a14=(a14+a33);
   a09=(a09*a22);
   a09=(a09*a17);
+  a09=(a09*a02);
+  a14=(a14+a09);
+  a09=3.3517439999999992e+00;
+  a33=(a09*a08);
+  a33=(a33*a15);
+  a33=(a33*a07);
+  a14=(a14+a33);
+  a09=(a09*a08);
+  a09=(a09*a23);
   a09=(a09*a02);
   a14=(a14+a09);
   a09=(a10*a08);
@@ -646,7 +646,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a10*a11);
   a10=(a10*a02);
   a14=(a14+a10);
-  a10=-3.7492874999999998e-01;
+  a10=-3.7492874999999992e-01;
   a11=(a10*a08);
   a11=(a11*a15);
   a11=(a11*a12);

@@ -43,7 +43,7 @@ static void wk_rhs_jac(const double* x, const double* p, double* xdot, double* j
   const double* arg[2];
   double* res[3];
   long long int iw[1];
-  double w[510];
+  double w[511];
   arg[0] = x;
   arg[1] = p;
   res[0] = xdot;

@@ -34,10 +34,20 @@ def stationary_covariance(J: np.ndarray, G: np.ndarray) -> np.ndarray:
 
 
 def stationary_covariance_batch(J: np.ndarray, G: np.ndarray) -> np.ndarray:
-    """Stacked ``Gamma_0`` by the Kronecker form ``vec(Gamma) = (I - J kron J)^{-1} vec(G)``."""
+    """Stacked ``Gamma_0`` by the Kronecker form ``vec(Gamma) = (I - J kron J)^{-1} vec(G)``.
+
+    Above ``d = 6`` the Kronecker system (``d^2 x d^2``) costs ``O(d^6)``: SciPy's
+    Bartels-Stewart solver per matrix is then used instead (same equation).
+    """
     J = np.asarray(J, float)
     G = np.broadcast_to(np.asarray(G, float), J.shape)
     d = J.shape[-1]
+    if d > 6:
+        from scipy.linalg import solve_discrete_lyapunov
+
+        flat, Gf = J.reshape(-1, d, d), G.reshape(-1, d, d)
+        return np.array([solve_discrete_lyapunov(a, q) for a, q in zip(flat, Gf, strict=True)]
+                        ).reshape(J.shape)
     K = np.einsum("...ij,...kl->...ikjl", J, J).reshape(J.shape[:-2] + (d * d, d * d))
     A = np.eye(d * d) - K
     vecG = G.reshape(G.shape[:-2] + (d * d, 1))

@@ -21,7 +21,8 @@ Examples
 >>> r = basin("simplest", grid=3, span=(0.199, 0.201, -0.201, -0.199), strides=60)
 >>> int(r.recoverable.sum()), r.area_fraction, r.status[0]
 (9, 1.0, 'converged')
->>> int(basin("simplest", points=[[0.5, -0.1]]).strides[0]), basin("simplest", points=[[0.5, -0.1]]).status
+>>> f = basin("simplest", points=[[0.5, -0.1]])
+>>> int(f.strides[0]), f.status
 (1, ['fall'])
 """
 

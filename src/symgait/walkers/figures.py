@@ -142,8 +142,15 @@ def _simplest_guess(gamma: float) -> list[float]:
     return fam.fixed_points[-1].tolist()
 
 
+#: Report: replications of the estimator study and basin grid side (quick, full).
+REPORT_REPS = (200, 500)
+REPORT_GRID = (150, 300)
+#: The passive walkers (a basin figure each in the report).
+PASSIVE = ("simplest", "compass")
+
+
 def report_markdown(outdir: Path, full: bool) -> str:
-    """The walkers' section of the reproduction report (writes two PNGs into ``outdir``)."""
+    """The walkers' section of the reproduction report (writes its PNGs into ``outdir``)."""
     from symgait.walkers.poincare import find_gait
 
     gait_figure(Path(outdir) / "walkers_gait.png")
@@ -157,9 +164,40 @@ def report_markdown(outdir: Path, full: bool) -> str:
         mu = ", ".join(f"{z.real:.6f}{z.imag:+.6f}i" for z in g.multipliers)
         lines.append(f"| {model} | {g.params['gamma']:.6g} | {fp} | {g.period:.6f} | {mu} |")
     lines += ["", "![gait](walkers_gait.png)", "", "![multipliers](walkers_multipliers.png)", ""]
+    lines += basin_section(Path(outdir), REPORT_GRID[full])
     lines += design_table()
-    lines += estimator_tables(reps=200 if full else 40)
+    lines += estimator_tables(reps=REPORT_REPS[full])
     return "\n".join(lines)
+
+
+def basin_section(outdir: Path, grid: int) -> list[str]:
+    """Basins of the passive walkers on ``grid x grid`` states (figures ``walkers_basin_*.png``)."""
+    import time
+
+    from symgait.walkers.basin import basin
+
+    lines = ["### Basins of attraction (`symgait walker basin`)", "",
+             f"States just after heel strike on a {grid} x {grid} grid of the section plane "
+             "(the simplest walker: (theta, thetadot) with phi = 2 theta, phidot = thetadot "
+             "(1 - cos 2 theta), as Schwab and Wisse 2001; the compass gait: the two leg "
+             "rates, the angles from the gait); recoverable = reaches the period-one gait "
+             "within 100 strides to 1e-6 (max norm).  Checked against a SciPy referee "
+             "(`walkers.simplest.basin_scipy_*`).", "",
+             "| model | slope | grid span | states | recoverable | area fraction | falls | "
+             "no strike | wall time (s) |", "|---|---|---|---|---|---|---|---|---|"]
+    figs = []
+    for model in PASSIVE:
+        t0 = time.perf_counter()
+        r = basin(model, grid=grid)
+        dt = time.perf_counter() - t0
+        c = r.as_dict()["counts"]
+        span = ", ".join(f"{v:g}" for v in r.span)
+        lines.append(f"| {model} | {r.params['gamma']:.6g} | {span} | {len(r.recoverable)} | "
+                     f"{int(r.recoverable.sum())} | {r.area_fraction:.5f} | {c['fall']} | "
+                     f"{c['no strike']} | {dt:.2f} |")
+        basin_figure(r, outdir / f"walkers_basin_{model}.png")
+        figs.append(f"![{model} basin](walkers_basin_{model}.png)")
+    return lines + [""] + [f + "\n" for f in figs]
 
 
 def design_table() -> list[str]:
@@ -189,8 +227,6 @@ def design_table() -> list[str]:
 #: "actual" multipliers came from 300 strides).
 STRIDES = {"simplest": (10, 20, 30, 50, 70, 100), "compass": (10, 20, 30, 50, 70, 100),
            "fivelink": (20, 30, 50, 70, 100)}
-#: Share of the replications used for the five-link biped (its strides cost ~10 ms each).
-FIVELINK_REPS = 0.25
 
 
 def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None = None
@@ -199,10 +235,9 @@ def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None 
     from symgait.walkers.truth import DEFAULT_NOISE, bias_table, estimator_bias
 
     strides = STRIDES if strides is None else strides
-    n5 = max(2, int(round(FIVELINK_REPS * reps)))
     noise = ", ".join(f"{DEFAULT_NOISE[m]:g} {m}" for m in WALKERS)
     lines = ["### Estimators against the exact multipliers (seed 000, Tables 7-9)", "",
-             f"{reps} replications ({n5} for the five-link biped) of {max(STRIDES['compass'])} "
+             f"{reps} replications of {max(STRIDES['compass'])} "
              f"noisy strides per walker and distribution (noise SD {noise}, injected after "
              "every heel strike); bias of the mean and of the maximum multiplier modulus.  "
              "The mean modulus includes the exactly-zero multipliers (and the five-link "
@@ -210,7 +245,6 @@ def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None 
              "O(1/sqrt(M)) (see `symgait.walkers.truth`).", ""]
     for model in WALKERS:
         for dist in ("normal", "uniform", "lognormal"):
-            rows = estimator_bias(model, strides[model], dist=dist,
-                                  reps=n5 if model == "fivelink" else reps, seed=100)
+            rows = estimator_bias(model, strides[model], dist=dist, reps=reps, seed=100)
             lines += [bias_table(rows, dist, f"**{model}**"), ""]
     return lines

@@ -174,7 +174,7 @@ def open_loop() -> dict[str, Any]:
     num = dict(zip(d["physical"], PHYSICAL.values(), strict=True))
 
     def tr(exprs: Any) -> Any:
-        exprs = [e.subs(num) for e in exprs]
+        exprs = [e.xreplace(num) for e in exprs]  # structural: 10x faster than subs
         return ca.vertcat(*sympy_to_casadi(exprs, table))
 
     M = ca.reshape(tr(list(d["M"].T)), 5, 5)

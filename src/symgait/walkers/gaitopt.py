@@ -229,8 +229,19 @@ def optimise(max_iter: int = 200, limits: dict[str, float] | None = None,
         ``period``, ``speed_plus``, ``clearance``, ``u_max``, ``w_min``),
         ``mid_hand``, ``mid`` (the columns), ``status`` (IPOPT's return status).
     """
+    import copy
+
+    key = None if limits is None else tuple(sorted(limits.items()))
+    return copy.deepcopy(_optimise(int(max_iter), key, period))
+
+
+@functools.lru_cache(maxsize=8)
+def _optimise(max_iter: int, limits_key: tuple | None, period: float | None) -> dict[str, Any]:
+    """:func:`optimise`, once per process for each argument set (the check and the report
+    ask for the same design)."""
     import casadi as ca
 
+    limits = dict(limits_key) if limits_key is not None else None
     lim = {**LIMITS, **(limits or {})}
     mid0 = np.asarray(_model()["design"]["alpha"][:, 2], float)
     hand = evaluate(mid0)

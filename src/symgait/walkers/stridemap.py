@@ -196,6 +196,20 @@ def failure_message(status: int, t: float, g_peak: float, t_max: float) -> str:
     return ""
 
 
+class _LazyDict(dict):
+    """A dict whose missing ``lazy`` keys are built on first access."""
+
+    def __init__(self, data: dict, lazy: dict[str, Any]) -> None:
+        super().__init__(data)
+        self._lazy = lazy
+
+    def __missing__(self, key: str) -> Any:
+        if key not in self._lazy:
+            raise KeyError(key)
+        self[key] = value = self._lazy[key]()
+        return value
+
+
 class StrideMap:
     """Stride map of one walker (built once per model and backend).
 
@@ -233,22 +247,23 @@ class StrideMap:
     @functools.cached_property
     def casadi(self) -> dict[str, Any]:
         """CasADi functions: the pieces (``rhs``, ``dynamics``, ``guard``, ``guard_dx``,
-        ``delta``, ``impact``) and ``step`` ``(x, h, p) -> x_next``, ``step_sens``
-        ``(x, h, p) -> (x_next, d/dx, d/dh)`` of one Runge-Kutta step."""
-        import casadi as ca
-
+        ``delta``, ``impact``), ``step`` ``(x, h, p) -> x_next`` of one Runge-Kutta step
+        and (built on first use) ``step_sens`` ``(x, h, p) -> (x_next, d/dx, d/dh)``."""
         from symgait.walkers import rk8
         from symgait.walkers.compiled import model_functions
 
         fns = model_functions(self.info.name, self._ds, self._functions)
+        fns["step"] = rk8.casadi_step(fns["rhs"], len(self.info.state), len(self.info.params))
+        return _LazyDict(fns, {"step_sens": self._step_sens})
+
+    def _step_sens(self) -> Any:
+        import casadi as ca
+
         n, n_p = len(self.info.state), len(self.info.params)
-        step = rk8.casadi_step(fns["rhs"], n, n_p)
         x, h, p = ca.MX.sym("x", n), ca.MX.sym("h"), ca.MX.sym("p", n_p)
-        out = step(x, h, p)
-        fns["step"] = step
-        fns["step_sens"] = ca.Function("rk8_step_sens", [x, h, p],
-                                       [out, ca.jacobian(out, x), ca.jacobian(out, h)])
-        return fns
+        out = self.casadi["step"](x, h, p)
+        return ca.Function("rk8_step_sens", [x, h, p],
+                           [out, ca.jacobian(out, x), ca.jacobian(out, h)])
 
     # ----------------------------------------------------------------- batches
     def strides(self, X0: Any, p: Any, *, jacobian: bool = False, flow_jacobian: bool = False,
@@ -283,7 +298,7 @@ class StrideMap:
             if threads is None:
                 from symgait.walkers.compiled import default_threads
 
-                threads = default_threads() if X0.shape[0] >= 256 else 1
+                threads = default_threads() if X0.shape[0] >= 32 else 1
             r = self.compiled(X0, P, self.info.opts, jacobian=jacobian,
                               flow_jacobian=flow_jacobian, threads=threads)
         else:
