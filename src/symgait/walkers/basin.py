@@ -50,6 +50,8 @@ OUTCOMES = ("converged", "fall", "no strike", "diverged", "not converged")
 CONVERGED, NOT_CONVERGED = 0, 4
 #: Points per chunk of a large basin.
 CHUNK = 16384
+#: Above this many points a basin runs in stored chunks (resumable); below it, at once.
+LARGE = 131072
 #: Largest grid side, number of points and strides per point.
 MAX_GRID, MAX_POINTS, MAX_STRIDES = 3000, 10_000_000, 10_000
 #: Largest total number of strides of one basin (points x strides).
@@ -324,29 +326,39 @@ def basin_chunk(model: str, params: dict[str, float], states: list[list[float]],
 
 
 def _code_key(model: str) -> str:
+    """What a stored chunk's result depends on besides its cell: this module's and the stride
+    map's source, and the compiled C (or the virtual machine)."""
+    from symgait.symbolic.cache import source_key
     from symgait.walkers.stridemap import stride_map
 
     sm = stride_map(model)
+    py = source_key(["symgait.walkers.basin", "symgait.walkers.stridemap"])[:20]
     if sm.compiled is None:
-        return f"casadi:{model}"
+        return f"{py}:casadi:{model}"
     from symgait.walkers.compiled import stride_sources
 
     text = json.dumps(stride_sources(model), sort_keys=True)
-    return "c:" + hashlib.sha256(text.encode()).hexdigest()[:20]
+    return f"{py}:c:" + hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+def store_dir() -> Any:
+    """Where finished chunks are kept (``<symgait cache>/walkers_basin``)."""
+    from symgait.symbolic.cache import cache_dir
+
+    return cache_dir() / "walkers_basin"
 
 
 def _run_chunks(model: str, params: dict[str, float], X: np.ndarray, x_star: np.ndarray,
                 strides: int, tol: float, workers: int | None, scheduler: Any,
                 progress: bool) -> tuple[np.ndarray, np.ndarray]:
     from symgait.lyapunov.sweep import run_sweep
-    from symgait.symbolic.cache import cache_dir
 
     code = _code_key(model)
     cells = [{"model": model, "params": params, "states": X[i:i + CHUNK].tolist(),
               "fixed_point": x_star.tolist(), "strides": strides, "tol": tol, "code": code}
              for i in range(0, len(X), CHUNK)]
     res = run_sweep("symgait.walkers.basin:basin_chunk", cells,
-                    store=cache_dir() / "walkers_basin", workers=workers or 1, scheduler=scheduler,
+                    store=store_dir(), workers=workers or 1, scheduler=scheduler,
                     progress=progress, desc=f"{model} basin chunks")
     outcome = np.concatenate([np.asarray(r["outcome"], dtype=np.int8) for r in res])
     count = np.concatenate([np.asarray(r["strides"], dtype=np.int64) for r in res])
@@ -390,10 +402,11 @@ def basin(
     tol : float
         Distance to the fixed point (max norm) that counts as reached, in (0, 1).
     workers : int, optional
-        Local processes for the chunks of :data:`CHUNK` points of a large
-        basin (default 1: the chunks run in this process, each on all CPUs
-        through the threads of the compiled batch, which is usually the
-        fastest on one machine).
+        Local processes for the chunks of :data:`CHUNK` points (default 1:
+        this process, on all CPUs through the threads of the compiled batch,
+        usually the fastest on one machine).  More than :data:`LARGE` points,
+        ``workers > 1`` or a ``scheduler`` run in stored chunks: an
+        interrupted run resumes from the chunks already done.
     scheduler : str or distributed.Client, optional
         Dask scheduler address: the chunks run on that cluster.
     progress : bool
@@ -438,7 +451,7 @@ def basin(
         workers = _int("workers", workers, 1, 1024)
     gait = find_gait(model, params)
     X = complete_states(model, cols, P, gait.fixed_point, info.state)
-    if len(X) <= CHUNK and scheduler is None and (workers or 1) == 1:
+    if len(X) <= LARGE and scheduler is None and (workers or 1) == 1:
         outcome, count = iterate(model, gait.params, X, gait.fixed_point, strides, tol,
                                  progress=progress)
     else:

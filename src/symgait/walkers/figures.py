@@ -122,8 +122,8 @@ def basin_figure(result: Any, path: Path) -> Path:
                         vmin=0, vmax=vmax)
     fig.colorbar(im, ax=ax, label="strides to reach the gait")
     c1, c2 = r.columns[0], r.columns[1]
-    ax.plot(r.fixed_point[r.state.index(c1)], r.fixed_point[r.state.index(c2)], "rx", ms=9,
-            mew=2, label="fixed point")
+    ax.plot(r.fixed_point[r.state.index(c1)], r.fixed_point[r.state.index(c2)], "o", ms=8,
+            mfc="none", mec="r", mew=1.5, label="fixed point")
     ax.set_xlabel(c1)
     ax.set_ylabel(c2)
     frac = "" if r.area_fraction is None else f", area fraction {r.area_fraction:.4f}"
@@ -144,7 +144,7 @@ def _simplest_guess(gamma: float) -> list[float]:
 
 #: Report: replications of the estimator study and basin grid side (quick, full).
 REPORT_REPS = (200, 500)
-REPORT_GRID = (150, 300)
+REPORT_GRID = (200, 500)
 #: The passive walkers (a basin figure each in the report).
 PASSIVE = ("simplest", "compass")
 
@@ -172,8 +172,6 @@ def report_markdown(outdir: Path, full: bool) -> str:
 
 def basin_section(outdir: Path, grid: int) -> list[str]:
     """Basins of the passive walkers on ``grid x grid`` states (figures ``walkers_basin_*.png``)."""
-    import time
-
     from symgait.walkers.basin import basin
 
     lines = ["### Basins of attraction (`symgait walker basin`)", "",
@@ -184,17 +182,15 @@ def basin_section(outdir: Path, grid: int) -> list[str]:
              "within 100 strides to 1e-6 (max norm).  Checked against a SciPy referee "
              "(`walkers.simplest.basin_scipy_*`).", "",
              "| model | slope | grid span | states | recoverable | area fraction | falls | "
-             "no strike | wall time (s) |", "|---|---|---|---|---|---|---|---|---|"]
+             "no strike |", "|---|---|---|---|---|---|---|---|"]
     figs = []
     for model in PASSIVE:
-        t0 = time.perf_counter()
         r = basin(model, grid=grid)
-        dt = time.perf_counter() - t0
         c = r.as_dict()["counts"]
         span = ", ".join(f"{v:g}" for v in r.span)
         lines.append(f"| {model} | {r.params['gamma']:.6g} | {span} | {len(r.recoverable)} | "
                      f"{int(r.recoverable.sum())} | {r.area_fraction:.5f} | {c['fall']} | "
-                     f"{c['no strike']} | {dt:.2f} |")
+                     f"{c['no strike']} |")
         basin_figure(r, outdir / f"walkers_basin_{model}.png")
         figs.append(f"![{model} basin](walkers_basin_{model}.png)")
     return lines + [""] + [f + "\n" for f in figs]
