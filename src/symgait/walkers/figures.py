@@ -145,8 +145,11 @@ def _simplest_guess(gamma: float) -> list[float]:
 #: Report: replications of the estimator study and basin grid side (quick, full).
 REPORT_REPS = (200, 500)
 REPORT_GRID = (200, 500)
-#: The passive walkers (a basin figure each in the report).
+#: The passive walkers (a basin figure each in the report) and the report's grid spans
+#: (the simplest walker's basin is a thin strip: its part around the gait, as Schwab and
+#: Wisse show it; the whole strip is in the default span of ``symgait walker basin``).
 PASSIVE = ("simplest", "compass")
+REPORT_SPAN = {"simplest": (0.15, 0.35, -0.35, -0.15), "compass": None}
 
 
 def report_markdown(outdir: Path, full: bool) -> str:
@@ -185,7 +188,7 @@ def basin_section(outdir: Path, grid: int) -> list[str]:
              "no strike |", "|---|---|---|---|---|---|---|---|"]
     figs = []
     for model in PASSIVE:
-        r = basin(model, grid=grid)
+        r = basin(model, grid=grid, span=REPORT_SPAN[model])
         c = r.as_dict()["counts"]
         span = ", ".join(f"{v:g}" for v in r.span)
         lines.append(f"| {model} | {r.params['gamma']:.6g} | {span} | {len(r.recoverable)} | "
