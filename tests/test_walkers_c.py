@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
 
 
 def _cc() -> str:
-    from symgait.codegen.batch import compiler
+    from symgait.codegen.build import compiler
 
     cc = compiler()
     if cc is None:

@@ -23,7 +23,7 @@ status per row.  The generated files are
     the tableau, the calls above and the driver: ``walkers_<m>_strides(...)``.
 
 They are also written to ``derivations/walkers/c/`` (with the driver) and
-compiled by :func:`symgait.codegen.batch.compile_shared` (once, cached).
+compiled and loaded by :func:`symgait.codegen.build.load_ctypes` (once, cached).
 
 Examples
 --------
@@ -252,13 +252,13 @@ class CompiledStride:
     """
 
     def __init__(self, model: str) -> None:
-        from symgait.codegen.batch import compile_shared
+        from symgait.codegen.build import load_ctypes
 
         self.model = model
         files = stride_sources(model)
         self.n = int(files[f"walkers_{model}_stride.c"].split("#define WK_N ")[1].split()[0])
         self.n_p = int(files[f"walkers_{model}_stride.c"].split("#define WK_NP ")[1].split()[0])
-        lib = ctypes.CDLL(str(compile_shared(files, f"walkers_{model}_stride")))
+        lib = load_ctypes(files, f"walkers_{model}_stride")
         fn = getattr(lib, f"walkers_{model}_strides")
         ptr = ctypes.c_void_p
         fn.restype = ctypes.c_int

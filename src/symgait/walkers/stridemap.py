@@ -236,7 +236,7 @@ class StrideMap:
         self._ds, self._functions = ds, functions
         self.compiled = None
         if functions is None and backend != "casadi":
-            from symgait.codegen.batch import compiler
+            from symgait.codegen.build import compiler
 
             if backend == "c" or compiler() is not None:
                 from symgait.walkers.compiled import compiled_stride
