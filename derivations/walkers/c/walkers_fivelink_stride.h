@@ -14,6 +14,9 @@ extern "C" {
 int walkers_fivelink_strides(long long R, const double* x0, const double* p, long long p_stride,
     const double* opts, double* x_next, double* T, int* status, double* jac,
     double* flow_jac, double* x_minus, double* info);
+/* K steps of length h[r] from each row, no events: states and guards after each */
+int walkers_fivelink_flow(long long R, const double* x0, const double* p, long long p_stride,
+    const double* h, long long K, double* xs, double* gs);
 #ifdef __cplusplus
 }
 #endif

@@ -10,6 +10,7 @@
 #define WK_N 4
 #define WK_NP 1
 #define WK_STRIDES walkers_simplest_strides
+#define WK_FLOW walkers_simplest_flow
 #define WK_STAGES 12
 /* Dormand-Prince RK8(7)13M, 8th-order weights (Hairer's DOP853 coefficients) */
 static const double wk_a[WK_STAGES][WK_STAGES] = {

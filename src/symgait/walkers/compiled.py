@@ -175,6 +175,7 @@ def glue_c(model: str, fns: dict[str, Any], info: Any) -> dict[str, str]:
     c = (f"/* symgait: {model} walker: one compiled stride, batched (see {DRIVER}). */\n"
          f'#include "{pre}_stride.h"\n{heads}\n'
          f"#define WK_N {n}\n#define WK_NP {n_p}\n#define WK_STRIDES {pre}_strides\n"
+         f"#define WK_FLOW {pre}_flow\n"
          + rk8.c_tableau() + "\n" + "\n\n".join(wrappers) + "\n\n" f'#include "{DRIVER}"\n')
     h = (f"/* symgait: {model} walker: one compiled stride (event location, impact,\n"
          f" * optional exact Jacobian), batched over rows; see {DRIVER}. */\n"
@@ -189,6 +190,9 @@ def glue_c(model: str, fns: dict[str, Any], info: Any) -> dict[str, str]:
          f"int {pre}_strides(long long R, const double* x0, const double* p, long long p_stride,\n"
          "    const double* opts, double* x_next, double* T, int* status, double* jac,\n"
          "    double* flow_jac, double* x_minus, double* info);\n"
+         "/* K steps of length h[r] from each row, no events: states and guards after each */\n"
+         f"int {pre}_flow(long long R, const double* x0, const double* p, long long p_stride,\n"
+         "    const double* h, long long K, double* xs, double* gs);\n"
          "#ifdef __cplusplus\n}\n#endif\n#endif\n")
     return {f"{pre}_stride.c": c, f"{pre}_stride.h": h}
 
@@ -264,7 +268,24 @@ class CompiledStride:
         fn.restype = ctypes.c_int
         fn.argtypes = [ctypes.c_longlong, ptr, ptr, ctypes.c_longlong, ptr, ptr, ptr, ptr, ptr,
                        ptr, ptr, ptr]
-        self._lib, self._fn = lib, fn
+        flow = getattr(lib, f"walkers_{model}_flow")
+        flow.restype = ctypes.c_int
+        flow.argtypes = [ctypes.c_longlong, ptr, ptr, ctypes.c_longlong, ptr, ctypes.c_longlong,
+                         ptr, ptr]
+        self._lib, self._fn, self._flow = lib, fn, flow
+
+    def flow(self, X0: np.ndarray, P: np.ndarray, h: np.ndarray, K: int
+             ) -> tuple[np.ndarray, np.ndarray]:
+        """``K`` steps of length ``h[r]`` from each row: states ``(R, K, n)``, guards
+        ``(R, K, 3)`` after each step."""
+        X0 = np.ascontiguousarray(X0, dtype=np.float64)
+        R, n = X0.shape
+        P = np.ascontiguousarray(P, dtype=np.float64)
+        H = np.ascontiguousarray(np.broadcast_to(np.asarray(h, dtype=np.float64), (R,)))
+        xs, gs = np.empty((R, K, n)), np.empty((R, K, 3))
+        self._flow(R, X0.ctypes.data, P.ctypes.data, 0 if P.ndim == 1 else self.n_p,
+                   H.ctypes.data, K, xs.ctypes.data, gs.ctypes.data)
+        return xs, gs
 
     def __call__(self, X0: np.ndarray, P: np.ndarray, opts: tuple[float, float, float], *,
                  jacobian: bool = False, flow_jacobian: bool = False, threads: int = 1

@@ -35,8 +35,9 @@ Two integrators:
     ``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-10) with dense
     output and event location on the guard: independent of the compiled map.
 ``"compiled"`` (:func:`record_batch`, many recordings at once)
-    the walkers' compiled RK4 pass (64 steps per step of the walker, all
-    recordings in one call), cubic Hermite interpolation between its nodes,
+    the walkers' compiled Runge-Kutta pass (64 steps of the 8th-order formula
+    per step of the walker, :meth:`~symgait.walkers.stridemap.StrideMap.flow`,
+    all recordings in one call), cubic Hermite interpolation between its nodes,
     the heel strike located on the interpolant (Illinois iteration on the
     compiled guard).
 
@@ -58,7 +59,7 @@ from symgait.errors import InputError, require_nonnegative, require_positive
 
 #: Walkers that can be recorded (their leg relabelling is a linear involution).
 RECORD_MODELS = ("simplest", "compass")
-#: Nodes of the compiled pass per step of the walker (the coarse C function's block).
+#: Nodes of the compiled pass per step of the walker.
 NODES = 64
 
 
@@ -138,8 +139,7 @@ class _Walker:
                      True: 1.0 if self.interleg_raw(self.phys(xm, 1))[0] > 0 else -1.0}
 
     def _pre_impact(self, x0: np.ndarray) -> np.ndarray:
-        _, _, xe = self.sm.fn["event"](x0, self.gait.period, self.p)
-        return np.asarray(xe).ravel()
+        return self.sm.strides(np.asarray(x0, dtype=float)[None, :], self.p).x_minus[0]
 
     def f(self, X: np.ndarray) -> np.ndarray:
         """Field at the rows of ``X``."""
@@ -191,10 +191,9 @@ def _compiled_step(w: _Walker, x: np.ndarray, T_guess: np.ndarray) -> tuple[Any,
     """One walker step for all rows of ``x``: nodes, node fields, node spacing, event time."""
     R, n = x.shape
     h = 1.2 * T_guess / NODES
-    xs, gs = w.sm.fn["coarse"](x.T, h[None, :], w.p)
-    nodes = np.concatenate([x[:, None, :], np.asarray(xs).reshape(n, R, NODES).transpose(1, 2, 0)],
-                           axis=1)                                    # (R, 65, n)
-    g = np.asarray(gs).reshape(3, R, NODES)
+    xs, gs = w.sm.flow(x, w.p, h, NODES)                              # (R, 64, n), (R, 64, 3)
+    nodes = np.concatenate([x[:, None, :], xs], axis=1)               # (R, 65, n)
+    g = gs.transpose(2, 0, 1)                                         # (3, R, 64)
     g0 = w.guard(x)[:, 0]
     gk = np.concatenate([g0[:, None], g[0]], axis=1)                  # (R, 65)
     tk = h[:, None] * np.arange(NODES + 1)[None, :]

@@ -329,6 +329,24 @@ class StrideMap:
         """Heel-strike time from ``x0``; :class:`GaitFailure` on a fall or no strike."""
         return self.step_only(x0, p)[1]
 
+    def flow(self, X0: Any, p: Any, h: Any, K: int) -> tuple[np.ndarray, np.ndarray]:
+        """``K`` Runge-Kutta steps of length ``h`` (scalar or one per row) from each row of
+        ``X0`` without events: states ``(R, K, n)`` and guards ``(R, K, 3)`` after each step
+        (the nodes of a continuous recording, :mod:`symgait.walkers.record`)."""
+        X0 = np.atleast_2d(np.asarray(X0, dtype=float))
+        P = np.asarray(p, dtype=float)
+        H = np.broadcast_to(np.asarray(h, dtype=float), (X0.shape[0],))
+        if self.compiled is not None:
+            return self.compiled.flow(X0, P, H, int(K))
+        xs = np.empty((X0.shape[0], int(K), X0.shape[1]))
+        gs = np.empty((X0.shape[0], int(K), 3))
+        for r, x in enumerate(X0):
+            pr = P if P.ndim == 1 else P[r]
+            for k in range(int(K)):
+                x = self._eval("step", x, H[r], pr)
+                xs[r, k], gs[r, k] = x, self._eval("guard", x, pr)
+        return xs, gs
+
     def trajectory(self, x0: Any, p: Any, T: float, n: int = 200
                    ) -> tuple[np.ndarray, np.ndarray]:
         """Times and states of one stride of duration ``T`` (``n`` equal Runge-Kutta steps)."""

@@ -51,6 +51,12 @@
  *   event-time correction), x_minus[R * WK_N] (state before impact),
  *   info[R * 2] (g_peak, strike rate g_x f at x-).  Returns 0 (a row's failure is
  *   its status), 1 if opts are invalid.
+ *
+ *   int WK_FLOW(long long R, const double* x0, const double* p, long long p_stride,
+ *               const double* h, long long K, double* xs, double* gs);
+ *
+ *   K steps of length h[r] from each row (no events): xs[(r * K + k) * WK_N + i] is the
+ *   state after step k + 1, gs[(r * K + k) * 3 + j] the guard there.  Returns 0.
  */
 #include <math.h>
 #include <string.h>
@@ -336,6 +342,24 @@ int WK_STRIDES(long long R, const double* x0, const double* p, long long p_strid
     status[r] = wk_stride(x0 + r * WK_N, p + r * p_stride, h, t_min, t_max, x_next + r * WK_N,
                           T + r, jac ? jac + r * nn : 0, flow_jac ? flow_jac + r * nn : 0,
                           x_minus ? x_minus + r * WK_N : 0, info ? info + 2 * r : 0);
+  }
+  return 0;
+}
+
+int WK_FLOW(long long R, const double* x0, const double* p, long long p_stride,
+            const double* h, long long K, double* xs, double* gs) {
+  long long r, k;
+  for (r = 0; r < R; ++r) {
+    const double* pr = p + r * p_stride;
+    double x[WK_N], f[WK_N];
+    memcpy(x, x0 + r * WK_N, sizeof x);
+    for (k = 0; k < K; ++k) {
+      double* out = xs + (r * K + k) * WK_N;
+      wk_rhs(x, pr, f);
+      wk_step(x, f, h[r], pr, out);
+      wk_guard(out, pr, gs + (r * K + k) * 3);
+      memcpy(x, out, sizeof x);
+    }
   }
   return 0;
 }
