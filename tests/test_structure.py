@@ -36,22 +36,17 @@ PUBLIC = [
 ]
 
 #: Packages not yet brought into the documented shape (issue 12); emptied as they are.
-NOT_YET = {"symgait.walking", "symgait.floquet", "symgait.lyapunov", "symgait.walkers",
+NOT_YET = {"symgait.walking", "symgait.floquet", "symgait.lyapunov",
            "symgait.standing", "symgait.gait"}
 
 #: Import cycles that exist today (issue 12 removes them); the test fails on any other.
 KNOWN_CYCLES: set[frozenset[str]] = {
-    frozenset({"symgait.walkers.continuation", "symgait.walkers.poincare"}),
-    frozenset({"symgait.walkers.checks", "symgait.walkers.checks_fivelink"}),
     frozenset({"symgait.lyapunov.figures", "symgait.lyapunov.model"}),
 }
 
 #: Private names imported across modules today (issue 12 removes them).
 KNOWN_PRIVATE = {
     "symgait.floquet.checks: from symgait.floquet.estimators import _cluster_adjust",
-    "symgait.walkers.gaitopt: from symgait.walkers.poincare import _newton",
-    "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _complex_step_jac",
-    "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _jacobian_checks",
     "symgait.lyapunov.checks: from symgait.lyapunov.controller import _indicator_gradient",
 }
 
@@ -249,7 +244,7 @@ KNOWN_LONG = {
     "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
     "symgait.lyapunov.timeseries.local_jacobians", "symgait.lyapunov.timeseries.series_spectrum",
     "symgait.standing.derive.derive", "symgait.standing.printed.printed_forms",
-    "symgait.walkers.poincare.__init__", "symgait.walking.derive.derive",
+"symgait.walking.derive.derive",
     "symgait.walking.errata.text_errata", "symgait.walking.printed.printed",
 }
 

@@ -225,3 +225,47 @@ def test_stride_batch_fall_is_reported_like_sequential():
 
     with pytest.raises(GaitFailure, match="stride"):
         stride_batch("simplest", 2, 60, 0.05, "normal", seed=0)
+
+
+@pytest.mark.parametrize("argv,flag", [
+    (["walker", "strides", "--model", "compass", "--n", "10", "--noise", "1e-4", "--seed", "-1",
+      "--out", "s.csv"], "--seed"),
+    (["walker", "continue", "--model", "compass", "--gamma-min", "0.02", "--gamma-max", "0.01"],
+     "--gamma-max"),
+    (["walker", "strides", "--model", "compass", "--n", "1", "--noise", "1e-4", "--out",
+      "s.csv"], "--n"),
+    (["walker", "strides", "--model", "compass", "--n", "10", "--noise", "1e-4", "--out",
+      "missing/s.csv"], "--out"),
+])
+def test_cli_bad_input_names_the_flag(argv, flag, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and flag in err[0]
+    assert not (tmp_path / "s.csv").exists()
+
+
+def test_cli_continue_reverse_follows_downwards(capsys):
+    assert main(["walker", "continue", "--model", "compass", "--gamma-min", "0.04",
+                 "--gamma-max", "0.05", "--steps", "3", "--reverse", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert [r["gamma"] for r in d["family"]] == pytest.approx([0.05, 0.045, 0.04])
+
+
+def test_strides_interrupted_writes_nothing(tmp_path):
+    """SIGINT during a long ``walker strides``: exit 130, one line, no output file."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "big.csv"
+    code = ("import signal; signal.signal(signal.SIGINT, signal.default_int_handler); "
+            "from symgait.cli import main; raise SystemExit(main())")
+    p = subprocess.Popen([sys.executable, "-c", code, "walker", "strides", "--model", "compass",
+                          "--n", "5000000", "--noise", "1e-4", "--out", str(out), "--quiet"],
+                         stderr=subprocess.PIPE, text=True)
+    time.sleep(4)
+    p.send_signal(signal.SIGINT)
+    assert p.wait(timeout=60) == 130
+    assert "interrupted" in p.stderr.read() and not out.exists()

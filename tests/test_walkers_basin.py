@@ -31,7 +31,7 @@ OUTCOMES = {
 
 
 def _full(model, X):
-    from symgait.walkers.basin import complete_states
+    from symgait.walkers.basins import complete_states
 
     if model != "simplest":
         return np.asarray(X, float)
@@ -117,7 +117,7 @@ def test_batched_jacobian_is_the_derivative_of_the_batched_map(model):
 
 # ------------------------------------------------------------------------------ basins
 def test_basin_definitions():
-    from symgait.walkers.basin import basin
+    from symgait.walkers.basins import basin
 
     g = find_gait("simplest")
     r = basin("simplest", points=[[g.fixed_point[0], g.fixed_point[2]], [0.5, -0.1]],
@@ -140,7 +140,7 @@ def test_basin_definitions():
 def test_basin_in_chunks_processes_and_dask_equals_serial(tmp_path, monkeypatch):
     import distributed
 
-    from symgait.walkers import basin as B
+    from symgait.walkers import basins as B
 
     monkeypatch.setattr(B, "store_dir", lambda: tmp_path / "store")
     monkeypatch.setattr(B, "CHUNK", 30)
@@ -190,7 +190,7 @@ def test_boundary_excuse_finds_a_nearby_other_label():
 
 
 def test_basin_library_errors_name_the_parameter():
-    from symgait.walkers.basin import basin
+    from symgait.walkers.basins import basin
 
     for kw, arg in [({"grid": 0}, "grid"), ({"grid": 5, "strides": 0}, "strides"),
                     ({"grid": 5, "span": (0.3, 0.2, 0.0, 1.0)}, "span"),

@@ -3,7 +3,7 @@
 Ours: :meth:`symgait.walkers.stridemap.StrideMap.strides` (C from end to end:
 Runge-Kutta steps, event location, impact, forward-mode Jacobian), one batched
 call on the same rows as the baseline, one thread (the basin: the library's
-:func:`symgait.walkers.basin.basin`, as a user runs it).  Baseline: what a user
+:func:`symgait.walkers.basins.basin`, as a user runs it).  Baseline: what a user
 would write: ``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-10) with
 event location (heel strike and fall) on a NumPy right-hand side, one state
 after the other (:class:`symgait.walkers.referees.ScipyStride`; the five-link
@@ -81,7 +81,7 @@ def _stride_rows(model: str, reps: int) -> list[dict]:
 
 
 def _basin_row(quick: bool, reps: int) -> dict:
-    from symgait.walkers.basin import basin
+    from symgait.walkers.basins import basin
     from symgait.walkers.referees import basin_referee
 
     r = basin("simplest", grid=100)

@@ -111,7 +111,7 @@ def saltation_jacobian(sm: Any, x0: np.ndarray, p: np.ndarray) -> np.ndarray:
     return D @ S @ Phi
 
 
-def _jacobian_checks(model: str, params: dict | None) -> list[CheckResult]:
+def jacobian_checks(model: str, params: dict | None) -> list[CheckResult]:
     from symgait.walkers.poincare import find_gait, parameter_vector, stride_map
 
     g = find_gait(model, params)
@@ -154,13 +154,13 @@ def _jacobian_checks(model: str, params: dict | None) -> list[CheckResult]:
 @check(MODEL)
 def simplest_jacobian() -> list[CheckResult]:
     """Simplest walker: AD Jacobian vs differences, saltation, perturbation decay."""
-    return _jacobian_checks("simplest", {"gamma": 0.009})
+    return jacobian_checks("simplest", {"gamma": 0.009})
 
 
 @check(MODEL)
 def compass_jacobian() -> list[CheckResult]:
     """Compass gait: AD Jacobian vs differences, saltation, perturbation decay."""
-    return _jacobian_checks("compass", None)
+    return jacobian_checks("compass", None)
 
 
 @check(MODEL)

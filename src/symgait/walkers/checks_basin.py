@@ -31,7 +31,7 @@ MODEL = "walkers"
 
 def _labels(model: str, params: dict, columns: tuple[str, ...], points: np.ndarray,
             strides: int, tol: float) -> np.ndarray:
-    from symgait.walkers.basin import basin
+    from symgait.walkers.basins import basin
 
     return basin(model, params, points=points, columns=columns, strides=strides,
                  tol=tol).outcome.astype(int)
@@ -72,7 +72,7 @@ def basin_agreement(model: str, points: Any, *, columns: tuple[str, ...] | None 
     agreeing converged points with the same stride count), ``outcomes`` (our
     counts per outcome) and the first few unexcused points.
     """
-    from symgait.walkers.basin import OUTCOMES, SECTION, basin
+    from symgait.walkers.basins import OUTCOMES, SECTION, basin
     from symgait.walkers.referees import basin_referee
 
     cols = SECTION[model] if columns is None else tuple(columns)
@@ -102,7 +102,7 @@ def random_states(model: str, n: int, seed: int, near: float = 0.5,
     """``n`` random section points: a share ``near`` near the basin (uniform within three
     cells of the recoverable cells of a 100 x 100 grid, where its boundaries are), the rest
     uniform over the default span."""
-    from symgait.walkers.basin import SPAN, basin
+    from symgait.walkers.basins import SPAN, basin
 
     rng = np.random.default_rng(seed)
     lo1, hi1, lo2, hi2 = SPAN[model]

@@ -5,7 +5,7 @@ hand-typed geometry (floating stance foot, numeric mass matrix); the fixed
 point and multipliers against SciPy DOP853 with event location, ``fsolve``
 and central differences; the AD Jacobian against central differences of the
 compiled map and the saltation formula, and a perturbation's decay
-(:func:`symgait.walkers.checks._jacobian_checks`); the fixed point against
+(:func:`symgait.walkers.checks.jacobian_checks`); the fixed point against
 the impact-invariant posture of the virtual constraints (HZD theory: the
 periodic orbit lies on the zero dynamics surface).
 """
@@ -122,9 +122,9 @@ def fivelink_scipy_referee() -> list[CheckResult]:
 @check(MODEL)
 def fivelink_jacobian() -> list[CheckResult]:
     """AD Jacobian vs central differences and the saltation formula; perturbation decay."""
-    from symgait.walkers.checks import _jacobian_checks
+    from symgait.walkers.checks import jacobian_checks
 
-    return _jacobian_checks("fivelink", None)
+    return jacobian_checks("fivelink", None)
 
 
 @check(MODEL)

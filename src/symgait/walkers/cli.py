@@ -1,12 +1,14 @@
-"""``symgait walker ...``: fixed points and multipliers, stride data, continuation, C code.
+"""``symgait walker ...``: gaits and multipliers, stride data, continuation, design, basins, C.
 
+A thin layer: parse, call the library, print.  Every option's ``dest`` is
+the library parameter it feeds, so the library's errors name the flag.
 Heavy modules are imported inside the command functions only.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+from pathlib import Path
 from typing import Any
 
 from symgait.errors import InputError
@@ -14,27 +16,42 @@ from symgait.errors import InputError
 _MODELS = ("simplest", "compass", "fivelink")
 
 
-def _guess(text: str | None) -> list[float] | None:
+def _numbers(text: str | None, argument: str, what: str) -> list[float] | None:
     if text is None:
         return None
     try:
-        vals = [float(v) for v in text.replace(",", " ").split()]
+        return [float(v) for v in text.replace(",", " ").split()]
     except ValueError:
-        raise InputError("--guess", text, "must be comma-separated numbers") from None
-    return vals
+        raise InputError(argument, text, f"must be {what}") from None
 
 
 def _params(args: argparse.Namespace) -> dict[str, float]:
     return {} if args.gamma is None else {"gamma": args.gamma}
 
 
+def _file_out(path: str, suffix: str | None = None) -> Path:
+    """Refuse an output file that cannot be written, before any work (``--out``)."""
+    out = Path(path)
+    if (suffix and out.suffix.lower() != suffix) or out.is_dir():
+        raise InputError("out", path, f"must be a file name{f' (FILE{suffix})' if suffix else ''}")
+    if not out.parent.is_dir():
+        raise InputError("out", path, f"is in a directory that does not exist ({out.parent})")
+    return out
+
+
+def _print_json(obj: Any) -> None:
+    from symgait.results import dumps
+
+    print(dumps(obj, indent=1))
+
+
 def cmd_floquet(args: argparse.Namespace) -> int:
     from symgait.walkers.poincare import find_gait
 
-    gait = find_gait(args.model, _params(args), _guess(args.guess))
+    gait = find_gait(args.model, _params(args), _numbers(args.guess, "guess", "numbers"))
     d = gait.as_dict()
     if args.json:
-        print(json.dumps(d, indent=1))
+        _print_json(d)
         return 0
     print(f"{args.model} walker, " + ", ".join(f"{k} = {v:.6g}" for k, v in d["params"].items()))
     print("fixed point (just after heel strike):")
@@ -49,13 +66,15 @@ def cmd_floquet(args: argparse.Namespace) -> int:
 
 
 def cmd_strides(args: argparse.Namespace) -> int:
-    from symgait.io import atomic_write_text
+    from symgait.io import write_text
     from symgait.walkers.strides import stride_data, strides_csv
 
+    _file_out(args.out)
     data, gait = stride_data(args.model, args.n, args.noise, args.dist,
-                             params=_params(args), guess=_guess(args.guess), seed=args.seed,
+                             params=_params(args),
+                             guess=_numbers(args.guess, "guess", "numbers"), seed=args.seed,
                              progress=not args.quiet)
-    atomic_write_text(args.out, strides_csv(data, gait.state))
+    write_text(args.out, strides_csv(data, gait.state), argument="out")
     mods = ", ".join(f"{abs(z):.6f}" for z in gait.multipliers)
     print(f"wrote {len(data)} strides to {args.out} (exact |multipliers|: {mods})")
     return 0
@@ -64,20 +83,26 @@ def cmd_strides(args: argparse.Namespace) -> int:
 def cmd_continue(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from symgait.errors import require_positive
+    from symgait.errors import require_finite, require_int
     from symgait.walkers.continuation import continue_gait
 
-    n = int(require_positive("--steps", args.steps))
-    fam = continue_gait(args.model,
-                        np.linspace(args.gamma_min, args.gamma_max, n),
-                        _guess(args.guess), progress=not args.quiet and not args.json)
+    lo = require_finite("gamma_min", args.gamma_min)
+    hi = require_finite("gamma_max", args.gamma_max)
+    if not lo < hi:
+        raise InputError("gamma_max", hi, f"must be greater than --gamma-min = {lo:g} (give "
+                         "--reverse to follow the gait from --gamma-max down)")
+    n = require_int("steps", args.steps, 2, 100_000)
+    grid = np.linspace(lo, hi, n)
+    fam = continue_gait(args.model, grid[::-1] if args.reverse else grid,
+                        _numbers(args.guess, "guess", "numbers"),
+                        progress=not args.quiet and not args.json)
     rows = [{"gamma": g, "fixed_point": x.tolist(), "period": T,
              "multipliers": [{"re": float(z.real), "im": float(z.imag), "abs": float(abs(z))}
                              for z in m], "stable": bool(np.max(np.abs(m)) < 1)}
             for g, x, T, m in zip(fam.gamma, fam.fixed_points, fam.periods, fam.multipliers,
                                   strict=True)]
     if args.json:
-        print(json.dumps({"family": rows, "stopped": fam.stopped}, indent=1))
+        _print_json({"family": rows, "stopped": fam.stopped})
     else:
         for r in rows:
             print(f"gamma = {r['gamma']:.6f}  period = {r['period']:.6f}  max|lambda| = "
@@ -93,69 +118,42 @@ def cmd_design(args: argparse.Namespace) -> int:
 
     from symgait.walkers.gaitopt import full_order_gait, optimise
 
-    if args.max_iter < 0:
-        raise InputError("--max-iter", args.max_iter, "must be an integer >= 0")
     r = optimise(args.max_iter, period=0.0 if args.free_speed else None)
-    gait, cmp = full_order_gait(r["mid"])
-    out = {"status": r["status"], "mid_stride_column_hand": r["mid_hand"].tolist(),
-           "mid_stride_column": r["mid"].tolist(), "hand": r["hand"], "optimal": r["optimal"],
+    gait, cmp = full_order_gait(r.mid)
+    out = {"status": r.status, "mid_stride_column_hand": r.mid_hand.tolist(),
+           "mid_stride_column": r.mid.tolist(), "hand": r.hand, "optimal": r.optimal,
            "full_order": cmp["full"], "gait": gait.as_dict()}
     if args.json:
-        print(json.dumps(out, indent=1, default=float))
+        _print_json(out)
         return 0
-    print(f"IPOPT: {r['status']}  (mid-stride Bezier column of th2..th5)")
-    print(f"  hand     {np.round(r['mid_hand'], 6).tolist()}")
-    print(f"  optimal  {np.round(r['mid'], 6).tolist()}")
+    print(f"IPOPT: {r.status}  (mid-stride Bezier column of th2..th5)")
+    print(f"  hand     {np.round(r.mid_hand, 6).tolist()}")
+    print(f"  optimal  {np.round(r.mid, 6).tolist()}")
     for key, unit in (("cost", "(N m)^2 s/m"), ("u_max", "N m"), ("period", "s"),
                       ("clearance", "m"), ("multiplier", "")):
-        print(f"  {key:<10s} hand {r['hand'][key]:12.6g}   optimal {r['optimal'][key]:12.6g}"
+        print(f"  {key:<10s} hand {r.hand[key]:12.6g}   optimal {r.optimal[key]:12.6g}"
               f"   full-order {cmp['full'].get(key, float('nan')):12.6g} {unit}")
     return 0
 
 
-#: Library parameter -> flag of ``walker basin`` (errors name the flag).
-_BASIN_FLAGS = {"grid": "--grid", "span": "--span", "points": "--points", "strides": "--strides",
-                "tol": "--tol", "columns": "--points", "gamma": "--gamma",
-                "scheduler": "--scheduler"}
-
-
-def _span(text: str | None) -> list[float] | None:
-    if text is None:
-        return None
-    try:
-        return [float(v) for v in text.replace(",", " ").split()]
-    except ValueError:
-        raise InputError("--span", text, "must be four numbers lo1,hi1,lo2,hi2") from None
-
-
 def cmd_basin(args: argparse.Namespace) -> int:
-    from pathlib import Path
-
-    from symgait.walkers.basin import basin, read_points
+    from symgait.walkers.basins import basin, read_points
     from symgait.walkers.figures import basin_figure
 
     if args.out is not None:
-        out = Path(args.out)
-        if out.suffix.lower() != ".png" or out.is_dir():
-            raise InputError("--out", args.out, "must be a PNG file name (FILE.png)")
-    if (args.grid is None) == (args.points is None):
-        raise InputError("--grid", args.grid, "give exactly one of --grid N and --points FILE")
+        _file_out(args.out, ".png")
     columns = points = None
     if args.points is not None:
-        columns, points = read_points(args.points, args.model, argument="--points")
-    try:
-        r = basin(args.model, _params(args), grid=args.grid, span=_span(args.span),
-                  points=points, columns=columns, strides=args.strides, tol=args.tol,
-                  scheduler=args.scheduler, progress=not args.json)
-    except InputError as exc:
-        if exc.argument in _BASIN_FLAGS:
-            raise InputError(_BASIN_FLAGS[exc.argument], exc.value, exc.allowed) from None
-        raise
+        columns, points = read_points(args.points, args.model)
+    r = basin(args.model, _params(args), grid=args.grid,
+              span=_numbers(args.span, "span", "four numbers lo1,hi1,lo2,hi2"),
+              points=points, columns=columns, strides=args.strides, tol=args.tol,
+              scheduler=args.scheduler, progress=not args.json)
     if args.out is not None:
-        basin_figure(r, Path(args.out))
+        basin_figure(r, Path(args.out), make_parents=False)
     d = r.as_dict()
     if args.json:
-        print(json.dumps(d, indent=1, allow_nan=False))
+        _print_json(d)
         return 0
     where = ", ".join(f"{k} = {v:.6g}" for k, v in d["params"].items())
     print(f"{args.model} walker, {where}: basin of the period-one gait "
@@ -171,18 +169,15 @@ def cmd_basin(args: argparse.Namespace) -> int:
 
 
 def cmd_codegen(args: argparse.Namespace) -> int:
-    from pathlib import Path
-
-    from symgait.io import atomic_write_text
+    from symgait.io import check_output_directory, output_directory
     from symgait.walkers.compiled import stride_sources
 
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise InputError("--out", args.out, "must be a directory (or a path to create)")
+    check_output_directory(args.out, argument="out")
     files = stride_sources(args.model)
-    for name, text in files.items():
-        atomic_write_text(out / name, text)
-    print(f"wrote {', '.join(sorted(files))} to {out}")
+    with output_directory(args.out, argument="out") as d:
+        for name, text in files.items():
+            (d / name).write_text(text)
+    print(f"wrote {', '.join(sorted(files))} to {args.out}")
     return 0
 
 
@@ -268,17 +263,20 @@ def add_cli(subparsers: Any) -> None:
     s.add_argument("--n", type=int, required=True, help="number of strides")
     s.add_argument("--noise", type=float, required=True, help="noise SD added after each stride")
     s.add_argument("--dist", default="normal", choices=("normal", "uniform", "lognormal"))
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--seed", type=int, default=0, help="seed of the noise, 0 to 2^32 - 1")
     s.add_argument("--out", required=True, help="output CSV file")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_strides)
 
     c = ws.add_parser("continue", help="follow the gait in the slope")
     c.add_argument("--model", required=True, choices=_MODELS)
-    c.add_argument("--gamma-min", type=float, required=True)
-    c.add_argument("--gamma-max", type=float, required=True)
-    c.add_argument("--steps", type=int, default=20)
-    c.add_argument("--guess", help="comma-separated state at gamma-min")
+    c.add_argument("--gamma-min", dest="gamma_min", type=float, required=True)
+    c.add_argument("--gamma-max", dest="gamma_max", type=float, required=True,
+                   help="> --gamma-min")
+    c.add_argument("--steps", type=int, default=20, help="slopes from min to max (>= 2)")
+    c.add_argument("--reverse", action="store_true",
+                   help="follow from --gamma-max down to --gamma-min (e.g. uphill from 0)")
+    c.add_argument("--guess", help="comma-separated state at the first slope")
     c.add_argument("--json", action="store_true")
     c.add_argument("--quiet", action="store_true")
     c.set_defaults(func=cmd_continue)
@@ -287,7 +285,8 @@ def add_cli(subparsers: Any) -> None:
                       "IPOPT (minimum torque per distance) and check the full-order gait")
     d.add_argument("--free-speed", action="store_true",
                    help="let the stride time change (default: the hand design's speed)")
-    d.add_argument("--max-iter", type=int, default=200, help="IPOPT iteration limit")
+    d.add_argument("--max-iter", dest="max_iter", type=int, default=200,
+                   help="IPOPT iteration limit")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=cmd_design)
 
@@ -305,11 +304,12 @@ def add_cli(subparsers: Any) -> None:
     b.add_argument("--out", metavar="FILE.png", help="figure of the basin")
     b.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address")
     b.add_argument("--json", action="store_true", help="JSON output")
-    b.set_defaults(func=cmd_basin)
+    b.set_defaults(func=cmd_basin, flag_map={"columns": "--points"})
 
     g = ws.add_parser("codegen", help="write the C source of the stride map and its Jacobian")
     g.add_argument("--model", required=True, choices=_MODELS)
-    g.add_argument("--out", required=True, help="output directory")
+    g.add_argument("--out", required=True, help="output directory (new, empty, or written by "
+                   "symgait before)")
     g.set_defaults(func=cmd_codegen)
 
     _record_parser(ws)

@@ -200,7 +200,7 @@ def glue_c(model: str, fns: dict[str, Any], info: Any) -> dict[str, str]:
 def build_sources(model: str, ds: Any = None) -> dict[str, str]:
     """Every C file of ``model``'s compiled stride (generated now, not cached)."""
     from symgait.codegen.cgen import function_c
-    from symgait.walkers.stridemap import model_info
+    from symgait.walkers.settings import model_info
 
     if model != "fivelink" and ds is None:
         from symgait.models import derivation
@@ -226,9 +226,9 @@ def _generating_modules(model: str) -> list[str]:
     if model == "fivelink":
         mods += ["symgait.walkers.fivelink", "symgait.walkers.hzd", "symgait.walkers.mechanics"]
     else:
-        from symgait.walkers import model as plugin
+        from symgait.walkers.derive import DERIVATION_MODULES
 
-        mods += list(plugin.DERIVATION_MODULES) + [plugin.__name__]
+        mods += list(DERIVATION_MODULES)
     return mods
 
 

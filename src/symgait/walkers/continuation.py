@@ -28,10 +28,32 @@ from typing import Any
 
 import numpy as np
 
+from symgait.results import Result
 
-@dataclass
-class Family:
-    """Gaits along a parameter: ``gamma``, ``fixed_points``, ``multipliers``, ``periods``."""
+
+@dataclass(frozen=True)
+class Family(Result):
+    """Gaits along the slope.
+
+    Attributes
+    ----------
+    model : str
+        The walker.
+    gamma : list of float
+        The slopes with a gait, in the order followed.
+    fixed_points, multipliers : list of ndarray
+        The gait at each slope.
+    periods : list of float
+        Stride times.
+    stopped : str
+        Why the family stopped before the last slope asked for ("" if it did not).
+
+    Examples
+    --------
+    >>> fam = continue_gait("compass", [0.05, 0.06])
+    >>> fam.gamma, fam.stopped
+    ([0.05, 0.06], '')
+    """
 
     model: str
     gamma: list[float] = field(default_factory=list)
@@ -51,33 +73,60 @@ def continue_gait(model: str, gammas: Sequence[float], guess: Any = None,
                   backend: str = "auto") -> Family:
     """Follow the period-one gait through ``gammas`` (in order).
 
-    Stops (recording why in ``stopped``) at the first slope where Newton's
-    method fails or the walker falls.
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    gammas : sequence of float
+        Slopes, in the order to follow (up or down).
+    guess : sequence of float, optional
+        Newton guess at the first slope (default: the model's).
+    params : dict, optional
+        The other parameters.
+    progress : bool
+        A progress bar.
+    backend : str
+        See :class:`~symgait.walkers.stridemap.StrideMap`.
+
+    Returns
+    -------
+    Family
+        The gaits found; it stops (saying why in ``stopped``) at the first
+        slope where Newton's method fails or the walker falls.
+
+    Examples
+    --------
+    >>> [round(r, 3) for r in continue_gait("simplest", [0.004, 0.008]).spectral_radius]
+    [0.634, 0.597]
     """
     from tqdm.auto import tqdm
 
-    from symgait.walkers.poincare import GaitFailure, find_gait
+    from symgait.walkers.fixedpoint import gait_at
+    from symgait.walkers.stridemap import GaitFailure
 
-    fam = Family(model)
+    gam: list[float] = []
+    fps: list[np.ndarray] = []
+    mus: list[np.ndarray] = []
+    periods: list[float] = []
+    stopped = ""
     base = dict(params or {})
     x = None if guess is None else np.asarray(guess, dtype=float)
     for g in tqdm(list(gammas), desc=f"{model} continuation", disable=not progress):
         pred = x
-        if len(fam.gamma) >= 2 and fam.gamma[-1] != fam.gamma[-2]:
-            s = (g - fam.gamma[-1]) / (fam.gamma[-1] - fam.gamma[-2])
-            pred = fam.fixed_points[-1] + s * (fam.fixed_points[-1] - fam.fixed_points[-2])
+        if len(gam) >= 2 and gam[-1] != gam[-2]:
+            s = (g - gam[-1]) / (gam[-1] - gam[-2])
+            pred = fps[-1] + s * (fps[-1] - fps[-2])
         try:
-            gait = find_gait(model, {**base, "gamma": float(g)}, pred, backend=backend,
-                             follow=False)
+            gait = gait_at(model, {**base, "gamma": float(g)}, pred, backend=backend)
         except GaitFailure as exc:
-            fam.stopped = f"gamma = {g:.6g}: {exc.allowed}"
+            stopped = f"gamma = {g:.6g}: {exc.allowed}"
             break
-        fam.gamma.append(float(g))
-        fam.fixed_points.append(gait.fixed_point)
-        fam.multipliers.append(gait.multipliers)
-        fam.periods.append(gait.period)
+        gam.append(float(g))
+        fps.append(gait.fixed_point)
+        mus.append(gait.multipliers)
+        periods.append(gait.period)
         x = gait.fixed_point
-    return fam
+    return Family(model, gam, fps, mus, periods, stopped)
 
 
 #: A leading real multiplier within this distance of +1 where the family ends: a fold.
@@ -88,8 +137,23 @@ GRAZE_FRACTION = 0.5
 
 
 @dataclass(frozen=True)
-class FamilyEnd:
+class FamilyEnd(Result):
     """Where a family stops: last slope with a gait, first without, and why.
+
+    Attributes
+    ----------
+    gamma, gamma_fail : float
+        The last slope with a gait and the first one (within ``tol``) without.
+    multiplier : complex
+        The leading multiplier at ``gamma``.
+    kind : str
+        ``"fold"``, ``"grazing"`` or ``"end of the stride map"`` (below).
+    reason : str
+        How the first slope without a gait failed.
+    strike_rate, strike_rate_start, gamma_graze : float
+        See below.
+    gait : Gait
+        The last gait found.
 
     ``kind`` is ``"fold"`` (the leading multiplier tends to ``+1``),
     ``"grazing"`` (the heel-strike function's rate ``dg/dt`` at the strike,
@@ -100,6 +164,12 @@ class FamilyEnd:
     ``dg/dt`` at the strike of the last gait, ``strike_rate_start`` at
     ``gamma_ok``; ``gamma_graze`` extrapolates the rate linearly to zero from
     the last two gaits of the bisection (``nan`` unless grazing).
+
+    Examples
+    --------
+    >>> e = FamilyEnd(0.006, 0.0061, 0.8 + 0j, "grazing", "no heel strike")
+    >>> e.kind, e.gamma_fail
+    ('grazing', 0.0061)
     """
 
     gamma: float  # last slope with a gait
@@ -115,7 +185,7 @@ class FamilyEnd:
 
 def strike_rate(model: str, gait: Any) -> float:
     """``dg/dt`` of the heel-strike function at the gait's strike (> 0: a transversal strike)."""
-    from symgait.walkers.poincare import parameter_vector, stride_map
+    from symgait.walkers.stridemap import parameter_vector, stride_map
 
     sm = stride_map(model)
     p = parameter_vector(sm.info, gait.params)
@@ -129,9 +199,27 @@ def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
 
     Each bisection point is corrected by Newton from the nearest fixed point
     found so far, so the end found is that of the followed family.
-    ``reference_rate`` is the strike rate the end is compared with for
-    grazing (default: the rate at ``gamma_ok``; pass the rate at the start of
-    the family when ``gamma_ok`` is already close to the end).
+
+    Parameters
+    ----------
+    model : str
+        The walker.
+    gamma_ok, gamma_fail : float
+        A slope with a gait and one without.
+    x_ok : sequence of float or None
+        The gait's fixed point at ``gamma_ok`` (a Newton guess).
+    params : dict, optional
+        The other parameters.
+    tol : float
+        Width of the final bracket.
+    reference_rate : float, optional
+        The strike rate the end is compared with for grazing (default: the
+        rate at ``gamma_ok``; pass the rate at the start of the family when
+        ``gamma_ok`` is already close to the end).
+
+    Returns
+    -------
+    FamilyEnd
 
     Examples
     --------
@@ -145,17 +233,18 @@ def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
         If there is a gait at ``gamma_fail`` too.
     """
     from symgait.errors import InputError
-    from symgait.walkers.poincare import GaitFailure, find_gait
+    from symgait.walkers.fixedpoint import gait_at
+    from symgait.walkers.stridemap import GaitFailure
 
     base = dict(params or {})
-    gait = find_gait(model, {**base, "gamma": gamma_ok}, x_ok)
+    gait = gait_at(model, {**base, "gamma": gamma_ok}, x_ok)
     seen = [(gamma_ok, strike_rate(model, gait))]
     rate0 = seen[0][1] if reference_rate is None else float(reference_rate)
     lo, hi, reason = gamma_ok, gamma_fail, ""
     while abs(hi - lo) > tol:
         mid = 0.5 * (lo + hi)
         try:
-            g = find_gait(model, {**base, "gamma": mid}, gait.fixed_point)
+            g = gait_at(model, {**base, "gamma": mid}, gait.fixed_point)
         except GaitFailure as exc:
             hi, reason = mid, exc.allowed.split(" (")[0]
             continue
@@ -163,7 +252,7 @@ def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
         seen.append((mid, strike_rate(model, g)))
     if not reason:
         try:
-            find_gait(model, {**base, "gamma": hi}, gait.fixed_point)
+            gait_at(model, {**base, "gamma": hi}, gait.fixed_point)
         except GaitFailure as exc:
             reason = exc.allowed.split(" (")[0]
         else:
@@ -184,8 +273,23 @@ def family_end(model: str, gamma_ok: float, gamma_fail: float, x_ok: Any,
 
 
 @dataclass(frozen=True)
-class StabilityLoss:
-    """Where the gait loses stability: ``gamma``, the critical multiplier, its kind."""
+class StabilityLoss(Result):
+    """Where the gait loses stability.
+
+    Attributes
+    ----------
+    gamma : float
+        The slope.
+    multiplier : complex
+        The critical multiplier.
+    kind : str
+        ``"period doubling"``, ``"fold"`` or ``"Neimark-Sacker"``.
+
+    Examples
+    --------
+    >>> StabilityLoss(0.015, -1 + 0j, "period doubling").kind
+    'period doubling'
+    """
 
     gamma: float
     multiplier: complex
@@ -204,13 +308,38 @@ def stability_boundary(model: str, gamma_lo: float, gamma_hi: float, guess: Any 
     :func:`family_end`; a fold there is returned as the loss of stability
     (``kind="fold"``, the multiplier at the last gait found, near ``+1``).
 
+    Parameters
+    ----------
+    model : str
+        The walker.
+    gamma_lo, gamma_hi : float
+        The interval, followed from ``gamma_lo`` (stable there).
+    guess : sequence of float, optional
+        Newton guess at ``gamma_lo``.
+    params : dict, optional
+        The other parameters.
+    steps : int
+        Slopes of the bracketing grid.
+    tol : float
+        Width of the final bisection.
+
+    Returns
+    -------
+    StabilityLoss
+
+    Examples
+    --------
+    >>> loss = stability_boundary("simplest", 0.012, 0.0165, steps=4, tol=1e-4)
+    >>> loss.kind, round(loss.gamma, 3)
+    ('period doubling', 0.015)
+
     Raises
     ------
     InputError
         If the gait is not stable at ``gamma_lo`` and unstable at ``gamma_hi``.
     """
     from symgait.errors import InputError
-    from symgait.walkers.poincare import find_gait
+    from symgait.walkers.fixedpoint import gait_at
 
     grid = np.linspace(gamma_lo, gamma_hi, steps)
     fam = continue_gait(model, grid, guess, params)
@@ -221,23 +350,25 @@ def stability_boundary(model: str, gamma_lo: float, gamma_hi: float, guess: Any 
                          fam.fixed_points[-1], params, tol=tol)
         if end.kind == "fold":
             return StabilityLoss(end.gamma, end.multiplier, "fold")
-        fam.stopped += (f"; the family ends at gamma = {end.gamma:.6g} with spectral radius "
-                        f"{abs(end.multiplier):.4f} ({end.reason})")
+        stopped = (f"{fam.stopped}; the family ends at gamma = {end.gamma:.6g} with spectral "
+                   f"radius {abs(end.multiplier):.4f} ({end.reason})")
+    else:
+        stopped = fam.stopped
     if idx is None:
-        raise InputError("--gamma", (gamma_lo, gamma_hi),
+        raise InputError("gamma_lo", (gamma_lo, gamma_hi),
                          "must bracket a loss of stability of the followed gait "
-                         f"(spectral radius {[round(r, 4) for r in rho]}; {fam.stopped})")
+                         f"(spectral radius {[round(r, 4) for r in rho]}; {stopped})")
     lo, hi = fam.gamma[idx - 1], fam.gamma[idx]
     x_lo = fam.fixed_points[idx - 1]
     base = dict(params or {})
     while hi - lo > tol:
         mid = 0.5 * (lo + hi)
-        gait = find_gait(model, {**base, "gamma": mid}, x_lo)
+        gait = gait_at(model, {**base, "gamma": mid}, x_lo)
         if gait.spectral_radius < 1:
             lo, x_lo = mid, gait.fixed_point
         else:
             hi = mid
-    gait = find_gait(model, {**base, "gamma": 0.5 * (lo + hi)}, x_lo)
+    gait = gait_at(model, {**base, "gamma": 0.5 * (lo + hi)}, x_lo)
     lam = complex(gait.multipliers[0])
     if abs(lam.imag) > 1e-6:
         kind = "Neimark-Sacker"
@@ -256,14 +387,15 @@ def fold_partner(model: str, gait: Any, params: dict[str, float] | None = None,
     (``v`` scaled to unit max-norm) and the first fixed point different from
     ``gait``'s is returned.
     """
-    from symgait.walkers.poincare import GaitFailure, find_gait
+    from symgait.walkers.fixedpoint import gait_at
+    from symgait.walkers.stridemap import GaitFailure
 
     w, V = np.linalg.eig(gait.jacobian)
     v = np.real(V[:, np.argmax(np.abs(w))])
     v = v / np.abs(v).max()
     for t in steps:
         try:
-            g = find_gait(model, {**(params or {}), **gait.params}, gait.fixed_point + t * v)
+            g = gait_at(model, {**(params or {}), **gait.params}, gait.fixed_point + t * v)
         except GaitFailure:
             continue
         if np.abs(g.fixed_point - gait.fixed_point).max() > 1e-6:

@@ -94,12 +94,14 @@ def multipliers_figure(path: Path, n: int = 24) -> Path:
     return save_figure(fig, path)
 
 
-def basin_figure(result: Any, path: Path) -> Path:
+def basin_figure(result: Any, path: Path, *, argument: str = "out",
+                 make_parents: bool = True) -> Path:
     """The basin in its section plane, coloured by strides to converge (Schwab and Wisse 2001).
 
     Points that fail are white (not converged within the limit: light grey);
     the gait's fixed point is marked.  A grid is drawn as an image, given
-    points as a scatter.
+    points as a scatter.  Written by :func:`symgait.io.save_figure`
+    (``argument`` names the path in errors).
     """
     plt = pyplot()
     r = result
@@ -131,7 +133,7 @@ def basin_figure(result: Any, path: Path) -> Path:
                  f"\n({len(r.recoverable)} states, {r.strides_limit} strides, tol {r.tol:g}"
                  f"{frac})", fontsize=9)
     ax.legend(fontsize=7, loc="best")
-    return save_figure(fig, path)
+    return save_figure(fig, path, argument=argument, make_parents=make_parents)
 
 
 def _simplest_guess(gamma: float) -> list[float]:
@@ -175,7 +177,7 @@ def report_markdown(outdir: Path, full: bool) -> str:
 
 def basin_section(outdir: Path, grid: int) -> list[str]:
     """Basins of the passive walkers on ``grid x grid`` states (figures ``walkers_basin_*.png``)."""
-    from symgait.walkers.basin import basin
+    from symgait.walkers.basins import basin
 
     lines = ["### Basins of attraction (`symgait walker basin`)", "",
              f"States just after heel strike on a {grid} x {grid} grid of the section plane "

@@ -34,9 +34,12 @@ Examples
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+
+from symgait.results import Result
 
 #: RK4 steps in the phase ``s`` for the zero dynamics (Simpson's rule for the cost; even).
 N_S = 80
@@ -208,8 +211,37 @@ def evaluate(mid: np.ndarray) -> dict[str, float]:
     return out
 
 
+@dataclass(frozen=True)
+class DesignResult(Result):
+    """An IPOPT design of the five-link biped's mid-stride virtual constraint.
+
+    Attributes
+    ----------
+    hand, optimal : dict
+        Orbit values of the hand and the optimised design (``cost``,
+        ``multiplier``, ``period``, ``speed_plus``, ``clearance``, ``u_max``,
+        ``w_min``, ``margin_min``).
+    mid_hand, mid : ndarray
+        The mid-stride Bezier columns (th2..th5).
+    status : str
+        IPOPT's return status.
+
+    Examples
+    --------
+    >>> r = optimise(max_iter=0)
+    >>> r.status, r["mid"].shape
+    ('none', (4,))
+    """
+
+    hand: dict[str, float]
+    optimal: dict[str, float]
+    mid_hand: np.ndarray
+    mid: np.ndarray
+    status: str
+
+
 def optimise(max_iter: int = 200, limits: dict[str, float] | None = None,
-             period: float | None = None) -> dict[str, Any]:
+             period: float | None = None) -> DesignResult:
     """IPOPT on the mid-stride Bezier column; the hand design as the start.
 
     Parameters
@@ -224,15 +256,25 @@ def optimise(max_iter: int = 200, limits: dict[str, float] | None = None,
 
     Returns
     -------
-    dict
+    DesignResult
         ``hand`` and ``optimal`` (orbit values: ``cost``, ``multiplier``,
         ``period``, ``speed_plus``, ``clearance``, ``u_max``, ``w_min``),
         ``mid_hand``, ``mid`` (the columns), ``status`` (IPOPT's return status).
+
+    Examples
+    --------
+    >>> r = optimise(max_iter=0)   # the hand design evaluated, no iterations
+    >>> round(r.hand["multiplier"], 6)
+    0.860359
     """
     import copy
 
+    from symgait.errors import require_int
+
+    max_iter = require_int("max_iter", max_iter, 0, 10_000)
+
     key = None if limits is None else tuple(sorted(limits.items()))
-    return copy.deepcopy(_optimise(int(max_iter), key, period))
+    return DesignResult(**copy.deepcopy(_optimise(max_iter, key, period)))
 
 
 @functools.lru_cache(maxsize=8)
@@ -282,7 +324,8 @@ def full_order_gait(mid: np.ndarray) -> tuple[Any, dict[str, float]]:
     import casadi as ca
 
     from symgait.walkers import fivelink as fl
-    from symgait.walkers.poincare import StrideMap, _newton, parameter_vector
+    from symgait.walkers.fixedpoint import newton
+    from symgait.walkers.stridemap import StrideMap, parameter_vector
 
     mdl = _model()
     alpha = np.asarray(ca.DM(_alpha(ca.DM(np.asarray(mid, float)))))
@@ -293,7 +336,7 @@ def full_order_gait(mid: np.ndarray) -> tuple[Any, dict[str, float]]:
     x0 = np.concatenate([q_plus, q1 * pred["speed_plus"]])
     sm = StrideMap("fivelink", functions=fl.stride_functions(tuple(map(tuple, alpha))))
     p = parameter_vector(sm.info, None)
-    gait = _newton(sm, x0, p, 1e-11, 40, x0)
+    gait = newton(sm, x0, p, 1e-11, 40, x0)
     t, xs = sm.trajectory(gait.fixed_point, p, gait.period, n=800)
     u = np.array([np.asarray(sm.casadi["dynamics"](x, p)[1]).ravel() for x in xs])
     u2 = np.sum(u ** 2, axis=1)

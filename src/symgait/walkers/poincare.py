@@ -16,74 +16,26 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from symgait.errors import InputError
-from symgait.walkers.stridemap import (  # noqa: F401 - the stride map's public names
+from symgait.walkers.continuation import continue_gait
+from symgait.walkers.fixedpoint import Gait, full_guess, newton, sorted_eigvals
+from symgait.walkers.stridemap import (
     MODELS,
     GaitFailure,
     ModelInfo,
     StrideMap,
-    fmt_state,
     model_info,
     parameter_vector,
     stride_map,
 )
 
-
-@dataclass
-class Gait:
-    """A period-one gait: fixed point of the stride map and its multipliers.
-
-    ``fixed_point`` is the state just after heel strike; ``period`` the stride
-    time; ``jacobian`` the stride map's Jacobian there (algorithmic
-    differentiation); ``multipliers`` its eigenvalues, largest modulus first.
-    """
-
-    model: str
-    state: tuple[str, ...]
-    params: dict[str, float]
-    fixed_point: np.ndarray
-    period: float
-    jacobian: np.ndarray
-    multipliers: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    iterations: int = 0
-    residual: float = math.nan
-
-    @property
-    def stable(self) -> bool:
-        """All multipliers strictly inside the unit circle."""
-        return bool(np.max(np.abs(self.multipliers)) < 1.0)
-
-    @property
-    def spectral_radius(self) -> float:
-        """Largest multiplier modulus."""
-        return float(np.max(np.abs(self.multipliers)))
-
-    def as_dict(self) -> dict[str, Any]:
-        """The public JSON form: ``fixed_point``, ``period``, ``multipliers``, ``stable``."""
-        return {
-            "model": self.model,
-            "params": {k: float(v) for k, v in self.params.items()},
-            "state": list(self.state),
-            "fixed_point": {k: float(v) for k, v in zip(self.state, self.fixed_point,
-                                                          strict=True)},
-            "period": float(self.period),
-            "multipliers": [{"re": float(z.real), "im": float(z.imag), "abs": float(abs(z))}
-                            for z in self.multipliers],
-            "stable": self.stable,
-            "newton_iterations": self.iterations,
-            "residual": float(self.residual),
-        }
-
-
-def sorted_eigvals(J: np.ndarray) -> np.ndarray:
-    """Eigenvalues by decreasing modulus (conjugate pairs: positive imaginary part first)."""
-    ev = np.linalg.eigvals(J)
-    return ev[np.lexsort((-ev.imag, -np.round(np.abs(ev), 12)))]
+#: Names of the stride map and fixed-point modules, also importable from here.
+__all__ = ["MODELS", "Gait", "GaitFailure", "ModelInfo", "StrideMap", "find_gait",
+           "full_guess", "model_info", "multipliers", "newton", "parameter_vector", "simulate",
+           "sorted_eigvals", "stride_map"]
 
 
 def find_gait(
@@ -122,6 +74,11 @@ def find_gait(
         steps of at most 0.0025 rad) before giving up.  That is what a user
         would do by hand; the error then says where the followed family ends.
 
+    Returns
+    -------
+    Gait
+        Fixed point, period, exact Jacobian and multipliers.
+
     Raises
     ------
     GaitFailure
@@ -139,7 +96,7 @@ def find_gait(
     x = full_guess(info, guess)
     where = ", ".join(f"{k} = {v:.6g}" for k, v in zip(info.params, p, strict=True))
     try:
-        return _newton(sm, x, p, tol, max_iter, guess)
+        return newton(sm, x, p, tol, max_iter, guess)
     except GaitFailure as exc:
         failure = exc
     hint = "try another --guess, or follow the gait there with `symgait walker continue`"
@@ -147,15 +104,13 @@ def find_gait(
     k = info.params.index("gamma") if "gamma" in info.params else -1
     others_default = all(p[i] == default[i] for i in range(len(p)) if i != k)
     if follow and guess is None and k >= 0 and p[k] != default[k] and others_default:
-        from symgait.walkers.continuation import continue_gait
-
         n = max(2, math.ceil(abs(p[k] - default[k]) / 0.0025) + 1)
         fam = continue_gait(model, np.linspace(default[k], p[k], n), backend=backend)
         if fam.gamma and fam.gamma[-1] == p[k]:
-            return _newton(sm, fam.fixed_points[-1], p, tol, max_iter, guess)
+            return newton(sm, fam.fixed_points[-1], p, tol, max_iter, guess)
         if fam.gamma:
             why = fam.stopped.split(": ", 1)[-1].split(" (")[0]
-            raise GaitFailure("--gamma", float(p[k]),
+            raise GaitFailure("gamma", float(p[k]),
                               f"has no {model} gait reached from the default one: Newton from "
                               f"the default guess: {failure.allowed}; the gait followed from "
                               f"the default slope {default[k]:.6g} ends near gamma = "
@@ -165,77 +120,71 @@ def find_gait(
                       f"{failure.allowed} ({model} walker at {where}; {hint})")
 
 
-def full_guess(info: ModelInfo, guess: Any) -> np.ndarray:
-    """The full state of a Newton guess (the model's default for ``None``).
+def multipliers(model: str, params: dict[str, float] | None = None, guess: Any = None
+                ) -> np.ndarray:
+    """The Floquet multipliers of ``model``'s period-one gait (:func:`find_gait`).
 
-    The simplest walker accepts the section state ``(theta, thetadot)`` too
-    (:func:`symgait.walkers.simplest.guess_from`).
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    params : dict, optional
+        Parameters overriding the defaults (e.g. ``{"gamma": 0.01}``).
+    guess : sequence of float, optional
+        Newton guess (see :func:`find_gait`).
+
+    Returns
+    -------
+    ndarray of complex
+        Eigenvalues of the stride map's exact Jacobian at the gait, largest modulus first.
 
     Examples
     --------
-    >>> from symgait.walkers.stridemap import model_info
-    >>> full_guess(model_info("simplest"), [0.2, -0.2]).round(5).tolist()
-    [0.2, 0.4, -0.2, -0.01579]
+    >>> [round(float(abs(z)), 4) for z in multipliers("compass")][:3]
+    [0.58, 0.58, 0.1316]
     """
-    n = len(info.state)
-    sizes = f"{n} finite numbers ({', '.join(info.state)})"
-    if info.name == "simplest":
-        sizes += " or 2 (theta, thetadot: the section state just after heel strike)"
-    try:
-        x = np.array(info.guess if guess is None else guess, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError("--guess", guess, f"must be {sizes}") from None
-    if info.name == "simplest" and x.shape == (2,) and np.all(np.isfinite(x)):
-        from symgait.walkers.simplest import guess_from
-
-        x = np.array(guess_from(float(x[0]), float(x[1])))
-    if x.shape != (n,) or not np.all(np.isfinite(x)):
-        raise InputError("--guess", guess, f"must be {sizes}")
-    return x
-
-
-def _newton(sm: StrideMap, x: np.ndarray, p: np.ndarray, tol: float, max_iter: int,
-            guess: Any) -> Gait:
-    info = sm.info
-    model = info.name
-    n = len(x)
-    xn, J, T = sm(x, p)
-    for it in range(1, max_iter + 1):
-        r = xn - x
-        try:
-            dx = np.linalg.solve(J - np.eye(n), -r)
-        except np.linalg.LinAlgError:
-            raise GaitFailure("--guess", fmt_state(x),
-                              "singular Newton matrix (multiplier 1)") from None
-        lam = 1.0
-        while np.max(np.abs(lam * dx)) > 0.2:
-            lam /= 2
-        # damped: an iterate whose stride fails (falls, diverges) is pulled back towards x
-        while True:
-            try:
-                xn_t, J_t, T_t = sm(x + lam * dx, p)
-                break
-            except GaitFailure:
-                lam /= 4
-                if lam < 1e-3:
-                    raise
-        x, xn, J, T = x + lam * dx, xn_t, J_t, T_t
-        if np.max(np.abs(dx)) < tol and np.max(np.abs(r)) < 1e3 * tol:
-            res = float(np.max(np.abs(xn - x)))
-            return Gait(model, info.state, dict(zip(info.params, p.tolist(), strict=True)),
-                        x, T, J, sorted_eigvals(J), it, res)
-    raise GaitFailure("--guess", fmt_state(guess if guess is not None else info.guess),
-                      f"Newton's method found no fixed point in {max_iter} iterations")
+    return find_gait(model, params, guess).multipliers
 
 
 def simulate(model: str, params: dict[str, float] | None, x0: Any, n: int,
              kick: Any = None, *, backend: str = "auto") -> np.ndarray:
     """States just after ``n`` successive heel strikes, starting from ``x0``.
 
-    ``kick(k)`` (optional) returns a perturbation added to the state after
-    stride ``k``.  Returns an array ``(n + 1, n_state)`` whose first row is
-    ``x0``.  A fall raises :class:`GaitFailure` naming the stride.
+    Parameters
+    ----------
+    model : str
+        The walker.
+    params : dict or None
+        Its parameters (defaults for ``None``).
+    x0 : sequence of float
+        The first state (just after a heel strike).
+    n : int
+        Strides (0 to 10^7).
+    kick : callable, optional
+        ``kick(k)`` returns a perturbation added to the state after stride ``k``.
+    backend : str
+        See :class:`StrideMap`.
+
+    Returns
+    -------
+    ndarray (n + 1, n_state)
+        The states; the first row is ``x0``.
+
+    Raises
+    ------
+    GaitFailure
+        If a stride fails (the stride is named).
+
+    Examples
+    --------
+    >>> g = find_gait("compass")
+    >>> xs = simulate("compass", None, g.fixed_point + 1e-4, 3)
+    >>> xs.shape, bool(abs(xs[-1] - g.fixed_point).max() < 1e-3)
+    ((4, 4), True)
     """
+    from symgait.errors import require_int
+
+    n = require_int("n", n, 0, 10_000_000)
     sm = stride_map(model, backend)
     p = parameter_vector(sm.info, params)
     xs = [np.asarray(x0, dtype=float)]

@@ -222,7 +222,7 @@ def referee_gait(model: str, params: dict, guess: np.ndarray, tol: float = 1e-13
     differences)."""
     from scipy.optimize import fsolve
 
-    from symgait.walkers.poincare import sorted_eigvals
+    from symgait.walkers.fixedpoint import sorted_eigvals
 
     P = scipy_stride(model, params, tol)
     xs = fsolve(lambda z: P(z)[0] - z, guess, xtol=tol)
@@ -239,7 +239,7 @@ def basin_referee(model: str, params: dict, states: np.ndarray, fixed_point: np.
                   ) -> tuple[np.ndarray, np.ndarray]:
     """Outcome codes and stride counts of each state by :class:`ScipyStride`, one by one.
 
-    The definition of :func:`symgait.walkers.basin.iterate`: converged when
+    The definition of :func:`symgait.walkers.basins.iterate`: converged when
     within ``tol`` of ``fixed_point`` (max norm, before the first stride too),
     failed when a stride does not end in a heel strike; codes 0 converged,
     1 fall, 2 no strike, 3 diverged, 4 not converged within ``strides``.

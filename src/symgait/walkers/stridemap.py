@@ -43,88 +43,40 @@ from typing import Any
 import numpy as np
 
 from symgait.errors import InputError
+from symgait.results import Result
 from symgait.walkers.compiled import STATUS
+from symgait.walkers.settings import MODELS, ModelInfo, model_info, parameter_vector
 
-#: Models with a stride map.
-MODELS = ("simplest", "compass", "fivelink")
+__all__ = ["MODELS", "GaitFailure", "ModelInfo", "StrideBatch", "StrideMap", "model_info",
+           "parameter_vector", "stride_map"]
+
 STRIKE, FALL, NO_STRIKE, DIVERGED = range(4)
 
 
 class GaitFailure(InputError):
     """No heel strike, a fall, or a Newton iteration that did not converge.
 
-    It is an :class:`~symgait.errors.InputError` naming the argument whose
-    value led there (``--guess``, ``--gamma``, ``--noise``...), so the command
-    line reports it in one line and exits with status 2.
+    It is an :class:`~symgait.errors.InputError` naming the parameter whose
+    value led there (``guess``, ``gamma``, ``noise``...), so the command line
+    reports it in one line (as the flag) and exits with status 2.
+
+    Parameters
+    ----------
+    argument : str
+        The parameter.
+    value : object
+        Its value.
+    allowed : str
+        What went wrong, in words.
+
+    Examples
+    --------
+    >>> try:
+    ...     stride_map("simplest").step_only([0.6, 1.2, 0.8, 0.0], [0.009])
+    ... except GaitFailure as exc:
+    ...     print(exc.argument, "|", exc.allowed[:16])
+    guess | the walker falls
     """
-
-
-@dataclass(frozen=True)
-class ModelInfo:
-    """Numerical settings of one walker.
-
-    ``h`` is the step length of the stride's Runge-Kutta steps (the simplest
-    walker in units of ``sqrt(l/g)``, the others in s); strikes before
-    ``t_min`` are ignored (the start of the step); none by ``t_max`` is a
-    failure.
-    """
-
-    name: str
-    state: tuple[str, ...]
-    params: tuple[str, ...]
-    defaults: dict[str, float]
-    guess: tuple[float, ...]
-    h: float
-    t_min: float
-    t_max: float
-
-    @property
-    def opts(self) -> tuple[float, float, float]:
-        """``(h, t_min, t_max)`` as the C driver takes them."""
-        return (self.h, self.t_min, self.t_max)
-
-
-def model_info(model: str) -> ModelInfo:
-    """Settings of ``model`` (one of :data:`MODELS`).
-
-    Step lengths: the stride's end state agrees with SciPy's DOP853 at
-    tolerance 1e-13 to ~1e-12 (simplest, compass) and ~4e-11 (five-link) at
-    and around the gaits (``docs/walkers.md``).
-    """
-    if model == "simplest":
-        from symgait.walkers import simplest as m
-
-        return ModelInfo("simplest", m.STATE, m.PARAMS, dict(m.DEFAULT_PARAMS), m.GUESS,
-                         h=0.125, t_min=0.3, t_max=12.0)
-    if model == "compass":
-        from symgait.walkers import compass as c
-
-        return ModelInfo("compass", c.STATE, c.PARAMS, dict(c.DEFAULT_PARAMS), c.GUESS,
-                         h=0.02, t_min=0.05, t_max=3.0)
-    if model == "fivelink":
-        from symgait.walkers import fivelink as g5
-
-        return ModelInfo("fivelink", g5.STATE, g5.PARAMS, dict(g5.DEFAULT_PARAMS), g5.GUESS,
-                         h=0.0125, t_min=0.05, t_max=3.0)
-    raise InputError("--model", model, "must be one of " + ", ".join(MODELS))
-
-
-def parameter_vector(info: ModelInfo, params: dict[str, float] | None) -> np.ndarray:
-    """Defaults overridden by ``params``, validated, in the order of ``info.params``."""
-    from symgait.errors import require_positive, require_range
-
-    vals = dict(info.defaults)
-    for k, v in (params or {}).items():
-        if k not in info.params:
-            raise InputError(k, v, f"is not a parameter of {info.name} ({', '.join(info.params)})")
-        vals[k] = v
-    out = []
-    for k in info.params:
-        if k == "gamma":
-            out.append(require_range("--gamma", vals[k], -0.5, 0.5))
-        else:
-            out.append(require_positive(k, vals[k]))
-    return np.array(out)
 
 
 def fmt_state(x: Any) -> str:
@@ -133,7 +85,7 @@ def fmt_state(x: Any) -> str:
 
 
 @dataclass(frozen=True)
-class StrideBatch:
+class StrideBatch(Result):
     """Strides of ``R`` rows: outcome, states and (on request) Jacobians.
 
     Attributes
@@ -154,6 +106,13 @@ class StrideBatch:
         ``dg/dt`` at the strike (``g_x f``; > 0 for a transversal strike).
     jacobian, flow_jacobian : ndarray (R, n, n) or None
         ``DP(x0)``, and ``d x- / d x0`` at a fixed event time.
+
+    Examples
+    --------
+    >>> sm = stride_map("compass")
+    >>> b = sm.strides(np.array([sm.info.guess]), parameter_vector(sm.info, None))
+    >>> b.status_names, round(float(b.T[0]), 1)
+    (['strike'], 0.7)
     """
 
     x_next: np.ndarray
@@ -226,6 +185,13 @@ class StrideMap:
     functions : tuple, optional
         ``(f, impact, guard)`` replacing the model's (the five-link biped
         under another controller design); the ``"casadi"`` backend is used.
+
+    Examples
+    --------
+    >>> sm = StrideMap("compass")
+    >>> x_next, T = sm.step_only(sm.info.guess, parameter_vector(sm.info, None))
+    >>> sm.backend, round(T, 1)
+    ('c', 0.7)
     """
 
     def __init__(self, model: str, backend: str = "auto", ds: Any = None,
@@ -312,7 +278,7 @@ class StrideMap:
         x0 = np.asarray(x0, dtype=float)
         b = self.strides(x0[None, :], p, jacobian=jacobian)
         if b.status[0] != STRIKE:
-            raise GaitFailure("--guess", fmt_state(x0), b.message(0, self.info.t_max))
+            raise GaitFailure("guess", fmt_state(x0), b.message(0, self.info.t_max))
         return b, x0
 
     def __call__(self, x0: Any, p: Any) -> tuple[np.ndarray, np.ndarray, float]:
@@ -498,5 +464,22 @@ class StrideMap:
 
 @functools.lru_cache(maxsize=8)
 def stride_map(model: str, backend: str = "auto") -> StrideMap:
-    """The (cached) :class:`StrideMap` of ``model``."""
+    """The :class:`StrideMap` of ``model``, built once per process.
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    backend : {"auto", "c", "casadi"}
+        See :class:`StrideMap`.
+
+    Returns
+    -------
+    StrideMap
+
+    Examples
+    --------
+    >>> stride_map("simplest") is stride_map("simplest")
+    True
+    """
     return StrideMap(model, backend)

@@ -23,9 +23,17 @@ from typing import Any
 
 import numpy as np
 
-from symgait.errors import InputError, require_choice, require_nonnegative
+from symgait.errors import (
+    require_choice,
+    require_int,
+    require_nonnegative,
+    require_seed,
+    require_work,
+)
 
 DISTRIBUTIONS = ("normal", "uniform", "lognormal")
+#: Most strides of one series.
+MAX_STRIDES = 10_000_000
 
 
 def unit_noise(dist: str, rng: np.random.Generator, size: Any) -> np.ndarray:
@@ -37,7 +45,7 @@ def unit_noise(dist: str, rng: np.random.Generator, size: Any) -> np.ndarray:
     """
     from symgait.floquet.montecarlo import standard_noise
 
-    require_choice("--dist", dist, DISTRIBUTIONS)
+    require_choice("dist", dist, DISTRIBUTIONS)
     return standard_noise(dist, tuple(np.atleast_1d(size)), rng)
 
 
@@ -81,16 +89,21 @@ def stride_data(
     ------
     GaitFailure
         If the walker falls under the noise (the stride is named).
+
+    Examples
+    --------
+    >>> X, gait = stride_data("compass", 4, 1e-4, seed=1)
+    >>> X.shape, bool(abs(X - gait.fixed_point).max() < 1e-3)
+    ((4, 4), True)
     """
     from tqdm.auto import tqdm
 
     from symgait.walkers.poincare import GaitFailure, find_gait, parameter_vector, stride_map
 
-    if isinstance(n, bool) or int(n) != n or n < 2:
-        raise InputError("--n", n, "must be an integer >= 2")
-    n = int(n)
-    sd = require_nonnegative("--noise", noise)
-    require_choice("--dist", dist, DISTRIBUTIONS)
+    n = require_int("n", n, 2, MAX_STRIDES)
+    sd = require_nonnegative("noise", noise)
+    require_choice("dist", dist, DISTRIBUTIONS)
+    seed = require_seed("seed", seed)
     gait = find_gait(model, params, guess)
     sm = stride_map(model)
     p = parameter_vector(sm.info, gait.params)
@@ -103,7 +116,7 @@ def stride_data(
         try:
             x, _ = sm.step_only(x, p)
         except GaitFailure as exc:
-            raise GaitFailure("--noise", noise,
+            raise GaitFailure("noise", noise,
                               f"stride {k}: {exc.allowed}; lower the noise") from None
         x = x + sd * unit_noise(dist, rng, dim)
         out[k] = x
@@ -134,6 +147,35 @@ def stride_batch(
     seed=seed + r)`` (the same noise draws and the same strides), but all
     replications advance together: one batched compiled call per stride.
 
+    Parameters
+    ----------
+    model : str
+        The walker.
+    reps : int
+        Replications (1 to 10^6).
+    n : int
+        Strides per replication (>= 2).
+    noise : float
+        Noise SD added to every state component after every stride (>= 0).
+    dist : str
+        ``"normal"``, ``"uniform"`` or ``"lognormal"``.
+    params : dict, optional
+        Walker parameters.
+    seed : int
+        Seed of replication 0 (replication ``r`` uses ``seed + r``).
+    progress : bool
+        A progress bar.
+
+    Returns
+    -------
+    (ndarray, Gait)
+        The strides ``(reps, n, n_state)`` and the gait.
+
+    Raises
+    ------
+    GaitFailure
+        If a replication falls (the stride and replication are named).
+
     Examples
     --------
     >>> X, gait = stride_batch("compass", 3, 5, 1e-4)
@@ -144,12 +186,12 @@ def stride_batch(
 
     from symgait.walkers.poincare import GaitFailure, find_gait, parameter_vector, stride_map
 
-    for arg, v in (("--reps", reps), ("--n", n)):
-        if isinstance(v, bool) or int(v) != v or v < (1 if arg == "--reps" else 2):
-            raise InputError(arg, v, "must be an integer >= " + ("1" if arg == "--reps" else "2"))
-    reps, n = int(reps), int(n)
-    sd = require_nonnegative("--noise", noise)
-    require_choice("--dist", dist, DISTRIBUTIONS)
+    reps = require_int("reps", reps, 1, 1_000_000)
+    n = require_int("n", n, 2, MAX_STRIDES)
+    require_work("reps", reps * n, 1e9, "strides in all (bounded work)")
+    sd = require_nonnegative("noise", noise)
+    require_choice("dist", dist, DISTRIBUTIONS)
+    seed = require_int("seed", seed, 0, 2**32 - 1)
     gait = find_gait(model, params)
     sm = stride_map(model)
     p = parameter_vector(sm.info, gait.params)
@@ -163,7 +205,7 @@ def stride_batch(
         b = sm.strides(x, p)
         if not b.ok.all():
             r = int(np.flatnonzero(~b.ok)[0])
-            raise GaitFailure("--noise", noise, f"stride {k}: {b.message(r, sm.info.t_max)} "
+            raise GaitFailure("noise", noise, f"stride {k}: {b.message(r, sm.info.t_max)} "
                               f"(replication {r}); lower the noise")
         x = b.x_next + sd * E[:, k]
         out[:, k] = x

@@ -37,7 +37,14 @@ from typing import Any
 
 import numpy as np
 
-from symgait.errors import InputError, require_choice
+from symgait.errors import (
+    InputError,
+    require_choice,
+    require_int,
+    require_range,
+    require_work,
+)
+from symgait.results import Result
 
 #: Default section plane of each walker (state columns of a grid).
 SECTION = {"simplest": ("theta", "thetadot"), "compass": ("theta_sdot", "theta_nsdot"),
@@ -59,7 +66,7 @@ MAX_WORK = 2e9
 
 
 @dataclass(frozen=True)
-class BasinResult:
+class BasinResult(Result):
     """A basin of attraction of a walker's period-one gait.
 
     Attributes
@@ -92,6 +99,12 @@ class BasinResult:
         Points per axis of a grid (``None`` for given points).
     span : tuple or None
         ``(lo1, hi1, lo2, hi2)`` of a grid.
+
+    Examples
+    --------
+    >>> r = basin("simplest", points=[[0.2003, -0.1998]])
+    >>> r.recoverable.tolist(), r.as_dict()["status"]
+    ([True], ['converged'])
     """
 
     model: str
@@ -144,15 +157,6 @@ class BasinResult:
         }
 
 
-def _int(name: str, value: Any, lo: int, hi: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float)) \
-            or not float(value).is_integer():
-        raise InputError(name, value, f"must be an integer in [{lo}, {hi}]")
-    if not lo <= int(value) <= hi:
-        raise InputError(name, value, f"must be an integer in [{lo}, {hi}]")
-    return int(value)
-
-
 def grid_points(span: Sequence[float], grid: int) -> np.ndarray:
     """``grid x grid`` points covering ``span = (lo1, hi1, lo2, hi2)``, the first axis fastest.
 
@@ -190,21 +194,13 @@ def _check_columns(model: str, columns: Any, state: tuple[str, ...]) -> tuple[st
 
 
 def _check_points(points: Any, width: int) -> np.ndarray:
-    try:
-        P = np.array(points, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError("points", "...", "must be an array of numbers") from None
-    if P.ndim == 1 and width == 1:
-        P = P[:, None]
-    if P.ndim != 2 or P.shape[1] != width:
-        raise InputError("points", f"array of shape {P.shape}",
-                         f"must have shape (rows, {width}): one value per column")
-    if P.shape[0] < 1 or P.shape[0] > MAX_POINTS:
-        raise InputError("points", f"{P.shape[0]} rows", f"must have 1 to {MAX_POINTS} rows")
-    bad = np.argwhere(~np.isfinite(P))
-    if len(bad):
-        r, c = bad[0]
-        raise InputError("points", f"row {r + 1}, column {c + 1}: {P[r, c]}", "must be finite")
+    from symgait.errors import require_array
+
+    if width == 1 and isinstance(points, (list, tuple, np.ndarray)) and len(points) \
+            and np.isscalar(points[0]):
+        points = [[v] for v in points]
+    P = require_array("points", points, shape=(None, width), min_rows=1)
+    require_work("points", len(P), MAX_POINTS, "points")
     return P
 
 
@@ -212,28 +208,41 @@ def read_points(path: Any, model: str, *, argument: str = "points"
                 ) -> tuple[tuple[str, ...], np.ndarray]:
     """Points of a CSV file whose header names state columns of ``model``.
 
-    Returns ``(columns, array)``.  Every header name must be a state name of
-    the model (a misspelt column is an error, not silently completed from the
-    gait); rows must be complete and finite.
-    """
-    import csv
-    from pathlib import Path
+    Parameters
+    ----------
+    path : path-like
+        The CSV file (:func:`symgait.io.read_csv`).
+    model : str
+        The walker.
+    argument : str
+        The parameter the file came from (named in errors).
 
-    from symgait.io import read_csv_columns
-    from symgait.walkers.stridemap import model_info
+    Returns
+    -------
+    (tuple of str, ndarray)
+        The columns and the points.  Every header name must be a state name
+        of the model (a misspelt column is an error, not silently completed
+        from the gait); rows must be complete and finite.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> f = pathlib.Path(tempfile.mkdtemp()) / "p.csv"
+    >>> _ = f.write_text("theta,thetadot\\n0.2,-0.2\\n")
+    >>> read_points(f, "simplest")
+    (('theta', 'thetadot'), array([[ 0.2, -0.2]]))
+    """
+    from symgait.io import read_csv
+    from symgait.walkers.settings import model_info
 
     state = model_info(model).state
-    try:
-        with Path(path).open(newline="") as fh:
-            header = next((r for r in csv.reader(fh) if any(c.strip() for c in r)), [])
-    except (OSError, UnicodeDecodeError, csv.Error) as exc:
-        raise InputError(argument, str(path), f"must be a readable CSV file ({exc})") from None
-    cols = tuple(h.strip() for h in header)
+    table = read_csv(path, argument=argument)
+    cols = tuple(table.names)
     bad = [c for c in cols if c not in state]
-    if not cols or bad or len(set(cols)) != len(cols):
+    if bad or len(set(cols)) != len(cols):
         raise InputError(argument, str(path), f"must have a header of distinct state names of "
                          f"{model} ({', '.join(state)}); unknown: {bad}")
-    return cols, read_csv_columns(path, cols, argument=argument)
+    return cols, table.data
 
 
 def complete_states(model: str, columns: Sequence[str], points: np.ndarray,
@@ -332,7 +341,7 @@ def _code_key(model: str) -> str:
     from symgait.walkers.stridemap import stride_map
 
     sm = stride_map(model)
-    py = source_key(["symgait.walkers.basin", "symgait.walkers.stridemap"])[:20]
+    py = source_key(["symgait.walkers.basins", "symgait.walkers.stridemap"])[:20]
     if sm.compiled is None:
         return f"{py}:casadi:{model}"
     from symgait.walkers.compiled import stride_sources
@@ -357,12 +366,39 @@ def _run_chunks(model: str, params: dict[str, float], X: np.ndarray, x_star: np.
     cells = [{"model": model, "params": params, "states": X[i:i + CHUNK].tolist(),
               "fixed_point": x_star.tolist(), "strides": strides, "tol": tol, "code": code}
              for i in range(0, len(X), CHUNK)]
-    res = run_sweep("symgait.walkers.basin:basin_chunk", cells,
+    res = run_sweep("symgait.walkers.basins:basin_chunk", cells,
                     store=store_dir(), workers=workers or 1, scheduler=scheduler,
                     progress=progress, desc=f"{model} basin chunks")
     outcome = np.concatenate([np.asarray(r["outcome"], dtype=np.int8) for r in res])
     count = np.concatenate([np.asarray(r["strides"], dtype=np.int64) for r in res])
     return outcome, count
+
+
+def _section_points(model: str, cols: tuple[str, ...], grid: Any, span: Any, points: Any
+                    ) -> tuple[np.ndarray, tuple | None, int | None]:
+    """The points (a grid over the span, or the given ones), the span and the grid side."""
+    if (grid is None) == (points is None):
+        raise InputError("grid", grid, "give exactly one of grid and points")
+    if grid is None:
+        if span is not None:
+            raise InputError("span", span, "applies to a grid only (not to given points)")
+        return _check_points(points, len(cols)), None, None
+    grid = require_int("grid", grid, 1, MAX_GRID)
+    if len(cols) != 2:
+        raise InputError("columns", list(cols), "must name two state columns for a grid")
+    box = _check_span(SPAN[model] if span is None else span)
+    return grid_points(box, grid), box, grid
+
+
+def _check_work(n_points: int, strides: Any, tol: Any, workers: Any
+                ) -> tuple[int, float, int | None]:
+    strides = require_int("strides", strides, 1, MAX_STRIDES)
+    tol = require_range("tol", tol, 0.0, 1.0)
+    require_work("strides", n_points * strides, MAX_WORK, f"strides ({n_points} points)",
+                 value=strides)
+    if workers is not None:
+        workers = require_int("workers", workers, 1, 1024)
+    return strides, tol, workers
 
 
 def basin(
@@ -420,35 +456,21 @@ def basin(
     ------
     InputError
         For a bad argument (named), or if the walker has no gait at ``params``.
+
+    Examples
+    --------
+    >>> r = basin("simplest", {"gamma": 0.009}, grid=2, span=(0.2, 0.201, -0.2, -0.199))
+    >>> r.recoverable.tolist(), r.area_fraction
+    ([True, True, True, True], 1.0)
     """
-    from symgait.errors import require_positive
-    from symgait.walkers.poincare import find_gait, model_info
+    from symgait.walkers.poincare import find_gait
+    from symgait.walkers.settings import model_info
 
     require_choice("model", model, tuple(SECTION))
     info = model_info(model)
     cols = _check_columns(model, SECTION[model] if columns is None else columns, info.state)
-    if (grid is None) == (points is None):
-        raise InputError("grid", grid, "give exactly one of grid and points")
-    strides = _int("strides", strides, 1, MAX_STRIDES)
-    tol = require_positive("tol", tol)
-    if not tol < 1:
-        raise InputError("tol", tol, "must be in (0, 1) (a distance to the fixed point)")
-    box = None
-    if grid is not None:
-        grid = _int("grid", grid, 1, MAX_GRID)
-        if len(cols) != 2:
-            raise InputError("columns", list(cols), "must name two state columns for a grid")
-        box = _check_span(SPAN[model] if span is None else span)
-        P = grid_points(box, grid)
-    else:
-        if span is not None:
-            raise InputError("span", span, "applies to a grid only (not to given points)")
-        P = _check_points(points, len(cols))
-    if len(P) * strides > MAX_WORK:
-        raise InputError("strides", strides, f"times {len(P)} points must be at most "
-                         f"{MAX_WORK:.0e} strides (bounded work)")
-    if workers is not None:
-        workers = _int("workers", workers, 1, 1024)
+    P, box, grid = _section_points(model, cols, grid, span, points)
+    strides, tol, workers = _check_work(len(P), strides, tol, workers)
     gait = find_gait(model, params)
     X = complete_states(model, cols, P, gait.fixed_point, info.state)
     if len(X) <= LARGE and scheduler is None and (workers or 1) == 1:
