@@ -5,10 +5,9 @@ and a five-link biped under a hybrid-zero-dynamics controller (seed 000):
 their period-one gaits and exact multipliers, the compiled stride map,
 noisy stride data for Floquet estimators, basins of attraction, families in
 the slope and an IPOPT design of the five-link gait.  Importing this package
-imports neither SymPy nor CasADi.
+imports neither SymPy nor CasADi.  For example (the module text has no
+section titles: the reference pages would label them twice):
 
-Examples
---------
 >>> import symgait.walkers as wk
 >>> g = wk.find_gait("simplest", {"gamma": 0.009})
 >>> round(float(g.fixed_point[0]), 6), g.stable
