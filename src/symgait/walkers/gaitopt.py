@@ -279,8 +279,22 @@ def optimise(max_iter: int = 200, limits: dict[str, float] | None = None,
 
 @functools.lru_cache(maxsize=8)
 def _optimise(max_iter: int, limits_key: tuple | None, period: float | None) -> dict[str, Any]:
-    """:func:`optimise`, once per process for each argument set (the check and the report
-    ask for the same design)."""
+    """:func:`optimise`, once per process for each argument set and cached on disk, keyed by
+    the source of the modules that produce it (the check and the report ask for the same
+    design, in different processes of ``symgait reproduce``)."""
+    import hashlib
+
+    import casadi as ca
+
+    from symgait.symbolic.cache import cached, source_key
+
+    tag = hashlib.sha256(repr((max_iter, limits_key, period)).encode()).hexdigest()[:12]
+    key = source_key(["symgait.walkers.gaitopt", "symgait.walkers.fivelink",
+                      "symgait.walkers.hzd", "symgait.walkers.mechanics"], ca.__version__)
+    return cached(f"walkers_ipopt_{tag}", key, lambda: _solve(max_iter, limits_key, period))
+
+
+def _solve(max_iter: int, limits_key: tuple | None, period: float | None) -> dict[str, Any]:
     import casadi as ca
 
     limits = dict(limits_key) if limits_key is not None else None
