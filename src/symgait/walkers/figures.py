@@ -146,7 +146,7 @@ def _simplest_guess(gamma: float) -> list[float]:
 
 #: Report: replications of the estimator study and basin grid side (quick, full).
 REPORT_REPS = (200, 500)
-REPORT_GRID = (200, 500)
+REPORT_GRID = (160, 500)
 #: The passive walkers (a basin figure each in the report) and the report's grid spans
 #: (the simplest walker's basin is a thin strip: its part around the gait, as Schwab and
 #: Wisse show it; the whole strip is in the default span of ``symgait walker basin``).
