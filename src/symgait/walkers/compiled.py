@@ -259,10 +259,11 @@ class CompiledStride:
         from symgait.codegen.build import load_ctypes
 
         self.model = model
-        files = stride_sources(model)
-        self.n = int(files[f"walkers_{model}_stride.c"].split("#define WK_N ")[1].split()[0])
-        self.n_p = int(files[f"walkers_{model}_stride.c"].split("#define WK_NP ")[1].split()[0])
-        lib = load_ctypes(files, f"walkers_{model}_stride")
+        from symgait.walkers.settings import model_info
+
+        info = model_info(model)
+        self.n, self.n_p = len(info.state), len(info.params)
+        lib = load_ctypes(stride_sources(model), f"walkers_{model}_stride")
         fn = getattr(lib, f"walkers_{model}_strides")
         ptr = ctypes.c_void_p
         fn.restype = ctypes.c_int

@@ -255,11 +255,13 @@ class StrideMap:
         X0 = np.atleast_2d(np.asarray(X0, dtype=float))
         n = len(self.info.state)
         if X0.shape[1] != n:
-            raise InputError("x0", X0.shape,
+            raise InputError("X0", X0.shape,
                              f"must have {n} columns ({', '.join(self.info.state)})")
         P = np.asarray(p, dtype=float)
-        if P.ndim == 2 and P.shape != (X0.shape[0], len(self.info.params)):
-            raise InputError("p", P.shape, "must be (n_params,) or (rows, n_params)")
+        n_p = len(self.info.params)
+        if P.shape not in ((n_p,), (X0.shape[0], n_p)):
+            raise InputError("p", P.shape, f"must have shape ({len(self.info.params)},) or "
+                             f"({X0.shape[0]}, {len(self.info.params)})")
         if self.compiled is not None:
             if threads is None:
                 from symgait.walkers.compiled import default_threads
