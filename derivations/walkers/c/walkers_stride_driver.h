@@ -21,10 +21,10 @@
  * of fixed length h from t = 0; after each step the guard g and its rate d = g_x f
  * are evaluated.  A fall is a step that ends with the hip height g[2] <= 0.  A heel
  * strike is the first upward zero of g[0] inside a step ending at t >= t_min (g[0] < 0
- * at its start and >= 0 at its end; or, if g[0] < 0 at both ends but rising at the
- * start and falling at the end, >= 0 at the largest value inside the step, found by
- * regula falsi on the rate: both crossings within one step), at a time >= t_min with
- * g[1] < 0 there.  It is located by a safeguarded Newton iteration on the length tau
+ * at its start and >= 0 at its end; or, where the rate changes sign inside the step, at
+ * the extremum found by regula falsi on the rate: a peak >= 0 between two ends < 0, both
+ * crossings within one step, or a dip < 0 between two ends >= 0, the strike after it),
+ * at a time >= t_min with g[1] < 0 there.  It is located by a safeguarded Newton iteration on the length tau
  * of the last, partial step (derivative dg/dtau ~ g_x f; bisection inside the bracket
  * when Newton leaves it), and the impact map is applied.  No strike by t_max: "no
  * strike"; a non-finite state: "diverged".  g_peak records the closest approach of
@@ -163,13 +163,13 @@ static double wk_rate(const double* x, const double* f, const double* p) {
   return wk_dot(gx, f);
 }
 
-/* Zero of g[0] along a partial step from xk (f0 = f(xk)) inside (0, b]:
- * g(xk) = ga < 0 <= gb = g(step(xk, b)).  Safeguarded Newton on tau with the rate g_x f
- * (bisection when Newton leaves the bracket).  Writes tau, the state xe, f(xe) and the
- * rate at xe. */
-static void wk_locate(const double* xk, const double* f0, double b, double ga, double gb,
-                      const double* p, double* tau_out, double* xe, double* fe, double* rate) {
-  double a = 0.0, tau = b * ga / (ga - gb), g3[3];
+/* Zero of g[0] along a partial step from xk (f0 = f(xk)) in (a, b]: g = ga < 0 at tau = a,
+ * gb >= 0 at tau = b.  Safeguarded Newton on tau with the rate g_x f (bisection when Newton
+ * leaves the bracket).  Writes tau, the state xe, f(xe) and the rate at xe. */
+static void wk_locate(const double* xk, const double* f0, double a, double b, double ga,
+                      double gb, const double* p, double* tau_out, double* xe, double* fe,
+                      double* rate) {
+  double tau = a + (b - a) * ga / (ga - gb), g3[3];
   const double scale = b;
   int it;
   for (it = 0; it < WK_NEWTON_MAX; ++it) {
@@ -188,26 +188,28 @@ static void wk_locate(const double* xk, const double* f0, double b, double ga, d
   *tau_out = tau;
 }
 
-/* A step whose guard rose at its start (d0 > 0) and fell at its end (d1 < 0), both ends
- * below zero: the largest g inside it, by regula falsi (Illinois) on the rate, stopping
- * as soon as g >= 0 (a strike inside the step: both crossings within one step).  Writes
- * the tau and g of the largest value found. */
-static void wk_peak(const double* xk, const double* f0, double h, double d0, double d1,
-                    const double* p, double* tau_out, double* g_out) {
+/* An extremum of g[0] inside a step: its rate is d0 at the start and d1 at the end, of
+ * opposite signs (sign = +1: a maximum, d0 > 0 > d1; -1: a minimum, d0 < 0 < d1).  Regula
+ * falsi (Illinois) on the rate, stopping as soon as g has the sign that matters (>= 0 at a
+ * maximum: a strike inside the step, both crossings within it; < 0 at a minimum: the foot
+ * went below the ground and a strike follows in the step).  Writes the tau and g of the
+ * most extreme value found. */
+static void wk_extremum(const double* xk, const double* f0, double h, double d0, double d1,
+                        double sign, const double* p, double* tau_out, double* g_out) {
   double a = 0.0, b = h, da = d0, db = d1, x[WK_N], f[WK_N], g3[3];
   int it, side = 0;
-  *g_out = -HUGE_VAL;
+  *g_out = sign > 0 ? -HUGE_VAL : HUGE_VAL;
   *tau_out = 0.0;
   for (it = 0; it < 8; ++it) {
     const double tau = (a * db - b * da) / (db - da);
     double d;
     wk_step(xk, f0, tau, p, x);
     wk_guard(x, p, g3);
-    if (g3[0] > *g_out) { *g_out = g3[0]; *tau_out = tau; }
-    if (g3[0] >= 0.0) return;
+    if (sign * g3[0] > sign * *g_out) { *g_out = g3[0]; *tau_out = tau; }
+    if (sign > 0 ? g3[0] >= 0.0 : g3[0] < 0.0) return;
     wk_rhs(x, p, f);
     d = wk_rate(x, f, p);
-    if (d > 0.0) {
+    if (sign * d > 0.0) {
       a = tau; da = d;
       if (side == 1) db *= 0.5;
       side = 1;
@@ -288,7 +290,7 @@ static int wk_stride(const double* x0, const double* p, double h, double t_min, 
   d = wk_rate(x, f, p);
   for (k = 0; k < n_steps; ++k) {
     const double t0 = (double)k * h, t1 = (double)(k + 1) * h;
-    double b = 0.0, gb = 0.0;
+    double a = 0.0, b = 0.0, ga = 0.0, gb = 0.0;
     if (want_jac) wk_step_sens(x, h, p, S, xn, Sn, 0);
     else wk_step(x, f, h, p, xn);
     *T = t1;
@@ -298,19 +300,23 @@ static int wk_stride(const double* x0, const double* p, double h, double t_min, 
     dn = wk_rate(xn, fn, p);
     if (!wk_finite(fn, WK_N) || !wk_finite(gn, 3) || !isfinite(dn)) break;
     if (gn[2] <= 0.0) { if (info) info[0] = g_peak; return WK_FALL; }
-    if (t1 >= t_min && g[0] < 0.0) {
-      if (gn[0] >= 0.0) {
-        b = h; gb = gn[0];
-      } else if (d > 0.0 && dn < 0.0) {  /* the guard peaks inside the step */
+    if (t1 >= t_min) {
+      if (g[0] < 0.0 && gn[0] >= 0.0) {
+        b = h; gb = gn[0]; ga = g[0];
+      } else if (g[0] < 0.0 && gn[0] < 0.0 && d > 0.0 && dn < 0.0) {  /* a peak inside */
         double tau_pk, g_pk;
-        wk_peak(x, f, h, d, dn, p, &tau_pk, &g_pk);
-        if (g_pk >= 0.0) { b = tau_pk; gb = g_pk; }
+        wk_extremum(x, f, h, d, dn, 1.0, p, &tau_pk, &g_pk);
+        if (g_pk >= 0.0) { b = tau_pk; gb = g_pk; ga = g[0]; }
         else if (t0 + tau_pk >= t_min && g_pk > g_peak) g_peak = g_pk;
+      } else if (g[0] >= 0.0 && gn[0] >= 0.0 && d < 0.0 && dn > 0.0) {  /* a dip inside */
+        double tau_dp, g_dp;
+        wk_extremum(x, f, h, d, dn, -1.0, p, &tau_dp, &g_dp);
+        if (g_dp < 0.0) { a = tau_dp; ga = g_dp; b = h; gb = gn[0]; }
       }
     }
     if (b > 0.0) {
       double tau, xe[WK_N], fe[WK_N], rate, ge[3];
-      wk_locate(x, f, b, g[0], gb, p, &tau, xe, fe, &rate);
+      wk_locate(x, f, a, b, ga, gb, p, &tau, xe, fe, &rate);
       wk_guard(xe, p, ge);
       if (t0 + tau >= t_min && ge[1] < 0.0) {
         *T = t0 + tau;

@@ -6,8 +6,10 @@ call on the same rows as the baseline, one thread (the basin: the library's
 :func:`symgait.walkers.basins.basin`, as a user runs it).  Baseline: what a user
 would write: ``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-10) with
 event location (heel strike and fall) on a NumPy right-hand side, one state
-after the other (:class:`symgait.walkers.referees.ScipyStride`; the five-link
-biped's field is its CasADi closed loop called from Python, as a user
+after the other (:class:`symgait.walkers.referees.ScipyStride`, plain; for the
+basin with the guard's extrema as events too, without which ``solve_ivp``
+misses strikes where the guard dips below zero within one of its steps, 6 of
+the 10^4 states; the five-link biped's field is its CasADi closed loop called from Python, as a user
 embedding our model would); the Jacobian by forward differences (n + 1
 strides).  Rows: states near the gait (perturbed by 1e-3) and states that fall.
 Both sides must agree: the status of every row, the states to 1e-8, the
@@ -55,7 +57,7 @@ def _stride_rows(model: str, reps: int) -> list[dict]:
     sm = stride_map(model)
     p = parameter_vector(sm.info, g.params)
     X = _states(model, g, np.random.default_rng(0))
-    P = ScipyStride(model, g.params, 1e-10)
+    P = ScipyStride(model, g.params, 1e-10, extrema=False)
     ours = median_time(lambda: sm.strides(X, p, threads=1), reps) / len(X)
     base = median_time(lambda: _baseline(P, X), max(1, reps // 2)) / len(X)
     b = sm.strides(X, p, threads=1)

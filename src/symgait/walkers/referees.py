@@ -118,36 +118,52 @@ def _referee_pieces(model: str, params: dict) -> dict[str, Any]:
         def g3(y: np.ndarray) -> np.ndarray:
             return np.asarray(grd(y, gam), dtype=float).ravel()
 
+        import casadi as ca
+
+        x = ca.SX.sym("x", 10)
+        rate = ca.Function("rate", [x], [ca.dot(ca.gradient(grd(x, gam)[0], x), f(x, gam)[0])])
         return {"rhs": lambda t, y: np.asarray(f(y, gam)[0]).ravel(),
                 "impact": lambda y: np.asarray(imp_f(y, gam)[0]).ravel(),
                 "guard": lambda y: g3(y)[0], "accept": lambda y: g3(y)[1],
-                "hip": lambda y: g3(y)[2], "t_min": 0.05, "t_max": 3.0}
+                "hip": lambda y: g3(y)[2], "rate": lambda y: float(rate(y)),
+                "t_min": 0.05, "t_max": 3.0}
     if model == "simplest":
         return {"rhs": lambda t, y: simplest_referee_rhs(y, gam),
                 "impact": lambda y: simplest_referee_impact(y, gam),
                 "guard": lambda y: y[1] - 2 * y[0], "accept": lambda y: y[0],
-                "hip": lambda y: math.cos(y[0]), "t_min": 0.3, "t_max": 12.0}
+                "hip": lambda y: math.cos(y[0]), "rate": lambda y: y[3] - 2 * y[2],
+                "t_min": 0.3, "t_max": 12.0}
     l = params["a"] + params["b"]
     return {"rhs": lambda t, y: compass_referee_rhs(y, params),
             "impact": lambda y: compass_referee_impact(y, params),
             "guard": lambda y: -(y[0] + y[1] + 2 * gam), "accept": lambda y: y[0] + gam,
-            "hip": lambda y: l * math.cos(y[0] + gam), "t_min": 0.05, "t_max": 3.0}
+            "hip": lambda y: l * math.cos(y[0] + gam), "rate": lambda y: -(y[2] + y[3]),
+            "t_min": 0.05, "t_max": 3.0}
 
 
 class ScipyStride:
     """One stride by SciPy: ``solve_ivp`` (DOP853, ``rtol = atol = tol``) with event location.
 
     Calling it returns ``(x_next, T, x_minus)`` or raises :class:`StrideFailed`;
-    :meth:`outcome` returns ``(status, x_next, T)``.  The heel strike is the
-    first upward zero of the guard after ``t_min`` at which the strike is
-    accepted (a crossing that is not accepted is passed and the search goes
-    on); the hip reaching the ground is a fall; none by ``t_max``: no strike;
-    a failed integration or a non-finite state: diverged.  ``rhs`` and
-    ``guard`` are the right-hand side ``(t, y)`` and heel-strike function.
+    :meth:`outcome` returns ``(status, x_next, T, x_minus)``.  The heel strike
+    is the first upward zero of the guard after ``t_min`` at which the strike
+    is accepted; the hip reaching the ground is a fall; none by ``t_max``: no
+    strike; a failed integration or a non-finite state: diverged.
+
+    ``solve_ivp`` sees an event only as a sign change between its steps, so
+    a guard that dips below zero and comes back (or rises above it and falls
+    back) within one step would be missed.  The extrema of the guard are
+    therefore events too (zeros of its rate, not terminal): between the
+    step's start, its extrema and its end the guard is monotone, and every
+    crossing is found on the dense output (``brentq``).  ``extrema=False``
+    leaves that out: the plain stride a user would write (the benchmarks'
+    baseline of one stride).  ``rhs`` and ``guard`` are the right-hand side
+    ``(t, y)`` and heel-strike function.
     """
 
-    def __init__(self, model: str, params: dict, tol: float = 1e-13) -> None:
-        self.model, self.params, self.tol = model, dict(params), tol
+    def __init__(self, model: str, params: dict, tol: float = 1e-13, *,
+                 extrema: bool = True) -> None:
+        self.model, self.params, self.tol, self.extrema = model, dict(params), tol, extrema
         pc = _referee_pieces(model, params)
         self.pieces = pc
         self.rhs = pc["rhs"]
@@ -156,16 +172,19 @@ class ScipyStride:
         def strike(t: float, y: np.ndarray) -> float:
             return pc["guard"](y)
 
-        def leave(t: float, y: np.ndarray) -> float:
-            return pc["guard"](y)
-
         def fall(t: float, y: np.ndarray) -> float:
             return pc["hip"](y)
 
+        def turn(t: float, y: np.ndarray) -> float:
+            return pc["rate"](y)
+
+        def leave(t: float, y: np.ndarray) -> float:
+            return pc["guard"](y)
+
         strike.terminal, strike.direction = True, 1  # type: ignore[attr-defined]
-        leave.terminal, leave.direction = True, -1  # type: ignore[attr-defined]
         fall.terminal, fall.direction = True, -1  # type: ignore[attr-defined]
-        self._strike, self._leave, self._fall = strike, leave, fall
+        leave.terminal, leave.direction = True, -1  # type: ignore[attr-defined]
+        self._strike, self._fall, self._turn, self._leave = strike, fall, turn, leave
 
     def guard(self, t: float, y: np.ndarray) -> float:
         """The heel-strike function."""
@@ -174,8 +193,50 @@ class ScipyStride:
     def _solve(self, t0: float, t1: float, y0: np.ndarray, events: list) -> Any:
         from scipy.integrate import solve_ivp
 
+        events = self._kept(events)
         return solve_ivp(self.rhs, (t0, t1), y0, method="DOP853", rtol=self.tol, atol=self.tol,
-                         events=events)
+                         events=events, dense_output=self.extrema)
+
+    def _first_strike(self, s: Any, t_lo: float, struck: bool) -> tuple[float, np.ndarray] | None:
+        """The first accepted upward crossing of the guard in a solution segment, if any."""
+        from scipy.optimize import brentq
+
+        g = self.pieces["guard"]
+        t_end = float(s.t[-1])
+        if not self.extrema:  # only the terminal event
+            ye = s.y_events[0][0] if struck else None
+            ok = struck and s.t_events[0][0] >= self.t_min and self.pieces["accept"](ye) < 0
+            return (float(s.t_events[0][0]), ye) if ok else None
+        turns = sorted(float(t) for t in s.t_events[-1] if t_lo < t < t_end)
+        ts = [t_lo, *turns, t_end]
+        gs = [g(s.sol(t)) for t in ts]
+        if struck:
+            gs[-1] = max(gs[-1], 0.0)
+        for i in range(len(ts) - 1):
+            if not gs[i] < 0 <= gs[i + 1]:
+                continue
+            if struck and i == len(ts) - 2:
+                root, ye = float(s.t_events[0][0]), s.y_events[0][0]
+            elif gs[i + 1] == 0:
+                root, ye = ts[i + 1], s.sol(ts[i + 1])
+            else:
+                root = brentq(lambda t: g(s.sol(t)), ts[i], ts[i + 1], xtol=1e-15, rtol=1e-15)
+                ye = s.sol(root)
+            if root >= self.t_min and self.pieces["accept"](ye) < 0:
+                return root, ye
+        return None
+
+    def _segment(self, t: float, y: np.ndarray, mode: str) -> tuple[Any, list]:
+        """Integrate from ``t`` to ``t_max``; ``mode`` ``"look"`` (strike event on), ``"pass"``
+        (after a crossing that was not accepted: with extrema, scan only; plain, wait for the
+        guard to go below zero again)."""
+        if mode == "look":
+            events = [self._strike, self._fall, self._turn]
+        elif self.extrema:
+            events = [self._fall, self._turn]
+        else:
+            events = [self._leave, self._fall]
+        return self._solve(t, self.t_max, y, events), events
 
     def outcome(self, x0: Any) -> tuple[int, np.ndarray, float, np.ndarray]:
         """``(status, x_next, T, x_minus)`` of the stride from ``x0`` (NaN where failed)."""
@@ -183,26 +244,27 @@ class ScipyStride:
         y = np.asarray(x0, dtype=float)
         if not np.all(np.isfinite(y)):
             return DIVERGED, nan, 0.0, nan
-        s = self._solve(0.0, self.t_min, y, [self._fall])
-        events = [self._strike, self._fall]
+        s, events = self._solve(0.0, self.t_min, y, [self._fall]), [self._fall]
+        t, mode = 0.0, "before"
         while True:
             if s.status == -1 or not np.all(np.isfinite(s.y[:, -1])):
                 return DIVERGED, nan, float(s.t[-1]), nan
-            if len(s.t_events[-1]):  # the fall event is always last
-                return FALL, nan, float(s.t_events[-1][0]), nan
-            if s.status == 0:
-                if s.t[-1] >= self.t_max:
-                    return NO_STRIKE, nan, self.t_max, nan
-                t, y = float(s.t[-1]), s.y[:, -1]
-            else:
-                t, y = float(s.t_events[0][0]), s.y_events[0][0]
-                if events[0] is self._strike:
-                    if self.pieces["accept"](y) < 0:
-                        return STRIKE, self.pieces["impact"](y), t, y
-                    events = [self._leave, self._fall]  # pass this crossing, then look again
-                else:
-                    events = [self._strike, self._fall]
-            s = self._solve(t, self.t_max, y, events)
+            fired = {id(e): len(s.t_events[i]) > 0 for i, e in enumerate(self._kept(events))}
+            if mode != "before" and (mode == "look" or self.extrema):
+                hit = self._first_strike(s, t, fired.get(id(self._strike), False))
+                if hit is not None:
+                    return STRIKE, self.pieces["impact"](hit[1]), hit[0], hit[1]
+            if fired.get(id(self._fall)):
+                return FALL, nan, float(s.t[-1]), nan
+            if s.t[-1] >= self.t_max:
+                return NO_STRIKE, nan, self.t_max, nan
+            t, y = float(s.t[-1]), s.y[:, -1]
+            # reached t_min, passed a crossing that is not accepted, or left the ground again
+            mode = "pass" if mode == "look" else "look"
+            s, events = self._segment(t, y, mode)
+
+    def _kept(self, events: list) -> list:
+        return events if self.extrema else [e for e in events if e is not self._turn]
 
     def __call__(self, x0: Any) -> tuple[np.ndarray, float, np.ndarray]:
         status, xn, T, xm = self.outcome(x0)
@@ -211,9 +273,11 @@ class ScipyStride:
         return xn, T, xm
 
 
-def scipy_stride(model: str, params: dict, tol: float = 1e-13) -> ScipyStride:
-    """The SciPy referee stride of ``model`` (:class:`ScipyStride`)."""
-    return ScipyStride(model, params, tol)
+def scipy_stride(model: str, params: dict, tol: float = 1e-13, *,
+                 extrema: bool = False) -> ScipyStride:
+    """The SciPy referee stride of ``model`` (:class:`ScipyStride`; plain by default: near a
+    gait the guard has no dips within a step)."""
+    return ScipyStride(model, params, tol, extrema=extrema)
 
 
 def referee_gait(model: str, params: dict, guess: np.ndarray, tol: float = 1e-13

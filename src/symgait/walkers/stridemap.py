@@ -352,11 +352,11 @@ class StrideMap:
     def _rate(self, x: np.ndarray, p: np.ndarray) -> float:
         return float(self._eval("guard_dx", x, p) @ self._eval("rhs", x, p))
 
-    def _locate(self, xk: np.ndarray, b: float, ga: float, gb: float, p: np.ndarray
-                ) -> tuple[float, np.ndarray, float]:
-        """The partial step to the strike in ``(0, b]`` (safeguarded Newton, as the C)."""
-        a, scale = 0.0, b
-        tau = b * ga / (ga - gb)
+    def _locate(self, xk: np.ndarray, a: float, b: float, ga: float, gb: float,
+                p: np.ndarray) -> tuple[float, np.ndarray, float]:
+        """The partial step to the strike in ``(a, b]`` (safeguarded Newton, as the C)."""
+        scale = b
+        tau = a + (b - a) * ga / (ga - gb)
         for _ in range(60):
             xe = self._eval("step", xk, tau, p)
             g = self._eval("guard", xe, p)[0]
@@ -375,22 +375,23 @@ class StrideMap:
             tau = nxt
         return tau, xe, rate
 
-    def _peak(self, xk: np.ndarray, h: float, d0: float, d1: float, p: np.ndarray
-              ) -> tuple[float, float]:
-        """Largest guard value inside a step where it rose then fell (Illinois on the rate),
-        stopping at the first value >= 0; ``(tau, g)`` of the largest value found."""
+    def _extremum(self, xk: np.ndarray, h: float, d0: float, d1: float, sign: float,
+                  p: np.ndarray) -> tuple[float, float]:
+        """The most extreme guard value inside a step whose rate changes sign (Illinois on
+        the rate; ``sign`` +1 a maximum, -1 a minimum), stopping at the first value of the
+        sign that matters; ``(tau, g)`` of the most extreme value found (as the C)."""
         a, b, da, db, side = 0.0, h, d0, d1, 0
-        best = (0.0, -math.inf)
+        best = (0.0, -sign * math.inf)
         for _ in range(8):
             tau = (a * db - b * da) / (db - da)
             x = self._eval("step", xk, tau, p)
             g = float(self._eval("guard", x, p)[0])
-            if g > best[1]:
+            if sign * g > sign * best[1]:
                 best = (tau, g)
-            if g >= 0:
+            if (g >= 0) if sign > 0 else (g < 0):
                 break
             d = self._rate(x, p)
-            if d > 0:
+            if sign * d > 0:
                 a, da = tau, d
                 if side == 1:
                     db *= 0.5
@@ -403,6 +404,24 @@ class StrideMap:
             if b - a <= 1e-9 * h:
                 break
         return best
+
+    def _bracket(self, x: np.ndarray, g: np.ndarray, gn: np.ndarray, d: float, dn: float,
+                 h: float, t0: float, p: np.ndarray, res: dict
+                 ) -> tuple[float, float, float, float]:
+        """``(a, b, g(a), g(b))`` of a strike inside the step, ``b = 0`` if none (as the C)."""
+        if g[0] < 0 <= gn[0]:
+            return 0.0, h, float(g[0]), float(gn[0])
+        if g[0] < 0 and gn[0] < 0 and d > 0 > dn:  # a peak inside the step
+            tau_pk, g_pk = self._extremum(x, h, d, dn, 1.0, p)
+            if g_pk >= 0:
+                return 0.0, tau_pk, float(g[0]), g_pk
+            if t0 + tau_pk >= self.info.t_min:
+                res["peak"] = max(res["peak"], g_pk)
+        elif g[0] >= 0 and gn[0] >= 0 and d < 0 < dn:  # a dip inside the step
+            tau_dp, g_dp = self._extremum(x, h, d, dn, -1.0, p)
+            if g_dp < 0:
+                return tau_dp, h, g_dp, float(gn[0])
+        return 0.0, 0.0, 0.0, 0.0
 
     def _python_stride(self, x0: np.ndarray, p: np.ndarray, want_jac: bool) -> dict:
         info = self.info
@@ -427,18 +446,11 @@ class StrideMap:
                 return res
             if gn[2] <= 0:
                 return {**res, "status": FALL}
-            b = gb = 0.0
-            if t1 >= t_min and g[0] < 0:
-                if gn[0] >= 0:
-                    b, gb = h, float(gn[0])
-                elif d > 0 > dn:  # the guard peaks inside the step
-                    tau_pk, g_pk = self._peak(x, h, d, dn, p)
-                    if g_pk >= 0:
-                        b, gb = tau_pk, g_pk
-                    elif t0 + tau_pk >= t_min:
-                        res["peak"] = max(res["peak"], g_pk)
+            a = b = 0.0
+            if t1 >= t_min:
+                a, b, ga, gb = self._bracket(x, g, gn, d, dn, h, t0, p, res)
             if b > 0:
-                tau, xe, rate = self._locate(x, b, float(g[0]), gb, p)
+                tau, xe, rate = self._locate(x, a, b, ga, gb, p)
                 if t0 + tau >= t_min and self._eval("guard", xe, p)[1] < 0:
                     res.update(status=STRIKE, T=t0 + tau, x_minus=xe, rate=rate)
                     if not want_jac:
