@@ -19,7 +19,8 @@ modulus of each multiplier (decreasing order) and for the largest modulus:
     reverse-percentile ``[2 t - q_hi, 2 t - q_lo]`` around ``method``'s own
     estimate, resampled from its own fit.  It under-covers: the O(1/M) bias
     of the AR estimators is carried into the interval at the biased value
-    (simulated 90% coverage 0.86 in 1-D, 0.81 for the 2-D map at M = 60).
+    (simulated 90% coverage 0.83 in 1-D at M = 30, lambda = 0.8, and 0.79 for
+    the 2-D map (3.15) at M = 30; docs/floquet.md).
 
 Simulated coverage of both is a registered check (``floquet.bootstrap.*``).
 
@@ -29,43 +30,88 @@ Examples
 >>> from symgait.floquet.montecarlo import simulate
 >>> x = simulate(0.6, 80, 1, seed=4)[0]
 >>> ci = bootstrap_intervals(x, "yw", n_boot=200, seed=1)
->>> lo, hi = ci["max_abs"]
->>> bool(lo < hi), ci["kind"]
+>>> lo, hi = ci.max_abs
+>>> bool(lo < hi), ci.kind
 (True, 'bias-corrected')
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from symgait.errors import InputError, require_choice
-from symgait.floquet.estimators import as_series, estimate_jacobian, estimate_multipliers
+from symgait.errors import (
+    InputError,
+    require_array,
+    require_choice,
+    require_int,
+    require_range,
+    require_seed,
+    require_work,
+)
+from symgait.floquet.estimators import (
+    CORRECTIONS,
+    METHODS,
+    as_series,
+    estimate_jacobian,
+    estimate_multipliers,
+)
+from symgait.results import Result
 
 KINDS = ("bias-corrected", "basic")
 
 
 def resample_series(x: np.ndarray, J: np.ndarray, n_boot: int, rng: np.random.Generator,
                     known_mean: bool = False) -> np.ndarray:
-    """``n_boot`` residual-bootstrap series ``(n_boot, M, d)`` of one series ``(M, d)``."""
+    """``n_boot`` residual-bootstrap series ``(n_boot, M, d)`` of one series ``(M, d)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.array([1.0, 0.4, 0.3, -0.2, 0.1])
+    >>> resample_series(x, np.array([[0.5]]), 3, np.random.default_rng(0)).shape
+    (3, 5, 1)
+    """
     X = as_series(x)
-    mu = np.zeros(X.shape[-1]) if known_mean else X.mean(axis=0)
+    J = np.asarray(J, dtype=float)
+    return resample_batch(X[None], J[None], n_boot, [rng], known_mean)[0]
+
+
+def resample_batch(X: np.ndarray, J: np.ndarray, n_boot: int, rngs: list[np.random.Generator],
+                   known_mean: bool = False) -> np.ndarray:
+    """Residual-bootstrap series ``(B, n_boot, M, d)`` of ``B`` series ``(B, M, d)``.
+
+    Series ``b`` is driven by centred residuals of its fit ``J[b]`` drawn with
+    ``rngs[b]`` (one generator per series, so a series' resamples do not
+    depend on the others in the batch), started from its observed first stride.
+    """
+    B, M, d = X.shape
+    mu = np.zeros((B, 1, d)) if known_mean else X.mean(axis=1, keepdims=True)
     Z = X - mu
-    E = Z[1:] - Z[:-1] @ J.T
-    E = E - E.mean(axis=0)
-    idx = rng.integers(0, E.shape[0], size=(n_boot, X.shape[0] - 1))
-    Eb = E[idx]
-    out = np.empty((n_boot,) + X.shape)
-    out[:, 0] = Z[0]
-    for k in range(1, X.shape[0]):
-        out[:, k] = out[:, k - 1] @ J.T + Eb[:, k - 1]
-    return out + mu
+    JT = np.swapaxes(J, -1, -2)
+    E = Z[:, 1:] - np.einsum("bnj,bij->bni", Z[:, :-1], J)
+    E = E - E.mean(axis=1, keepdims=True)
+    idx = np.stack([g.integers(0, M - 1, size=(n_boot, M - 1)) for g in rngs])
+    Eb = E[np.arange(B)[None, :, None], idx.transpose(2, 0, 1)]   # (M-1, B, n_boot, d)
+    out = np.empty((M, B, n_boot, d))                               # time-major: contiguous steps
+    out[0] = Z[:, None, 0]
+    cols = [JT[:, None, j, :] for j in range(d)]                    # row j of J^T, (B, 1, d)
+    for k in range(1, M):
+        prev, nxt = out[k - 1], out[k]
+        np.multiply(prev[..., :1], cols[0], out=nxt)
+        for j in range(1, d):
+            nxt += prev[..., j:j + 1] * cols[j]
+        nxt += Eb[k - 1]
+    return out.transpose(1, 2, 0, 3) + mu[:, None]
 
 
 def corrected_fit(x: np.ndarray, known_mean: bool = False) -> np.ndarray:
-    """Stable first-order bias-corrected Jacobian ``J_YW - delta b``, ``(d, d)``.
+    """Stable first-order bias-corrected Jacobian ``J_YW - delta b``, ``(..., d, d)``.
 
     ``delta = 1`` unless that leaves the spectral radius >= 1; then ``delta``
-    is reduced in steps of 0.01 (Kilian 1998) until it is stable.
+    is reduced in steps of 0.01 (Kilian 1998) until it is stable (``J_YW``
+    when no step is).  Vectorised over leading axes of ``x``.
 
     Examples
     --------
@@ -77,65 +123,190 @@ def corrected_fit(x: np.ndarray, known_mean: bool = False) -> np.ndarray:
     X = as_series(x)
     Jy = estimate_jacobian(X, "yw", known_mean=known_mean)
     b = Jy - estimate_jacobian(X, "vaah", known_mean=known_mean, correction="first-order")
-    for delta in np.linspace(1.0, 0.0, 101):
-        Jc = Jy - delta * b
-        if np.max(np.abs(np.linalg.eigvals(Jc))) < 1:
-            return Jc
-    return Jy
+    deltas = np.linspace(1.0, 0.0, 101)
+    cand = Jy[..., None, :, :] - deltas[:, None, None] * b[..., None, :, :]
+    stable = np.max(np.abs(np.linalg.eigvals(cand)), axis=-1) < 1       # (..., 101)
+    first = np.argmax(stable, axis=-1)
+    Jc = np.take_along_axis(cand, first[..., None, None, None], axis=-3)[..., 0, :, :]
+    return np.where(stable.any(axis=-1)[..., None, None], Jc, Jy)
+
+
+#: Most resamples and resampled stride values one call may ask for (bounded work).
+MAX_BOOT = 1_000_000
+MAX_BOOT_WORK = 5e8
+#: Resampled stride values held in memory at once (resamples are drawn in chunks).
+CHUNK_VALUES = 4_000_000
+
+
+def check_boot_work(name: str, n_boot: object, M: int, d: int) -> int:
+    """``n_boot`` as an int in [20, 1e6] whose resamples of ``M`` strides are bounded work.
+
+    Parameters
+    ----------
+    name : str
+        The parameter name to report (``"n_boot"``, ``"bootstrap"``).
+    n_boot : object
+        The number of resamples asked for.
+    M, d : int
+        Strides and state variables of the record.
+
+    Returns
+    -------
+    int
+        ``n_boot``.
+
+    Examples
+    --------
+    >>> check_boot_work("n_boot", 200, 50, 2)
+    200
+    >>> check_boot_work("n_boot", 0, 50, 2)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: n_boot = 0 is not allowed: must be an integer in [20, 1000000] ...
+    """
+    n = require_int(name, n_boot, 20, MAX_BOOT,
+                    why="fewer than 20 resamples cannot place the interval's quantiles; ask for "
+                        "no intervals by leaving it out")
+    require_work(name, float(n) * M * d, MAX_BOOT_WORK, "resampled stride values", value=n)
+    return n
+
+
+def interval_batch(X: np.ndarray, method: str, n_boot: int, seeds: list, *, level: float,
+                   known_mean: bool, correction: str, kind: str
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Bootstrap intervals of ``B`` series ``(B, M, d)`` at once, series ``b`` seeded ``seeds[b]``.
+
+    Resamples are drawn in chunks of at most :data:`CHUNK_VALUES` stride
+    values (the same random streams as one draw).  Returns ``(lo, hi)``, each
+    ``(B, d + 1)``: one column per multiplier modulus (decreasing), then the
+    largest modulus.
+    """
+    rngs = [np.random.default_rng(s) for s in seeds]
+    B, M, d = X.shape
+    a = (1 - level) / 2
+    if kind == "bias-corrected":
+        J = corrected_fit(X, known_mean)
+        kw = {"known_mean": known_mean, "correction": "first-order"}
+        name = "vaah"
+    else:
+        kw = {"known_mean": known_mean, "correction": correction}
+        J = np.asarray(estimate_jacobian(X, method, **kw))
+        name = method
+    step = max(1, int(CHUNK_VALUES // (B * M * d)))
+    parts = []
+    for start in range(0, n_boot, step):
+        k = min(step, n_boot - start)
+        Xb = resample_batch(X, J, k, rngs, known_mean)
+        parts.append(np.abs(estimate_multipliers(Xb.reshape(B * k, M, d), name, **kw))
+                     .reshape(B, k, d))
+    tb = np.concatenate(parts, axis=1)
+    tb = np.concatenate([tb, tb.max(axis=-1, keepdims=True)], axis=-1)
+    q_lo, q_hi = np.quantile(tb, [a, 1 - a], axis=1)
+    if kind == "bias-corrected":
+        return np.maximum(q_lo, 0.0), q_hi
+    t = np.abs(estimate_multipliers(X, method, **kw))
+    t = np.concatenate([t, t.max(axis=-1, keepdims=True)], axis=-1)
+    return np.maximum(2 * t - q_hi, 0.0), 2 * t - q_lo
+
+
+@dataclass(frozen=True)
+class Intervals(Result):
+    """Bootstrap intervals of the multiplier moduli, as :func:`bootstrap_intervals` returns them.
+
+    Attributes
+    ----------
+    level : float
+        Nominal coverage.
+    n_boot : int
+        Resamples.
+    kind : str
+        ``"bias-corrected"`` or ``"basic"``.
+    multipliers_abs : list of [float, float]
+        ``[lo, hi]`` of each modulus, by decreasing modulus.
+    max_abs : list of float
+        ``[lo, hi]`` of the largest modulus.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> ci = bootstrap_intervals(np.array([1.0, 0.6, 0.5, 0.2, 0.3, 0.1, 0.2, 0.0]), "yw",
+    ...                          n_boot=50)
+    >>> sorted(ci.as_dict())
+    ['kind', 'level', 'max_abs', 'multipliers_abs', 'n_boot']
+    """
+
+    level: float
+    n_boot: int
+    kind: str
+    multipliers_abs: list
+    max_abs: list
 
 
 def bootstrap_intervals(x: np.ndarray, method: str = "vaah", *, n_boot: int = 1000,
                         level: float = 0.95, known_mean: bool = False,
                         correction: str = "thesis", kind: str = "bias-corrected",
-                        seed: int | None = 0) -> dict:
+                        seed: int | None = 0) -> Intervals:
     """Bootstrap intervals of each multiplier modulus and of the largest one.
 
     Parameters
     ----------
+    x : array_like, shape (M,) or (M, d)
+        One stride record (finite).
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        The estimator whose point estimate the ``basic`` interval is built around.
+    n_boot : int
+        Resamples, in [20, 1e6]; ``n_boot * M * d`` at most 5e8.
+    level : float
+        Nominal coverage, in (0, 1).
+    known_mean : bool
+        The strides are deviations from the fixed point.
+    correction : {"thesis", "first-order", "printed-3.14"}
+        Adjustment of ``ahn``/``vaah`` for the ``basic`` interval.
     kind : {"bias-corrected", "basic"}
         Interval construction, see the module notes.
+    seed : int or None
+        Seed of the resampling, in [0, 2**32 - 1].
 
     Returns
     -------
-    dict
-        ``level``, ``n_boot``, ``kind``, ``multipliers_abs`` (list of
-        ``[lo, hi]``, one per multiplier in decreasing modulus) and
-        ``max_abs`` (``[lo, hi]``).
+    Intervals
+        ``level``, ``n_boot``, ``kind``, ``multipliers_abs`` (``[lo, hi]`` per
+        multiplier, decreasing modulus) and ``max_abs`` (``[lo, hi]``).
+
+    Examples
+    --------
+    >>> from symgait.floquet.montecarlo import simulate
+    >>> x = simulate(0.6, 80, 1, seed=4)[0]
+    >>> ci = bootstrap_intervals(x, "yw", n_boot=200, seed=1)
+    >>> lo, hi = ci.max_abs
+    >>> bool(lo < hi), ci.kind
+    (True, 'bias-corrected')
     """
-    if int(n_boot) != n_boot or n_boot < 20:
-        raise InputError("--bootstrap", n_boot, "must be an integer >= 20")
-    if not 0 < level < 1:
-        raise InputError("level", level, "must be in (0, 1)")
+    X = require_array("x", x)
+    X = X[:, None] if X.ndim == 1 else X
+    if X.ndim != 2:
+        raise InputError("x", x, "must have shape (M,) or (M, d)")
+    require_choice("method", method, METHODS)
     require_choice("kind", kind, KINDS)
-    X = as_series(x)
-    rng = np.random.default_rng(seed)
-    a = (1 - level) / 2
-    if kind == "bias-corrected":
-        Xb = resample_series(X, corrected_fit(X, known_mean), int(n_boot), rng, known_mean)
-        tb = np.abs(estimate_multipliers(Xb, "vaah", known_mean=known_mean,
-                                         correction="first-order"))
-        lo, hi = np.quantile(tb, [a, 1 - a], axis=0)
-        m_lo, m_hi = np.quantile(tb.max(axis=-1), [a, 1 - a])
-    else:
-        kw = {"known_mean": known_mean, "correction": correction}
-        J = np.asarray(estimate_jacobian(X, method, **kw))
-        t = np.abs(estimate_multipliers(X, method, **kw))
-        Xb = resample_series(X, J, int(n_boot), rng, known_mean)
-        tb = np.abs(estimate_multipliers(Xb, method, **kw))
-        q_lo, q_hi = np.quantile(tb, [a, 1 - a], axis=0)
-        lo, hi = 2 * t - q_hi, 2 * t - q_lo
-        q_lo, q_hi = np.quantile(tb.max(axis=-1), [a, 1 - a])
-        m_lo, m_hi = 2 * t.max() - q_hi, 2 * t.max() - q_lo
-    lo = np.maximum(lo, 0.0)
-    return {"level": level, "n_boot": int(n_boot), "kind": kind,
-            "multipliers_abs": [[float(u), float(v)] for u, v in zip(lo, hi, strict=True)],
-            "max_abs": [float(max(m_lo, 0.0)), float(m_hi)]}
+    require_choice("correction", correction, CORRECTIONS)
+    require_range("level", level, 0.0, 1.0)
+    seed = require_seed("seed", seed)
+    n = check_boot_work("n_boot", n_boot, *X.shape)
+    lo, hi = interval_batch(X[None], method, n, [seed], level=level, known_mean=known_mean,
+                            correction=correction, kind=kind)
+    lo, hi = lo[0], hi[0]
+    return Intervals(float(level), n, kind,
+                     [[float(u), float(v)] for u, v in zip(lo[:-1], hi[:-1], strict=True)],
+                     [float(lo[-1]), float(hi[-1])])
 
 
 def coverage(J: float | np.ndarray, M: int, datasets: int, n_boot: int, method: str = "yw", *,
              level: float = 0.90, noise: str = "normal", known_mean: bool = False,
              kind: str = "bias-corrected", seed: int = 0) -> float:
     """Fraction of simulated datasets whose ``max_abs`` interval covers the true largest modulus.
+
+    Datasets are bootstrapped in vectorised batches; dataset ``r`` uses seed
+    ``seed * 100003 + r`` as :func:`bootstrap_intervals` would.
 
     Examples
     --------
@@ -144,11 +315,19 @@ def coverage(J: float | np.ndarray, M: int, datasets: int, n_boot: int, method: 
     """
     from symgait.floquet.montecarlo import simulate, true_multipliers
 
+    require_int("datasets", datasets, 1)
+    require_range("level", level, 0.0, 1.0)
+    require_choice("kind", kind, KINDS)
+    check_boot_work("n_boot", n_boot, M, np.shape(np.atleast_2d(J))[0] * datasets)
     truth = float(np.max(np.abs(true_multipliers(J))))
     X = simulate(J, M, datasets, noise=noise, start="stationary", seed=[seed, 1])
+    d = X.shape[-1]
+    chunk = max(1, int(4e6 // (n_boot * M * d)))
     hits = 0
-    for r in range(datasets):
-        ci = bootstrap_intervals(X[r], method, n_boot=n_boot, level=level, kind=kind,
-                                 known_mean=known_mean, seed=seed * 100_003 + r)
-        hits += ci["max_abs"][0] <= truth <= ci["max_abs"][1]
+    for s in range(0, datasets, chunk):
+        rows = range(s, min(s + chunk, datasets))
+        lo, hi = interval_batch(X[s:s + len(rows)], method, int(n_boot),
+                                [seed * 100_003 + r for r in rows], level=level,
+                                known_mean=known_mean, correction="thesis", kind=kind)
+        hits += int(np.sum((lo[:, -1] <= truth) & (truth <= hi[:, -1])))
     return hits / datasets

@@ -38,42 +38,124 @@ from typing import Any
 
 import numpy as np
 
+from symgait.results import Result
 from symgait.walking.params import WalkingParams
 
 
 @dataclass(frozen=True)
-class Inequality:
-    """``lower < a.x < upper`` (a side may be infinite)."""
+class Inequality(Result):
+    """``lower < a.x < upper`` (a side may be infinite).
+
+    Attributes
+    ----------
+    a : numpy.ndarray
+        Coefficients (leading one 1).
+    lower, upper : float
+        Open bounds (``-inf`` / ``inf`` for none).
+
+    Examples
+    --------
+    >>> q = Inequality(np.array([1.0, 0.5]), 0.0, 1.0)
+    >>> q.holds(np.array([[0.2, 0.2], [2.0, 0.0]])).tolist(), q.as_dict()["upper"]
+    ([True, False], 1.0)
+    """
 
     a: np.ndarray
     lower: float
     upper: float
 
     def as_dict(self) -> dict:
-        """JSON form ``{"a": [...], "lower": l, "upper": u}`` (``None`` for an infinite side)."""
+        """JSON form ``{"a": [...], "lower": l, "upper": u}`` (``None`` for an infinite side).
+
+        Returns
+        -------
+        dict
+            ``a``, ``lower``, ``upper``.
+
+        Examples
+        --------
+        >>> Inequality(np.array([1.0]), -np.inf, 2.0).as_dict()
+        {'a': [1.0], 'lower': None, 'upper': 2.0}
+        """
         return {"a": [float(v) for v in self.a],
                 "lower": None if math.isinf(self.lower) else float(self.lower),
                 "upper": None if math.isinf(self.upper) else float(self.upper)}
 
-    def holds(self, X: np.ndarray) -> np.ndarray:
-        """Boolean per row of ``X``."""
+    def holds(self, X: np.ndarray) -> np.ndarray:  # noqa: N803
+        """Boolean per row of ``X``.
+
+        Parameters
+        ----------
+        X : array_like
+            States, one per row.
+
+        Returns
+        -------
+        numpy.ndarray
+            Whether the strict inequality holds.
+
+        Examples
+        --------
+        >>> Inequality(np.array([1.0]), 0.0, 1.0).holds(np.array([[0.5]])).tolist()
+        [True]
+        """
         v = np.asarray(X) @ self.a
         return (v > self.lower) & (v < self.upper)
 
 
-@dataclass
-class AdmissibleSet:
-    """The result of :func:`maximal_admissible_set`."""
+@dataclass(frozen=True)
+class AdmissibleSet(Result):
+    """The result of :func:`maximal_admissible_set`.
 
-    inequalities: list[Inequality]
+    Attributes
+    ----------
+    inequalities : tuple of Inequality
+        Non-redundant, parallel rows merged.
+    steps : int or None
+        Steps whose constraints shape the set (when empty: after which it is empty);
+        ``None`` if not finitely determined within ``max_steps``.
+    empty : bool
+        Whether no state qualifies.
+    finitely_determined : bool
+        Whether Gilbert and Tan's test ended the iteration.
+    lp_count : int
+        Linear programmes solved.
+    history : tuple of int
+        New non-redundant rows per step.
+
+    Examples
+    --------
+    >>> s = maximal_admissible_set(np.array([[0.5]]), np.zeros(1), np.eye(1), np.zeros(1),
+    ...                            np.array([-1.0]), np.array([1.0]))
+    >>> s.contains(np.array([[0.5], [1.5]])).tolist()
+    [True, False]
+    """
+
+    inequalities: tuple
     steps: int | None
     empty: bool
     finitely_determined: bool
     lp_count: int = 0
-    history: list[int] = field(default_factory=list)
+    history: tuple = field(default_factory=tuple)
 
-    def contains(self, X: np.ndarray) -> np.ndarray:
-        """Boolean per row of ``X`` (all strict inequalities hold)."""
+    def contains(self, X: np.ndarray) -> np.ndarray:  # noqa: N803
+        """Boolean per row of ``X`` (all strict inequalities hold).
+
+        Parameters
+        ----------
+        X : array_like
+            States, one per row.
+
+        Returns
+        -------
+        numpy.ndarray
+            Membership.
+
+        Examples
+        --------
+        >>> AdmissibleSet((), 1, True, True).contains(np.zeros((2, 1))).tolist()
+        [False, False]
+        """
         X = np.atleast_2d(np.asarray(X, dtype=float))
         out = np.full(X.shape[0], not self.empty)
         for q in self.inequalities:
@@ -201,9 +283,18 @@ def _observable_basis(A: np.ndarray, C: np.ndarray, tol: float) -> np.ndarray:  
 
 
 def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.ndarray,  # noqa: N803
-                           lower: np.ndarray, upper: np.ndarray, *, max_steps: int = 200,
-                           tol: float = 1e-9) -> AdmissibleSet:
+                           lower: np.ndarray, upper: np.ndarray, *, G: np.ndarray | None = None,
+                           H: np.ndarray | None = None, delta: np.ndarray | None = None,
+                           max_steps: int = 200, tol: float = 1e-9) -> AdmissibleSet:
     """Maximal output admissible set of ``x+ = A x + c`` under ``lower < C x + d < upper``.
+
+    With a bounded disturbance ``w_t`` (``|w_t| <= delta`` componentwise) entering as
+    ``x+ = A x + c + G w`` and ``y = C x + d + H w``, the *robust* set: the states from
+    which the constraints hold at every step for every admissible disturbance sequence.
+    The constraint of step ``t`` is then tightened by its worst case over the box,
+    ``|H| delta + sum_{i<t} |C A^i G| delta`` (a linear form in the disturbances is extreme
+    at a vertex), and Gilbert and Tan's test applies unchanged (Kolmanovsky and Gilbert
+    1998).
 
     Parameters
     ----------
@@ -213,6 +304,9 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
         Outputs ``y = C x + d`` (``(p, n)`` and ``(p,)``).
     lower, upper : array
         Open bounds on each output (``-inf``/``inf`` allowed).
+    G, H, delta : array, optional
+        Disturbance input to the state (``(n, q)``) and to the outputs (``(p, q)``), and
+        its bound (``(q,)``, >= 0).  Default: no disturbance.
     max_steps : int
         Give up (``finitely_determined = False``) after this many steps.
     tol : float
@@ -224,51 +318,70 @@ def maximal_admissible_set(A: np.ndarray, c: np.ndarray, C: np.ndarray, d: np.nd
     AdmissibleSet
         Non-redundant inequalities on the initial state, ``steps``,
         ``empty`` and ``finitely_determined``.
+
+    Examples
+    --------
+    >>> s = maximal_admissible_set(np.array([[0.5]]), np.zeros(1), np.eye(1), np.zeros(1),
+    ...                            np.array([-1.0]), np.array([1.0]), G=np.ones((1, 1)),
+    ...                            H=np.ones((1, 1)), delta=np.array([0.1]))
+    >>> s.steps, round(s.inequalities[0].upper, 6)
+    (1, 0.9)
     """
-    A = np.asarray(A, dtype=float)
-    c = np.asarray(c, dtype=float)
-    C = np.atleast_2d(np.asarray(C, dtype=float))
-    d = np.asarray(d, dtype=float)
-    lo = np.asarray(lower, dtype=float)
-    hi = np.asarray(upper, dtype=float)
+    A, C = np.atleast_2d(np.asarray(A, dtype=float)), np.atleast_2d(np.asarray(C, dtype=float))
+    c, d = np.atleast_1d(np.asarray(c, dtype=float)), np.atleast_1d(np.asarray(d, dtype=float))
+    lo, hi = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
     n = A.shape[0]
+    if delta is None:
+        G, H, delta = np.zeros((n, 0)), np.zeros((C.shape[0], 0)), np.zeros(0)
+    G, H, delta = np.atleast_2d(G), np.atleast_2d(H), np.asarray(delta, dtype=float)
     fin = np.concatenate([np.abs(lo[np.isfinite(lo)]), np.abs(hi[np.isfinite(hi)]), [1.0]])
     atol = tol * float(np.max(fin))
     V = _observable_basis(A, C, tol)  # x = V y + (unobservable part, seen by no output)
     A_obs = V.T @ A @ V
+    G_obs = V.T @ G
     rows = _Rows(V.shape[1], atol)
     M = C @ V  # C A^t on the observable coordinates y
     q = np.zeros(n)  # sum_{i<t} A^i c
+    sigma = np.abs(H) @ delta  # worst case of the disturbances on the outputs of step t
     history: list[int] = []
     for t in range(max_steps + 1):
-        off = C @ q + d
-        new = []
-        for j in range(C.shape[0]):
-            a = M[j]
-            lj, uj = lo[j] - off[j], hi[j] - off[j]
-            if float(np.max(np.abs(a), initial=0.0)) <= atol:
-                if not (lj < 0.0 < uj):  # constant output outside the box
-                    return AdmissibleSet([], t + 1, True, True, rows.lps, history)
-                continue
-            if np.isfinite(uj):
-                new.append((a, uj))
-            if np.isfinite(lj):
-                new.append((-a, -lj))
-        if t == 0:
-            kept = new
-        else:
-            kept = [(g, h) for g, h in new if rows.sup(g) > h + atol]
+        new = _step_rows(M, lo - (C @ q + d) + sigma, hi - (C @ q + d) - sigma, atol)
+        if new is None:  # a constant output outside the box, or no room left
+            return AdmissibleSet((), t + 1, True, True, rows.lps, tuple(history))
+        kept = new if t == 0 else [(g, h) for g, h in new if rows.sup(g) > h + atol]
         history.append(len(kept))
         if t > 0 and not kept:
             ineq = _prune(rows, atol, V)
-            return AdmissibleSet(ineq, t, False, True, rows.lps, history)
+            return AdmissibleSet(tuple(ineq), t, False, True, rows.lps, tuple(history))
         for g, h in kept:
             rows.add(g, h)
         if rows.interior_radius() <= atol:
-            return AdmissibleSet([], t + 1, True, True, rows.lps, history)
+            return AdmissibleSet((), t + 1, True, True, rows.lps, tuple(history))
+        sigma = sigma + np.abs(M @ G_obs) @ delta
         M = M @ A_obs
         q = A @ q + c
-    return AdmissibleSet(_prune(rows, atol, V), None, False, False, rows.lps, history)
+    return AdmissibleSet(tuple(_prune(rows, atol, V)), None, False, False, rows.lps,
+                         tuple(history))
+
+
+def _step_rows(M: np.ndarray, lo: np.ndarray, hi: np.ndarray,  # noqa: N803
+               atol: float) -> list[tuple[np.ndarray, float]] | None:
+    """Half-spaces ``g.y <= h`` of one step's constraints ``lo < M y < hi``.
+
+    ``None`` when some constraint cannot hold: a row that no state moves (``|M_j|`` below
+    ``atol``) with 0 outside ``(lo_j, hi_j)``, or an empty interval ``lo_j >= hi_j``.
+    """
+    out = []
+    for a, lj, uj in zip(M, lo, hi, strict=True):
+        if float(np.max(np.abs(a), initial=0.0)) <= atol or not lj < uj:
+            if not (lj < 0.0 < uj):
+                return None
+            continue
+        if np.isfinite(uj):
+            out.append((a, uj))
+        if np.isfinite(lj):
+            out.append((-a, -lj))
+    return out
 
 
 def _prune(rows: _Rows, atol: float, V: np.ndarray) -> list[Inequality]:  # noqa: N803
@@ -298,12 +411,56 @@ def _prune(rows: _Rows, atol: float, V: np.ndarray) -> list[Inequality]:  # noqa
 
 
 # --------------------------------------------------------------------------- walking wrappers
+#: The offset input of each controller's lateral and sagittal foot placement.
+PLACEMENT_INPUTS = {"lateral": ("b_z", "W_step"), "sagittal": ("b_x", "L_step")}
+
+
+def placement_disturbance(m: Any, delta: float = 0.0, delta_x: float = 0.0
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(G, H, bound)`` of bounded foot-placement errors for a step map ``m``.
+
+    An error ``d`` in where the foot lands enters exactly as the placement offset does
+    (``u_z = ... + b_z + d``), so its input columns are the offset's columns ``B``, ``D``
+    of :class:`~symgait.walking.maps.AffineMap`.
+    """
+    cols, bound = [], []
+    for axis, value in (("lateral", delta), ("sagittal", delta_x)):
+        names = [n for n in PLACEMENT_INPUTS[axis] if n in m.input_names]
+        if value > 0 and names:
+            cols.append(m.input_names.index(names[0]))
+            bound.append(value)
+    return m.B[:, cols], m.D[:, cols], np.array(bound, dtype=float)
+
+
 def step_admissible(controller: str, p: WalkingParams, *, l_max: float | None = None,
+                    delta: float = 0.0, delta_x: float = 0.0,
                     max_steps: int = 200) -> AdmissibleSet:
     """The admissible set of a walking step map with 0 < width < w_max.
 
-    With ``l_max`` the step length is also limited, 0 < length < l_max
-    (controllers with a sagittal state).
+    Parameters
+    ----------
+    controller : str
+        One of :data:`symgait.walking.maps.CONTROLLERS`.
+    p : WalkingParams
+        The parameters.
+    l_max : float, optional
+        Also limit the step length, 0 < length < l_max (controllers with a sagittal state).
+    delta, delta_x : float
+        Bounds on the lateral (sagittal) foot-placement error of every step: the robust set.
+    max_steps : int
+        Give up after this many steps.
+
+    Returns
+    -------
+    AdmissibleSet
+        The (robust) maximal output admissible set.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> s = step_admissible("offset_z", WalkingParams(), delta=0.004)
+    >>> s.steps, [round(q.lower, 6) for q in s.inequalities]
+    (1, [-0.000319])
     """
     from symgait.walking.maps import step_map
 
@@ -315,7 +472,9 @@ def step_admissible(controller: str, p: WalkingParams, *, l_max: float | None = 
     if l_max is not None:
         il = m.output_names.index("length")
         lo[il], hi[il] = 0.0, l_max
-    return maximal_admissible_set(m.A, m.c, m.C, m.d, lo, hi, max_steps=max_steps)
+    G, H, bound = placement_disturbance(m, delta, delta_x)
+    return maximal_admissible_set(m.A, m.c, m.C, m.d, lo, hi, G=G, H=H, delta=bound,
+                                  max_steps=max_steps)
 
 
 def offset_admissible(p: WalkingParams) -> AdmissibleSet:

@@ -17,68 +17,123 @@ Examples
 
 from __future__ import annotations
 
-import sympy as sp
+from typing import TYPE_CHECKING
 
-from symgait.symbolic import Printed
-from symgait.walking import mechanics as mech
-from symgait.walking.symbols import (
-    E,
-    L_step,
-    T,
-    W_step,
-    b_x,
-    b_z,
-    k,
-    omega,
-    s_xcom,
-    t,
-    w_max,
-    x,
-    xdot,
-    z,
-    z_c,
-    zdot,
-)
+if TYPE_CHECKING:
+    from symgait.symbolic import Printed
 
 SEED = "002_26688ff494ff2a84.txt"
 ID = "corvino2024:"
-lam = sp.Symbol("lambda")
-F_m, G_m, H_m = sp.symbols("F_m G_m H_m", real=True)
-c, s = sp.cosh(omega * T), sp.sinh(omega * T)
-em = sp.exp(-omega * T)
 
+#: The thesis's parameters (captions of Figs 3.1-3.6, section 3.2.1): omega in 1/s (the
+#: thesis's "Hz"), T in s, lengths in m; the stable and unstable gains of Fig 3.3.
+OMEGA = 4.952
+STEP_TIME = 0.5
+B_Z = 0.0078
+W_MAX = 0.8
+STEP_WIDTH = 0.1
+STEP_LENGTH = 0.5
+K_STABLE = 0.101
+K_UNSTABLE = 0.193
 
-def _phi(arg: sp.Expr) -> sp.Matrix:
-    ca, sa = sp.cosh(omega * arg), sp.sinh(omega * arg)
-    return sp.Matrix([[ca, sa / omega], [omega * sa, ca]])
-
-
-def _p(label: str, latex: str, expr: sp.Basic, note: str = "", derived: str | None = None
-       ) -> Printed:
-    return Printed(ID + label, latex, expr, note, SEED, derived)
-
-
-def _abs(e: sp.Expr) -> sp.Expr:
-    # |a| > |b| is transcribed as a^2 > b^2: SymPy's Abs canonicalises its argument in a
-    # hash-seed dependent way (also when unpickled), and derive must be reproducible
-    return e**2
-
-
-def _positional_bits() -> dict[str, sp.Expr]:
-    """G_1, H_1, G*, D* written from the printed recursion (3.32), (3.35)-(3.37)."""
-    f0 = k / (k + 1) * em
-    g0 = -b_z / (k + 1) * em
-    h0 = (w_max - b_z) / (k + 1) * em
-    d0 = (k - f0 * (k + 1)) * E
-    g1 = ((f0 - 1) * b_z + g0) / d0
-    h1 = ((f0 - 1) * b_z + h0) / d0
-    d_star = k * (E - 1) - 1
-    g_star = (em - 1) / (k * (E - 1) - 2) * b_z
-    return {"g1": g1, "h1": h1, "g_star": g_star, "d_star": d_star}
-
-
-def printed() -> list[Printed]:
+#: Every numbered figure of the thesis (it has no numbered tables), with its caption's gist.
+NUMBERED_ITEMS = (
+    ("Figure 1.1", "Compass walker with swing-leg dynamics (after Garcia et al.)"),
+    ("Figure 1.2", "Inverted pendulum model; the centre of pressure as foot placement"),
+    ("Figure 2.1", "Inverted spherical pendulum: mass m, length L, angles theta and phi"),
+    ("Figure 2.2", "Coordinate system alternating with the stance foot"),
+    ("Figure 3.1", "Unstable trajectory of the constant step width/length controller"),
+    ("Figure 3.2", "Constant offset: (a) stable bundle, (b) stable but unviable start"),
+    ("Figure 3.3", "Positional error control: (a) k = 0.101 stable, (b) k = 0.193 unstable"),
+    ("Figure 3.4", "Numerical and analytical eigenvalues against omega T"),
+    ("Figure 3.5", "Recovery basin of the constant offset controller"),
+    ("Figure 3.6", "Recovery basin of the positional error controller (z_c, z + zdot/omega)"),
+)
+#: Fig 3.1: "the trajectory diverges from the periodic trajectory after about 13 steps".
+FIG_3_1_STEPS = 13
+#: Section 3.1 on Fig 3.2b: "takes a step of over two meters in length backwards".
+FIG_3_2B_BACKWARD = 2.0
+#: The statements of the figures and of chapter 4 that symgait tests, quoted.
+CLAIMS = {
+    "Figure 3.1": "the trajectory diverges from the periodic trajectory after about 13 steps",
+    "Figure 3.2a": "A bundle of stable trajectories centered around the fixed point given in "
+                   "Equation (3.5) ... the inertial semistability of the constant offset "
+                   "controller, since it does not have any bias towards a particular final "
+                   "inertial position, unlike the proportional controller",
+    "Figure 3.2b": "the constant offset controller can produce biodynamically unviable "
+                   "trajectories while remaining stable ... takes a step of over two meters in "
+                   "length backwards as a first step",
+    "Figure 3.3": "(a) ... These simulations converge very quickly to one trajectory. (b) ... "
+                  "While these trajectories remain centered around the target z position, the "
+                  "total width of the trajectory increases step-over-step",
+    "Figure 3.4": "For higher values of k, the allowable normalized step time is small; "
+                  "whereas, for smaller values of k, the range of allowable step times is large",
+    "Figure 3.6": "the tracking of the absolute position target is limited, suggesting that "
+                  "this controller is only viable for targets up to a certain distance away",
+    "Chapter 4: offset": "For the constant offset controller ... the recovery basin ... is set "
+                         "after one step",
+    "Chapter 4: positional": "the basin for the absolute positional error proportional "
+                             "controller, the recovery basin converges in only three steps",
+}
+def printed() -> list[Printed]:  # long: one entry per printed formula, a table of data
     """Every transcribed formula of chapters 2 and 3 (in thesis order)."""
+    import sympy as sp
+
+    from symgait.symbolic import Printed
+    from symgait.walking import mechanics as mech
+    from symgait.walking.symbols import (
+        E,
+        L_step,
+        T,
+        W_step,
+        b_x,
+        b_z,
+        k,
+        omega,
+        s_xcom,
+        t,
+        w_max,
+        x,
+        xdot,
+        z,
+        z_c,
+        zdot,
+    )
+
+    lam = sp.Symbol("lambda")
+    F_m, G_m, H_m = sp.symbols("F_m G_m H_m", real=True)
+    c, s = sp.cosh(omega * T), sp.sinh(omega * T)
+    em = sp.exp(-omega * T)
+
+
+    def _phi(arg: sp.Expr) -> sp.Matrix:
+        ca, sa = sp.cosh(omega * arg), sp.sinh(omega * arg)
+        return sp.Matrix([[ca, sa / omega], [omega * sa, ca]])
+
+
+    def _p(label: str, latex: str, expr: sp.Basic, note: str = "", derived: str | None = None
+           ) -> Printed:
+        return Printed(ID + label, latex, expr, note, SEED, derived)
+
+
+    def _abs(e: sp.Expr) -> sp.Expr:
+        # |a| > |b| is transcribed as a^2 > b^2: SymPy's Abs canonicalises its argument in a
+        # hash-seed dependent way (also when unpickled), and derive must be reproducible
+        return e**2
+
+
+    def _positional_bits() -> dict[str, sp.Expr]:
+        """G_1, H_1, G*, D* written from the printed recursion (3.32), (3.35)-(3.37)."""
+        f0 = k / (k + 1) * em
+        g0 = -b_z / (k + 1) * em
+        h0 = (w_max - b_z) / (k + 1) * em
+        d0 = (k - f0 * (k + 1)) * E
+        g1 = ((f0 - 1) * b_z + g0) / d0
+        h1 = ((f0 - 1) * b_z + h0) / d0
+        d_star = k * (E - 1) - 1
+        g_star = (em - 1) / (k * (E - 1) - 2) * b_z
+        return {"g1": g1, "h1": h1, "g_star": g_star, "d_star": d_star}
+
     zm, zdm = _phi(T) * sp.Matrix([z, zdot])
     e3d = 2 * (k * E - 1) * (k + 1)
     out = [
