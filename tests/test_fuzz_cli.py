@@ -63,6 +63,8 @@ BASE: dict[str, list[str]] = {
                         "--steps", "2", "--json", "--quiet"],
     "walker codegen": ["--model", "simplest", "--out", "{outdir}"],
     "walker record": ["--model", "compass", "--duration", "3", "--out", "{outdir}", "--quiet"],
+    "walker basin": ["--model", "simplest", "--grid", "4", "--span", "0.19,0.21,-0.21,-0.19",
+                     "--strides", "30", "--json"],
     "gait strides": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
                      "--json"],
     "gait floquet": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
@@ -84,7 +86,7 @@ EXCLUDED = {
 NOT_YET_HARDENED = {
     "standing simulate", "standing region",
     "lyapunov model", "lyapunov series",
-    "walker floquet", "walker strides", "walker continue", "walker codegen", "walker record",
+    "walker record",
     "gait strides", "gait floquet", "gait placement",
 }
 

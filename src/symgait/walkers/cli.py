@@ -96,6 +96,10 @@ def cmd_continue(args: argparse.Namespace) -> int:
     fam = continue_gait(args.model, grid[::-1] if args.reverse else grid,
                         _numbers(args.guess, "guess", "numbers"),
                         progress=not args.quiet and not args.json)
+    if not fam.gamma:
+        first = "gamma_max" if args.reverse else "gamma_min"
+        raise InputError(first, float(grid[-1] if args.reverse else grid[0]),
+                         f"must be a slope with a gait to follow from ({fam.stopped})")
     rows = [{"gamma": g, "fixed_point": x.tolist(), "period": T,
              "multipliers": [{"re": float(z.real), "im": float(z.imag), "abs": float(abs(z))}
                              for z in m], "stable": bool(np.max(np.abs(m)) < 1)}
@@ -110,7 +114,7 @@ def cmd_continue(args: argparse.Namespace) -> int:
                   f"{'stable' if r['stable'] else 'unstable'}")
         if fam.stopped:
             print(f"stopped at {fam.stopped}")
-    return 0 if rows else 2
+    return 0
 
 
 def cmd_design(args: argparse.Namespace) -> int:

@@ -158,9 +158,8 @@ def full_guess(info: ModelInfo, guess: Any) -> np.ndarray:
     except (TypeError, ValueError):
         raise InputError("guess", guess, f"must be {sizes}") from None
     if info.name == "simplest" and x.shape == (2,) and np.all(np.isfinite(x)):
-        from symgait.walkers.simplest import guess_from
-
-        x = np.array(guess_from(float(x[0]), float(x[1])))
+        with np.errstate(all="ignore"):  # the section state completed as guess_from does
+            x = np.array([x[0], 2 * x[0], x[1], (1 - np.cos(2 * x[0])) * x[1]])
     if x.shape != (n,) or not np.all(np.isfinite(x)):
         raise InputError("guess", guess, f"must be {sizes}")
     return x
