@@ -29,8 +29,17 @@ API_PACKAGES = {
 }
 
 
+def _intro(doc: str) -> list[str]:
+    """The package docstring up to its first numpydoc section (its examples run as doctests)."""
+    lines = doc.splitlines()
+    for i in range(len(lines) - 1):
+        if lines[i].strip() and set(lines[i + 1].strip()) == {"-"}:
+            return lines[:i]
+    return lines
+
+
 def _write_api_pages() -> None:
-    """One page per package, listing every name of its ``__all__`` (kept in sync by construction)."""
+    """One page per package listing every name of its ``__all__`` (in sync by construction)."""
     import importlib
     import inspect
 
@@ -41,8 +50,9 @@ def _write_api_pages() -> None:
             mod = importlib.import_module(f"symgait.{name}")
         except ModuleNotFoundError:
             continue
+        intro = _intro(inspect.getdoc(mod) or "")
         lines = [f"# `symgait.{name}`: {title}", "", "```{eval-rst}",
-                 f".. automodule:: symgait.{name}", "   :no-members:", ""]
+                 f".. module:: symgait.{name}", "", *intro, ""]
         for member in getattr(mod, "__all__", ()):
             obj = getattr(mod, member)
             kind = "autoclass" if inspect.isclass(obj) else "autofunction"

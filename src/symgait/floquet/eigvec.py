@@ -183,8 +183,8 @@ def delta_method_bias(f: Callable[[np.ndarray], np.ndarray], J: np.ndarray, cov:
         ``bias`` (``(k,)``), the ``gradient`` (``(d*d, k)``) and ``N``.
 
     ``(g_f . vec(b) + tr(H_f Sigma) / 2) / N``: ``b`` from
-    :func:`~symgait.floquet.var_bias.first_order_bias`, ``Sigma = cov kron
-    Gamma_0^{-1}`` (``khazenifard2017:D.delta_method_bias``).  Valid while the
+    :func:`~symgait.floquet.var_bias.first_order_bias`,
+    ``Sigma = cov kron Gamma_0^{-1}`` (``khazenifard2017:D.delta_method_bias``).  Valid while the
     spread of ``J_hat`` is small against the distance to where ``f`` is not
     smooth (a modulus near zero, coinciding eigenvalues).
 
