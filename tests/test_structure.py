@@ -36,20 +36,13 @@ PUBLIC = [
 ]
 
 #: Packages not yet brought into the documented shape (issue 12); emptied as they are.
-NOT_YET = {"symgait.walkers", "symgait.gait"}
+NOT_YET = {"symgait.gait"}
 
 #: Import cycles that exist today (issue 12 removes them); the test fails on any other.
-KNOWN_CYCLES: set[frozenset[str]] = {
-    frozenset({"symgait.walkers.continuation", "symgait.walkers.poincare"}),
-    frozenset({"symgait.walkers.checks", "symgait.walkers.checks_fivelink"}),
-}
+KNOWN_CYCLES: set[frozenset[str]] = set()
 
 #: Private names imported across modules today (issue 12 removes them).
-KNOWN_PRIVATE = {
-    "symgait.walkers.gaitopt: from symgait.walkers.poincare import _newton",
-    "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _complex_step_jac",
-    "symgait.walkers.checks_fivelink: from symgait.walkers.checks import _jacobian_checks",
-}
+KNOWN_PRIVATE: set[str] = set()
 
 
 def _module_name(path: Path) -> str:
@@ -244,7 +237,6 @@ KNOWN_LONG = {
     "symgait.lyapunov.controller.simulate",
     "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
     "symgait.lyapunov.timeseries.local_jacobians", "symgait.lyapunov.timeseries.series_spectrum",
-    "symgait.walkers.poincare.__init__",
 }
 
 
