@@ -236,7 +236,6 @@ def test_import_is_light(pkg):
 KNOWN_LONG = {
     "symgait.lyapunov.controller.simulate",
     "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
-    "symgait.lyapunov.timeseries.local_jacobians", "symgait.lyapunov.timeseries.series_spectrum",
 }
 
 

@@ -245,6 +245,8 @@ def validate_series(x, name: str = "x", min_samples: int = MIN_SAMPLES) -> np.nd
 
 # --------------------------------------------------------------------------- spectrum
 def series_spectrum(x, *, dim: int | None = None, lag: int | None = None,
+                    # long: the public entry point; validation of every parameter and a
+                    # 60-line docstring, the stages are in their own functions
                     local_dim: int | None = None, order: int | None = None,
                     evolve: int | None = None, neighbours: int | None = None,
                     theiler: int | None = None, dt: float = 1.0, reverse: bool = True,
