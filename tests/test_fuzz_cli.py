@@ -85,13 +85,8 @@ EXCLUDED = {
 
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
-    "standing simulate", "standing region",
-<<<<<<< HEAD
-    "walker floquet", "walker strides", "walker continue", "walker codegen", "walker record",
-=======
-    "lyapunov model", "lyapunov series",
+    "standing region",
     "walker record",
->>>>>>> main
     "gait strides", "gait floquet", "gait placement",
 }
 
