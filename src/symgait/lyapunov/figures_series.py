@@ -151,11 +151,12 @@ def series_section(outdir: Path, full: bool) -> str:
              "5 %, negative exponent of 2-D maps 10 %, an exponent within 0.15 lambda_1 of "
              "zero for flows, no spurious exponent.", ""]
     rows5 = run_suite(SUITE, 5000, (0.0,), nolds=False)
-    quick_nolds = run_suite(("henon", "lorenz"), 5000, (0.0,), nolds=True)
-    parts += ["**N = 5000, noise-free** (nolds with its defaults on two systems in quick "
-              "mode, all in the full report):", "",
-              table_markdown([r for r in rows5 if r.system not in ("henon", "lorenz")]
-                             + quick_nolds, nolds=True)]
+    with_nolds = ("henon", "lorenz") if full else ("henon",)
+    quick_nolds = run_suite(with_nolds, 5000, (0.0,), nolds=True)
+    parts += ["**N = 5000, noise-free** (nolds with its defaults on Henon in quick mode, "
+              "on every system in the full report):", "",
+              table_markdown([r for r in rows5 if r.system not in with_nolds] + quick_nolds,
+                             nolds=True)]
     rows20 = run_suite(SUITE if full else ("henon", "lorenz"), 20000, (0.0,))
     note = "" if full else " (quick mode: two systems; full: all)"
     parts += [f"**N = 20000, noise-free**{note} (nolds' O(N^2) loops take minutes here; "
@@ -177,12 +178,12 @@ def series_section(outdir: Path, full: bool) -> str:
     fig_validation(figrows, outdir / "lyapunov_series_validation.png",
                    "time-series exponents: error per exponent")
     parts += ["![validation](lyapunov_series_validation.png)", ""]
-    parts.append(ar2_section())
+    parts.append(ar2_section((5000, 20000) if full else (5000,)))
     parts.append(real_data_section(outdir))
     return "\n".join(parts)
 
 
-def ar2_section() -> str:
+def ar2_section(lengths: tuple = (5000,)) -> str:
     """AR(2) (roots of modulus 0.9) with 5 % measurement noise: the verdict."""
     from symgait.lyapunov.systems import ar2_series
     from symgait.lyapunov.timeseries import series_spectrum
@@ -192,8 +193,8 @@ def ar2_section() -> str:
              "| theta | N | verdict | largest exponent | reported (real) exponents | reason |",
              "|---|---|---|---|---|---|"]
     for theta in (math.pi / 2, math.pi / 5, math.pi / 12):
-        for n in (5000, 20000):
-            r = series_spectrum(ar2_series(n, theta=theta))
+        for n in lengths:
+            r = series_spectrum(ar2_series(n, theta=theta, seed=3))
             lines.append(f"| {theta:.3f} | {n} | {r.verdict} | {r.all_exponents[0]:.3g} | "
                          f"{', '.join(f'{v:.3g}' for v in r.exponents) or 'none'} | "
                          f"{r.verdict_reasons[0][:90]} |")
