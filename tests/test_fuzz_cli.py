@@ -56,6 +56,7 @@ BASE: dict[str, list[str]] = {
     "floquet study": ["--multiplier", "0.5", "--M", "20", "--reps", "20", "--out", "{out}"],
     "lyapunov model": ["--theta0", "0.05", "--thetadot0", "0", "--duration", "0.5", "--json"],
     "lyapunov series": ["{series}", "--json"],
+    "lyapunov divergence": ["{series}", "--json"],
     "walker floquet": ["--model", "compass", "--json"],
     "walker strides": ["--model", "compass", "--n", "20", "--noise", "1e-4", "--seed", "1",
                        "--out", "{out}", "--quiet"],
@@ -84,8 +85,7 @@ EXCLUDED = {
 
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
-    "standing simulate", "standing region",
-    "lyapunov model", "lyapunov series",
+    "standing region",
     "walker record",
     "gait strides", "gait floquet", "gait placement",
 }
@@ -177,7 +177,7 @@ class Workspace:
                 x[i] = 3.9 * x[i - 1] * (1 - x[i - 1])
             self.n += 1
             path = self.root / f"series{self.n}.csv"
-            path.write_text("x\n" + "\n".join(f"{v!r}" for v in x) + "\n")
+            path.write_text("x\n" + "\n".join(f"{float(v)!r}" for v in x) + "\n")
             return str(path)
         return self.csv(["x"], kind)
 

@@ -36,17 +36,13 @@ PUBLIC = [
 ]
 
 #: Packages not yet brought into the documented shape (issue 12); emptied as they are.
-NOT_YET = {"symgait.lyapunov", "symgait.gait"}
+NOT_YET = {"symgait.gait"}
 
 #: Import cycles that exist today (issue 12 removes them); the test fails on any other.
-KNOWN_CYCLES: set[frozenset[str]] = {
-    frozenset({"symgait.lyapunov.figures", "symgait.lyapunov.model"}),
-}
+KNOWN_CYCLES: set[frozenset[str]] = set()
 
 #: Private names imported across modules today (issue 12 removes them).
-KNOWN_PRIVATE = {
-    "symgait.lyapunov.checks: from symgait.lyapunov.controller import _indicator_gradient",
-}
+KNOWN_PRIVATE: set[str] = set()
 
 
 def _module_name(path: Path) -> str:
@@ -240,7 +236,6 @@ def test_import_is_light(pkg):
 KNOWN_LONG = {
     "symgait.lyapunov.controller.simulate",
     "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
-    "symgait.lyapunov.timeseries.local_jacobians", "symgait.lyapunov.timeseries.series_spectrum",
 }
 
 
