@@ -56,6 +56,7 @@ BASE: dict[str, list[str]] = {
     "floquet study": ["--multiplier", "0.5", "--M", "20", "--reps", "20", "--out", "{out}"],
     "lyapunov model": ["--theta0", "0.05", "--thetadot0", "0", "--duration", "0.5", "--json"],
     "lyapunov series": ["{series}", "--json"],
+    "lyapunov divergence": ["{series}", "--json"],
     "walker floquet": ["--model", "compass", "--json"],
     "walker strides": ["--model", "compass", "--n", "20", "--noise", "1e-4", "--seed", "1",
                        "--out", "{out}", "--quiet"],
@@ -63,6 +64,8 @@ BASE: dict[str, list[str]] = {
                         "--steps", "2", "--json", "--quiet"],
     "walker codegen": ["--model", "simplest", "--out", "{outdir}"],
     "walker record": ["--model", "compass", "--duration", "3", "--out", "{outdir}", "--quiet"],
+    "walker basin": ["--model", "simplest", "--grid", "4", "--span", "0.19,0.21,-0.21,-0.19",
+                     "--strides", "30", "--json"],
     "gait strides": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
                      "--json"],
     "gait floquet": ["{data:gaitpy_lumbar.csv}", "--events", "{data:gaitpy_lumbar_events.csv}",
@@ -82,9 +85,7 @@ EXCLUDED = {
 
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
-    "standing simulate", "standing region",
-    "lyapunov model", "lyapunov series",
-    "walker floquet", "walker strides", "walker continue", "walker codegen",
+    "standing region",
 }
 
 TRIED: Counter[str] = Counter()
@@ -174,7 +175,7 @@ class Workspace:
                 x[i] = 3.9 * x[i - 1] * (1 - x[i - 1])
             self.n += 1
             path = self.root / f"series{self.n}.csv"
-            path.write_text("x\n" + "\n".join(f"{v!r}" for v in x) + "\n")
+            path.write_text("x\n" + "\n".join(f"{float(v)!r}" for v in x) + "\n")
             return str(path)
         return self.csv(["x"], kind)
 

@@ -1,12 +1,14 @@
-"""``symgait walker ...``: fixed points and multipliers, stride data, continuation, C code.
+"""``symgait walker ...``: gaits and multipliers, stride data, continuation, design, basins, C.
 
+A thin layer: parse, call the library, print.  Every option's ``dest`` is
+the library parameter it feeds, so the library's errors name the flag.
 Heavy modules are imported inside the command functions only.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
+from pathlib import Path
 from typing import Any
 
 from symgait.errors import InputError
@@ -14,27 +16,42 @@ from symgait.errors import InputError
 _MODELS = ("simplest", "compass", "fivelink")
 
 
-def _guess(text: str | None) -> list[float] | None:
+def _numbers(text: str | None, argument: str, what: str) -> list[float] | None:
     if text is None:
         return None
     try:
-        vals = [float(v) for v in text.replace(",", " ").split()]
+        return [float(v) for v in text.replace(",", " ").split()]
     except ValueError:
-        raise InputError("--guess", text, "must be comma-separated numbers") from None
-    return vals
+        raise InputError(argument, text, f"must be {what}") from None
 
 
 def _params(args: argparse.Namespace) -> dict[str, float]:
     return {} if args.gamma is None else {"gamma": args.gamma}
 
 
+def _file_out(path: str, suffix: str | None = None) -> Path:
+    """Refuse an output file that cannot be written, before any work (``--out``)."""
+    out = Path(path)
+    if (suffix and out.suffix.lower() != suffix) or out.is_dir():
+        raise InputError("out", path, f"must be a file name{f' (FILE{suffix})' if suffix else ''}")
+    if not out.parent.is_dir():
+        raise InputError("out", path, f"is in a directory that does not exist ({out.parent})")
+    return out
+
+
+def _print_json(obj: Any) -> None:
+    from symgait.results import dumps
+
+    print(dumps(obj, indent=1))
+
+
 def cmd_floquet(args: argparse.Namespace) -> int:
     from symgait.walkers.poincare import find_gait
 
-    gait = find_gait(args.model, _params(args), _guess(args.guess))
+    gait = find_gait(args.model, _params(args), _numbers(args.guess, "guess", "numbers"))
     d = gait.as_dict()
     if args.json:
-        print(json.dumps(d, indent=1))
+        _print_json(d)
         return 0
     print(f"{args.model} walker, " + ", ".join(f"{k} = {v:.6g}" for k, v in d["params"].items()))
     print("fixed point (just after heel strike):")
@@ -49,13 +66,15 @@ def cmd_floquet(args: argparse.Namespace) -> int:
 
 
 def cmd_strides(args: argparse.Namespace) -> int:
-    from symgait.io import atomic_write_text
+    from symgait.io import write_text
     from symgait.walkers.strides import stride_data, strides_csv
 
+    _file_out(args.out)
     data, gait = stride_data(args.model, args.n, args.noise, args.dist,
-                             params=_params(args), guess=_guess(args.guess), seed=args.seed,
+                             params=_params(args),
+                             guess=_numbers(args.guess, "guess", "numbers"), seed=args.seed,
                              progress=not args.quiet)
-    atomic_write_text(args.out, strides_csv(data, gait.state))
+    write_text(args.out, strides_csv(data, gait.state), argument="out")
     mods = ", ".join(f"{abs(z):.6f}" for z in gait.multipliers)
     print(f"wrote {len(data)} strides to {args.out} (exact |multipliers|: {mods})")
     return 0
@@ -64,20 +83,30 @@ def cmd_strides(args: argparse.Namespace) -> int:
 def cmd_continue(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from symgait.errors import require_positive
+    from symgait.errors import require_finite, require_int
     from symgait.walkers.continuation import continue_gait
 
-    n = int(require_positive("--steps", args.steps))
-    fam = continue_gait(args.model,
-                        np.linspace(args.gamma_min, args.gamma_max, n),
-                        _guess(args.guess), progress=not args.quiet and not args.json)
+    lo = require_finite("gamma_min", args.gamma_min)
+    hi = require_finite("gamma_max", args.gamma_max)
+    if not lo < hi:
+        raise InputError("gamma_max", hi, f"must be greater than --gamma-min = {lo:g} (give "
+                         "--reverse to follow the gait from --gamma-max down)")
+    n = require_int("steps", args.steps, 2, 100_000)
+    grid = np.linspace(lo, hi, n)
+    fam = continue_gait(args.model, grid[::-1] if args.reverse else grid,
+                        _numbers(args.guess, "guess", "numbers"),
+                        progress=not args.quiet and not args.json)
+    if not fam.gamma:
+        first = "gamma_max" if args.reverse else "gamma_min"
+        raise InputError(first, float(grid[-1] if args.reverse else grid[0]),
+                         f"must be a slope with a gait to follow from ({fam.stopped})")
     rows = [{"gamma": g, "fixed_point": x.tolist(), "period": T,
              "multipliers": [{"re": float(z.real), "im": float(z.imag), "abs": float(abs(z))}
                              for z in m], "stable": bool(np.max(np.abs(m)) < 1)}
             for g, x, T, m in zip(fam.gamma, fam.fixed_points, fam.periods, fam.multipliers,
                                   strict=True)]
     if args.json:
-        print(json.dumps({"family": rows, "stopped": fam.stopped}, indent=1))
+        _print_json({"family": rows, "stopped": fam.stopped})
     else:
         for r in rows:
             print(f"gamma = {r['gamma']:.6f}  period = {r['period']:.6f}  max|lambda| = "
@@ -85,7 +114,7 @@ def cmd_continue(args: argparse.Namespace) -> int:
                   f"{'stable' if r['stable'] else 'unstable'}")
         if fam.stopped:
             print(f"stopped at {fam.stopped}")
-    return 0 if rows else 2
+    return 0
 
 
 def cmd_design(args: argparse.Namespace) -> int:
@@ -93,41 +122,66 @@ def cmd_design(args: argparse.Namespace) -> int:
 
     from symgait.walkers.gaitopt import full_order_gait, optimise
 
-    if args.max_iter < 0:
-        raise InputError("--max-iter", args.max_iter, "must be an integer >= 0")
     r = optimise(args.max_iter, period=0.0 if args.free_speed else None)
-    gait, cmp = full_order_gait(r["mid"])
-    out = {"status": r["status"], "mid_stride_column_hand": r["mid_hand"].tolist(),
-           "mid_stride_column": r["mid"].tolist(), "hand": r["hand"], "optimal": r["optimal"],
+    gait, cmp = full_order_gait(r.mid)
+    out = {"status": r.status, "mid_stride_column_hand": r.mid_hand.tolist(),
+           "mid_stride_column": r.mid.tolist(), "hand": r.hand, "optimal": r.optimal,
            "full_order": cmp["full"], "gait": gait.as_dict()}
     if args.json:
-        print(json.dumps(out, indent=1, default=float))
+        _print_json(out)
         return 0
-    print(f"IPOPT: {r['status']}  (mid-stride Bezier column of th2..th5)")
-    print(f"  hand     {np.round(r['mid_hand'], 6).tolist()}")
-    print(f"  optimal  {np.round(r['mid'], 6).tolist()}")
+    print(f"IPOPT: {r.status}  (mid-stride Bezier column of th2..th5)")
+    print(f"  hand     {np.round(r.mid_hand, 6).tolist()}")
+    print(f"  optimal  {np.round(r.mid, 6).tolist()}")
     for key, unit in (("cost", "(N m)^2 s/m"), ("u_max", "N m"), ("period", "s"),
                       ("clearance", "m"), ("multiplier", "")):
-        print(f"  {key:<10s} hand {r['hand'][key]:12.6g}   optimal {r['optimal'][key]:12.6g}"
+        print(f"  {key:<10s} hand {r.hand[key]:12.6g}   optimal {r.optimal[key]:12.6g}"
               f"   full-order {cmp['full'].get(key, float('nan')):12.6g} {unit}")
     return 0
 
 
+def cmd_basin(args: argparse.Namespace) -> int:
+    from symgait.walkers.basins import basin, read_points
+    from symgait.walkers.figures import basin_figure
+
+    if args.out is not None:
+        _file_out(args.out, ".png")
+    columns = points = None
+    if args.points is not None:
+        columns, points = read_points(args.points, args.model)
+    r = basin(args.model, _params(args), grid=args.grid,
+              span=_numbers(args.span, "span", "four numbers lo1,hi1,lo2,hi2"),
+              points=points, columns=columns, strides=args.strides, tol=args.tol,
+              scheduler=args.scheduler, progress=not args.json)
+    if args.out is not None:
+        basin_figure(r, Path(args.out), make_parents=False)
+    d = r.as_dict()
+    if args.json:
+        _print_json(d)
+        return 0
+    where = ", ".join(f"{k} = {v:.6g}" for k, v in d["params"].items())
+    print(f"{args.model} walker, {where}: basin of the period-one gait "
+          f"({d['n_points']} states, {d['strides_limit']} strides, tol {d['tol']:g})")
+    print("fixed point (section): " + ", ".join(f"{k} = {v:.10f}"
+                                                for k, v in d["fixed_point_section"].items()))
+    print("outcomes: " + ", ".join(f"{k} {v}" for k, v in d["counts"].items()))
+    if d["area_fraction"] is not None:
+        print(f"area fraction of the grid: {d['area_fraction']:.6f}")
+    if args.out is not None:
+        print(f"wrote {args.out}")
+    return 0
+
+
 def cmd_codegen(args: argparse.Namespace) -> int:
-    from pathlib import Path
+    from symgait.io import check_output_directory, output_directory
+    from symgait.walkers.compiled import stride_sources
 
-    from symgait.io import atomic_write_text
-    from symgait.walkers.poincare import fivelink_c_sources, stride_c_sources
-
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise InputError("--out", args.out, "must be a directory (or a path to create)")
-    files = stride_c_sources(args.model)
-    if args.model == "fivelink":  # its dynamics, impact and guard are not in a spec set
-        files.update(fivelink_c_sources())
-    for name, text in files.items():
-        atomic_write_text(out / name, text)
-    print(f"wrote {', '.join(sorted(files))} to {out}")
+    check_output_directory(args.out, argument="out")
+    files = stride_sources(args.model)
+    with output_directory(args.out, argument="out") as d:
+        for name, text in files.items():
+            (d / name).write_text(text)
+    print(f"wrote {', '.join(sorted(files))} to {args.out}")
     return 0
 
 
@@ -198,7 +252,7 @@ def _record_parser(ws: Any) -> None:
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait walker {floquet,strides,continue,design,codegen,record}``."""
+    """Register ``symgait walker {floquet,strides,continue,design,basin,codegen,record}``."""
     w = subparsers.add_parser("walker", help="walking models with exact Floquet multipliers")
     ws = w.add_subparsers(dest="walker_command", metavar="SUBCOMMAND")
     w.set_defaults(func=lambda a: (w.print_help(), 0)[1])
@@ -206,7 +260,8 @@ def add_cli(subparsers: Any) -> None:
     def common(p: argparse.ArgumentParser) -> None:
         p.add_argument("--model", required=True, choices=_MODELS)
         p.add_argument("--gamma", type=float, help="slope in rad (default: the model's)")
-        p.add_argument("--guess", help="comma-separated state just after heel strike")
+        p.add_argument("--guess", help="comma-separated state just after heel strike (simplest: "
+                       "also theta,thetadot, the section state)")
 
     f = ws.add_parser("floquet", help="period-one gait: fixed point, period, multipliers")
     common(f)
@@ -218,17 +273,20 @@ def add_cli(subparsers: Any) -> None:
     s.add_argument("--n", type=int, required=True, help="number of strides")
     s.add_argument("--noise", type=float, required=True, help="noise SD added after each stride")
     s.add_argument("--dist", default="normal", choices=("normal", "uniform", "lognormal"))
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--seed", type=int, default=0, help="seed of the noise, 0 to 2^32 - 1")
     s.add_argument("--out", required=True, help="output CSV file")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_strides)
 
     c = ws.add_parser("continue", help="follow the gait in the slope")
     c.add_argument("--model", required=True, choices=_MODELS)
-    c.add_argument("--gamma-min", type=float, required=True)
-    c.add_argument("--gamma-max", type=float, required=True)
-    c.add_argument("--steps", type=int, default=20)
-    c.add_argument("--guess", help="comma-separated state at gamma-min")
+    c.add_argument("--gamma-min", dest="gamma_min", type=float, required=True)
+    c.add_argument("--gamma-max", dest="gamma_max", type=float, required=True,
+                   help="> --gamma-min")
+    c.add_argument("--steps", type=int, default=20, help="slopes from min to max (>= 2)")
+    c.add_argument("--reverse", action="store_true",
+                   help="follow from --gamma-max down to --gamma-min (e.g. uphill from 0)")
+    c.add_argument("--guess", help="comma-separated state at the first slope")
     c.add_argument("--json", action="store_true")
     c.add_argument("--quiet", action="store_true")
     c.set_defaults(func=cmd_continue)
@@ -237,13 +295,31 @@ def add_cli(subparsers: Any) -> None:
                       "IPOPT (minimum torque per distance) and check the full-order gait")
     d.add_argument("--free-speed", action="store_true",
                    help="let the stride time change (default: the hand design's speed)")
-    d.add_argument("--max-iter", type=int, default=200, help="IPOPT iteration limit")
+    d.add_argument("--max-iter", dest="max_iter", type=int, default=200,
+                   help="IPOPT iteration limit")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=cmd_design)
 
+    b = ws.add_parser("basin", help="basin of attraction of the period-one gait (grid or points)")
+    b.add_argument("--model", required=True, choices=_MODELS)
+    b.add_argument("--gamma", type=float, help="slope in rad (default: the model's)")
+    b.add_argument("--grid", type=int, metavar="N", help="N x N grid over --span")
+    b.add_argument("--span", metavar="LO1,HI1,LO2,HI2",
+                   help="grid span in the section plane (default: the model's)")
+    b.add_argument("--points", metavar="FILE.csv",
+                   help="CSV of states just after heel strike; the header names the state "
+                        "columns given (simplest: theta,thetadot; the rest from the gait)")
+    b.add_argument("--strides", type=int, default=100, help="strides allowed to reach the gait")
+    b.add_argument("--tol", type=float, default=1e-6, help="distance to the gait (max norm)")
+    b.add_argument("--out", metavar="FILE.png", help="figure of the basin")
+    b.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address")
+    b.add_argument("--json", action="store_true", help="JSON output")
+    b.set_defaults(func=cmd_basin, flag_map={"columns": "--points"})
+
     g = ws.add_parser("codegen", help="write the C source of the stride map and its Jacobian")
     g.add_argument("--model", required=True, choices=_MODELS)
-    g.add_argument("--out", required=True, help="output directory")
+    g.add_argument("--out", required=True, help="output directory (new, empty, or written by "
+                   "symgait before)")
     g.set_defaults(func=cmd_codegen)
 
     _record_parser(ws)

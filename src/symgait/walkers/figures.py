@@ -11,6 +11,7 @@ Examples
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -93,6 +94,48 @@ def multipliers_figure(path: Path, n: int = 24) -> Path:
     return save_figure(fig, path)
 
 
+def basin_figure(result: Any, path: Path, *, argument: str = "out",
+                 make_parents: bool = True) -> Path:
+    """The basin in its section plane, coloured by strides to converge (Schwab and Wisse 2001).
+
+    Points that fail are white (not converged within the limit: light grey);
+    the gait's fixed point is marked.  A grid is drawn as an image, given
+    points as a scatter.  Written by :func:`symgait.io.save_figure`
+    (``argument`` names the path in errors).
+    """
+    plt = pyplot()
+    r = result
+    fig, ax = plt.subplots(figsize=(6.4, 5.0))
+    conv = np.where(r.recoverable, r.strides, np.nan).astype(float)
+    vmax = max(1.0, float(np.nanmax(conv))) if r.recoverable.any() else 1.0
+    if r.grid is not None:
+        n = r.grid
+        lo1, hi1, lo2, hi2 = r.span
+        extent = (lo1, hi1, lo2, hi2)
+        undecided = (r.outcome == 4).reshape(n, n)
+        ax.imshow(np.where(undecided, 1.0, np.nan), origin="lower", extent=extent,
+                  aspect="auto", cmap="Greys", vmin=0, vmax=4, interpolation="nearest")
+        im = ax.imshow(conv.reshape(n, n), origin="lower", extent=extent, aspect="auto",
+                       cmap="viridis", vmin=0, vmax=vmax, interpolation="nearest")
+    else:
+        ok = r.recoverable
+        ax.scatter(r.points[~ok, 0], r.points[~ok, 1], s=4, c="0.85", label="fails")
+        im = ax.scatter(r.points[ok, 0], r.points[ok, 1], s=6, c=conv[ok], cmap="viridis",
+                        vmin=0, vmax=vmax)
+    fig.colorbar(im, ax=ax, label="strides to reach the gait")
+    c1, c2 = r.columns[0], r.columns[1]
+    ax.plot(r.fixed_point[r.state.index(c1)], r.fixed_point[r.state.index(c2)], "o", ms=8,
+            mfc="none", mec="r", mew=1.5, label="fixed point")
+    ax.set_xlabel(c1)
+    ax.set_ylabel(c2)
+    frac = "" if r.area_fraction is None else f", area fraction {r.area_fraction:.4f}"
+    ax.set_title(f"{r.model}: basin of the period-one gait, gamma = {r.params['gamma']:.4g}"
+                 f"\n({len(r.recoverable)} states, {r.strides_limit} strides, tol {r.tol:g}"
+                 f"{frac})", fontsize=9)
+    ax.legend(fontsize=7, loc="best")
+    return save_figure(fig, path, argument=argument, make_parents=make_parents)
+
+
 def _simplest_guess(gamma: float) -> list[float]:
     """Continue the published gait from gamma = 0.009 down to ``gamma``."""
     from symgait.walkers.continuation import continue_gait
@@ -101,8 +144,18 @@ def _simplest_guess(gamma: float) -> list[float]:
     return fam.fixed_points[-1].tolist()
 
 
+#: Report: replications of the estimator study and basin grid side (quick, full).
+REPORT_REPS = (200, 500)
+REPORT_GRID = (160, 500)
+#: The passive walkers (a basin figure each in the report) and the report's grid spans
+#: (the simplest walker's basin is a thin strip: its part around the gait, as Schwab and
+#: Wisse show it; the whole strip is in the default span of ``symgait walker basin``).
+PASSIVE = ("simplest", "compass")
+REPORT_SPAN = {"simplest": (0.15, 0.35, -0.35, -0.15), "compass": None}
+
+
 def report_markdown(outdir: Path, full: bool) -> str:
-    """The walkers' section of the reproduction report (writes two PNGs into ``outdir``)."""
+    """The walkers' section of the reproduction report (writes its PNGs into ``outdir``)."""
     from symgait.walkers.poincare import find_gait
 
     gait_figure(Path(outdir) / "walkers_gait.png")
@@ -116,9 +169,36 @@ def report_markdown(outdir: Path, full: bool) -> str:
         mu = ", ".join(f"{z.real:.6f}{z.imag:+.6f}i" for z in g.multipliers)
         lines.append(f"| {model} | {g.params['gamma']:.6g} | {fp} | {g.period:.6f} | {mu} |")
     lines += ["", "![gait](walkers_gait.png)", "", "![multipliers](walkers_multipliers.png)", ""]
+    lines += basin_section(Path(outdir), REPORT_GRID[full])
     lines += design_table()
-    lines += estimator_tables(reps=200 if full else 40)
+    lines += estimator_tables(reps=REPORT_REPS[full])
     return "\n".join(lines)
+
+
+def basin_section(outdir: Path, grid: int) -> list[str]:
+    """Basins of the passive walkers on ``grid x grid`` states (figures ``walkers_basin_*.png``)."""
+    from symgait.walkers.basins import basin
+
+    lines = ["### Basins of attraction (`symgait walker basin`)", "",
+             f"States just after heel strike on a {grid} x {grid} grid of the section plane "
+             "(the simplest walker: (theta, thetadot) with phi = 2 theta, phidot = thetadot "
+             "(1 - cos 2 theta), as Schwab and Wisse 2001; the compass gait: the two leg "
+             "rates, the angles from the gait); recoverable = reaches the period-one gait "
+             "within 100 strides to 1e-6 (max norm).  Checked against a SciPy referee "
+             "(`walkers.simplest.basin_scipy_*`).", "",
+             "| model | slope | grid span | states | recoverable | area fraction | falls | "
+             "no strike |", "|---|---|---|---|---|---|---|---|"]
+    figs = []
+    for model in PASSIVE:
+        r = basin(model, grid=grid, span=REPORT_SPAN[model])
+        c = r.as_dict()["counts"]
+        span = ", ".join(f"{v:g}" for v in r.span)
+        lines.append(f"| {model} | {r.params['gamma']:.6g} | {span} | {len(r.recoverable)} | "
+                     f"{int(r.recoverable.sum())} | {r.area_fraction:.5f} | {c['fall']} | "
+                     f"{c['no strike']} |")
+        basin_figure(r, outdir / f"walkers_basin_{model}.png")
+        figs.append(f"![{model} basin](walkers_basin_{model}.png)")
+    return lines + [""] + [f + "\n" for f in figs]
 
 
 def design_table() -> list[str]:
@@ -148,8 +228,6 @@ def design_table() -> list[str]:
 #: "actual" multipliers came from 300 strides).
 STRIDES = {"simplest": (10, 20, 30, 50, 70, 100), "compass": (10, 20, 30, 50, 70, 100),
            "fivelink": (20, 30, 50, 70, 100)}
-#: Share of the replications used for the five-link biped (its strides cost ~10 ms each).
-FIVELINK_REPS = 0.25
 
 
 def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None = None
@@ -158,10 +236,9 @@ def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None 
     from symgait.walkers.truth import DEFAULT_NOISE, bias_table, estimator_bias
 
     strides = STRIDES if strides is None else strides
-    n5 = max(2, int(round(FIVELINK_REPS * reps)))
     noise = ", ".join(f"{DEFAULT_NOISE[m]:g} {m}" for m in WALKERS)
     lines = ["### Estimators against the exact multipliers (seed 000, Tables 7-9)", "",
-             f"{reps} replications ({n5} for the five-link biped) of {max(STRIDES['compass'])} "
+             f"{reps} replications of {max(STRIDES['compass'])} "
              f"noisy strides per walker and distribution (noise SD {noise}, injected after "
              "every heel strike); bias of the mean and of the maximum multiplier modulus.  "
              "The mean modulus includes the exactly-zero multipliers (and the five-link "
@@ -169,7 +246,6 @@ def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None 
              "O(1/sqrt(M)) (see `symgait.walkers.truth`).", ""]
     for model in WALKERS:
         for dist in ("normal", "uniform", "lognormal"):
-            rows = estimator_bias(model, strides[model], dist=dist,
-                                  reps=n5 if model == "fivelink" else reps, seed=100)
+            rows = estimator_bias(model, strides[model], dist=dist, reps=reps, seed=100)
             lines += [bias_table(rows, dist, f"**{model}**"), ""]
     return lines
