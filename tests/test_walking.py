@@ -30,11 +30,14 @@ def _params(draw_om, draw_t, kfrac, bz, wfac):
     e = math.exp(draw_om * draw_t)
     k = kfrac * 2 / (e - 1)
     w_star = 2 * bz * (e + 1) / (2 - k * (e - 1))
+    if wfac * w_star > 1000:  # beyond WalkingParams' physical range (a step width over 1 km)
+        return None
     return WalkingParams(omega=draw_om, T=draw_t, b_z=bz, k=k, w_max=wfac * w_star)
 
 
 params_st = st.builds(_params, st.floats(2.0, 8.0), st.floats(0.2, 0.8),
-                      st.floats(0.02, 0.98), st.floats(0.002, 0.03), st.floats(0.5, 5.0))
+                      st.floats(0.02, 0.98), st.floats(0.002, 0.03),
+                      st.floats(0.5, 5.0)).filter(lambda p: p is not None)
 
 
 def test_linearised_equations_are_the_planar_pendulum(ds):

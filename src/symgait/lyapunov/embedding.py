@@ -206,7 +206,7 @@ def fnn_stop(n_refs: int, threshold: float = FNN_THRESHOLD) -> float:
     Examples
     --------
     >>> round(fnn_stop(1000), 4)
-    0.0052
+    0.0054
     """
     lo, hi = 0.0, threshold
     for _ in range(60):

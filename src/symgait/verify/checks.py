@@ -249,10 +249,31 @@ def run_named(name: str) -> list[CheckResult]:
     ...
     KeyError: 'no.such'
     """
-    regs = {r.name: r for r in all_registered()}
-    if name not in regs:
-        raise KeyError(name)
-    return run_one(regs[name])
+    return run_one(registration(name))
+
+
+def registration(name: str) -> _Registered:
+    """The registered check function called ``name`` (``module.function``).
+
+    Parameters
+    ----------
+    name : str
+        Its name.
+
+    Returns
+    -------
+    registration
+        ``name``, ``model``, ``func``, ``heavy``.
+
+    Examples
+    --------
+    >>> registration("symgait.walking.checks.basin_grids").model
+    'walking'
+    """
+    for reg in all_registered():
+        if reg.name == name:
+            return reg
+    raise KeyError(name)
 
 
 def run_one(reg: _Registered) -> list[CheckResult]:

@@ -172,12 +172,9 @@ def check_results(reg_name: str) -> list[Any]:
     ...
     KeyError: 'no.such.check'
     """
-    from symgait.verify.checks import all_registered, results_of
+    from symgait.verify.checks import registration, results_of
 
-    regs = {r.name: r for r in all_registered()}
-    if reg_name not in regs:
-        raise KeyError(reg_name)
-    return results_of(regs[reg_name])
+    return results_of(registration(reg_name))
 
 
 def from_checks(check_ids: Sequence[str], *, agree: str = "agrees",
