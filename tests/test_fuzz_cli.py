@@ -86,8 +86,6 @@ EXCLUDED = {
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
 NOT_YET_HARDENED = {
     "standing region",
-    "walker record",
-    "gait strides", "gait floquet", "gait placement",
 }
 
 TRIED: Counter[str] = Counter()

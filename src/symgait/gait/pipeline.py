@@ -45,6 +45,16 @@ class StrideData(Result):
         Samples trimmed at the ends for missing values.
     max_gap : int
         Longest gap filled (samples).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symgait.gait.recording import Recording
+    >>> t = np.arange(0, 6, 0.01)
+    >>> rec = Recording(t, np.column_stack([np.cos(2 * np.pi * t), t]), ("knee", "x"))
+    >>> sd = prepare(rec, detect="knee", phases="0,50")
+    >>> sd.events_source, sd.strides.n, sorted(sd.stride_files())
+    ('detected', 4, ['phase_000.csv', 'phase_050.csv', 'strides.csv'])
     """
 
     states: PhaseStates
@@ -105,6 +115,36 @@ def split_columns(text: str | Sequence[str] | None, argument: str) -> list[str] 
     return names
 
 
+def detection_column(rec, detect: str) -> str:
+    """The column ``detect`` names (``"-name"``: detect minima on ``name``), checked."""
+    from symgait.gait.recording import name_list
+
+    name = detect[1:] if detect.startswith("-") else detect
+    if name not in rec.names:
+        raise InputError("detect", detect, "must name a column of the recording "
+                         f"({name_list(rec.names)}); a leading '-' detects minima")
+    if name in rec.text_columns:
+        raise InputError("detect", detect, f"is not a numeric column: {rec.text_columns[name]}")
+    return name
+
+
+def heel_strike_strides(rec, events: np.ndarray | None, detect: str | None,
+                        min_stride: float | None) -> Strides:
+    """Strides between the given heel strikes, or between those detected on ``detect``."""
+    from symgait.gait.events import check_events, detect_heel_strikes
+    from symgait.gait.recording import uniform
+    from symgait.gait.strides import cut_strides
+
+    if events is not None:
+        return cut_strides(check_events(events, rec.time))
+    u, _ = uniform(rec.select([detection_column(rec, detect)], argument="detect"))
+    x = u.data[:, 0] * (-1.0 if detect.startswith("-") else 1.0)
+    try:
+        return cut_strides(detect_heel_strikes(u.time, x, min_stride))
+    except InputError as exc:            # too few regular strides: name what gave the strikes
+        raise (exc.renamed(lambda _: "detect") if exc.argument == "events" else exc) from None
+
+
 def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
             min_stride: float | None = None, channels: str | Sequence[str] | None = None,
             derivatives: bool = False, phases: str | Sequence[float] = DEFAULT_PHASES,
@@ -137,25 +177,28 @@ def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
     Returns
     -------
     StrideData
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symgait.gait.recording import Recording
+    >>> t = np.arange(0, 5.5, 0.01)
+    >>> x = np.sin(2 * np.pi * t)
+    >>> x[200:203] = np.nan                                  # a 3-sample gap: filled
+    >>> rec = Recording(t, np.column_stack([x, np.cos(2 * np.pi * t)]), ("knee", "hip"))
+    >>> sd = prepare(rec, events=np.arange(0.1, 5.2, 1.0), channels="knee,hip", phases="25")
+    >>> sd.strides.n, sd.gaps, np.round(sd.states.states[0, 0], 3)
+    (5, [{'channel': 'knee', 'start_time': 2.0, 'samples': 3}], array([ 0.809, -0.588]))
     """
-    from symgait.gait.events import check_events, detect_heel_strikes
-    from symgait.gait.recording import MAX_GAP, fill_gaps, uniform
-    from symgait.gait.strides import cut_strides, phase_states
+    from symgait.gait.recording import MAX_GAP, fill_gaps
+    from symgait.gait.strides import phase_states
 
     if (events is None) == (detect is None):
         raise InputError("events", events if events is not None else "-",
                          "give exactly one of events (a file of heel strikes) and detect "
                          "(a column to detect them on)")
     max_gap = MAX_GAP if max_gap is None else max_gap
-    sig_name = None
-    if detect is not None:
-        sig_name = detect[1:] if detect.startswith("-") else detect
-        if sig_name not in rec.names:
-            raise InputError("detect", detect, "must name a column of the recording "
-                             f"({', '.join(rec.names)}); a leading '-' detects minima")
-        if sig_name in rec.text_columns:
-            raise InputError("detect", detect, "is not a numeric column: "
-                             f"{rec.text_columns[sig_name]}")
+    sig_name = None if detect is None else detection_column(rec, detect)
     chans = split_columns(channels, "channels")
     if chans is None:
         chans = [n for n in rec.names if n != sig_name and n not in rec.text_columns]
@@ -165,15 +208,8 @@ def prepare(rec, *, events: np.ndarray | None = None, detect: str | None = None,
     used = rec.select(chans + ([sig_name] if sig_name and sig_name not in chans else []),
                       argument="channels")
     filled = fill_gaps(used, max_gap)
-    if events is not None:
-        ev = check_events(events, filled.time)
-        source = "file"
-    else:
-        u, _ = uniform(filled.select([sig_name], argument="detect"))
-        x = u.data[:, 0] * (-1.0 if detect.startswith("-") else 1.0)
-        ev = detect_heel_strikes(u.time, x, min_stride)
-        source = "detected"
-    strides = cut_strides(ev)
+    strides = heel_strike_strides(filled, events, detect, min_stride)
+    source = "file" if events is not None else "detected"
     ps = phase_states(filled.select(chans), strides, phases, derivatives=derivatives,
                       window=window, polyorder=polyorder)
     return StrideData(ps, strides, source, detect, filled.gaps, filled.trimmed, int(max_gap))
