@@ -177,6 +177,27 @@ def results_of(reg: _Registered) -> list[CheckResult]:
     return _RESULTS[reg.name]
 
 
+def record_results(name: str, results: list[CheckResult]) -> None:
+    """Keep the results of check ``name`` computed elsewhere (a worker process) for this process.
+
+    Parameters
+    ----------
+    name : str
+        The registered check's name.
+    results : list of CheckResult
+        Its results.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> record_results("demo.check", [])
+    """
+    _RESULTS[name] = list(results)
+
+
 def run_checks(
     models: Iterable[str] | None = None, *, progress: bool = False, full: bool = False,
     jobs: int = 1,
@@ -218,7 +239,7 @@ def run_checks(
     with tqdm(total=len(regs), initial=len(regs) - len(todo), desc="checks",
               disable=not progress, unit="check") as bar:
         def done(i: int, out: list[CheckResult]) -> None:
-            _RESULTS[todo[i].name] = out
+            record_results(todo[i].name, out)
             bar.update()
 
         run_parallel([("symgait.verify.checks.run_named", (r.name,)) for r in todo],

@@ -114,24 +114,18 @@ def reproduce(out: str | os.PathLike[str], *, full: bool = False,
     import matplotlib
 
     matplotlib.use("Agg")
-    from tqdm.auto import tqdm
 
     from symgait import __version__
-    from symgait.derive import all_errata
     from symgait.models import available_models, derivable_models
     from symgait.verify.checks import run_checks
     from symgait.verify.coverage import coverage
-    from symgait.verify.parallel import run_parallel
 
     names = models or available_models()
     with output_directory(out, argument="out") as tmp:
         t0 = time.perf_counter()
-        with tqdm(total=len(names), desc="report sections", unit="model") as bar:
-            sections = run_parallel(
-                [("symgait.verify.report.report_section", (n, str(tmp), full)) for n in names],
-                jobs=jobs, done=lambda i, out: bar.update())
-        results = run_checks(names, progress=True, full=full, jobs=jobs)
-        errata = all_errata([n for n in names if n in derivable_models()])
+        derivable = [n for n in names if n in derivable_models()]
+        sections, errata = _sections_checks_errata(names, derivable, str(tmp), full, jobs)
+        results = run_checks(names, full=full)  # every result is computed by now
         sections = [s for s in sections if s]
         items = coverage(models=names)
         header = (f"symgait {__version__}; mode: {'full' if full else 'quick'}; models: "
@@ -145,6 +139,34 @@ def reproduce(out: str | os.PathLike[str], *, full: bool = False,
         write_text(tmp / "coverage.json", json.dumps([i.as_dict() for i in items], indent=1)
                    + "\n")
     return Path(out)
+
+
+def _sections_checks_errata(names: list[str], derivable: list[str], outdir: str, full: bool,
+                            jobs: int) -> tuple[list[str], list[Any]]:
+    """Every report section, check and erratum of ``names``, in one pool (longest first)."""
+    from tqdm.auto import tqdm
+
+    from symgait.verify.checks import record_results, registered_checks
+    from symgait.verify.parallel import run_parallel
+
+    todo = registered_checks(names, full=full)
+    tasks = [("symgait.verify.report.report_section", (n, outdir, full)) for n in names]
+    tasks += [("symgait.verify.checks.run_named", (r.name,)) for r in todo]
+    tasks.append(("symgait.derive.all_errata", (derivable,)))
+    sections = [""] * len(names)
+    errata: list[Any] = []
+    with tqdm(total=len(tasks), desc="report sections, checks, errata", unit="task") as bar:
+        def done(i: int, out: Any) -> None:
+            if i < len(names):
+                sections[i] = out
+            elif i < len(names) + len(todo):
+                record_results(todo[i - len(names)].name, out)
+            else:
+                errata.extend(out)
+            bar.update()
+
+        run_parallel(tasks, jobs=jobs, done=done)
+    return sections, errata
 
 
 def _report_lines(header: str, results: list[Any], errata: list[Any], items: list[Any],
