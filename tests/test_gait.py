@@ -272,7 +272,7 @@ def test_walker_record_refuses_and_writes_nothing(tmp_path, capsys, flag, value)
 # ------------------------------------------------------------------ phase states, draws, warning
 def test_phase_states_match_a_finely_sampled_referee():
     """States read at 100 Hz (cubic, within strides) equal those of the same walk at 4 kHz."""
-    from symgait.gait.checks import walker_recording_states
+    from symgait.gait.interval_coverage import walker_recording_states
     from symgait.walkers.record import record_batch
 
     coarse, fine = (record_batch("compass", 20, rate, 0.0, process_noise=1e-4, seed=2)[0]
@@ -308,16 +308,48 @@ def test_independent_draws_per_phase():
     assert not np.array_equal(diff.max_abs_interval[0], diff.max_abs_interval[1])
 
 
-def test_bootstrap_bias_warning():
-    """The compass walker's 4-D stride map at 40 strides: the bootstrap finds the upward bias
-    that makes its intervals under-cover; a 1-D AR(1) with 300 strides has none."""
+def test_coverage_warning_rule():
+    """The under-coverage warning fires by dimension and strides, in the measured regime only,
+    and quotes the measured coverage at the nearest measured stride counts."""
+    from symgait.gait.phasewise import UNDERCOVERAGE_90, coverage_warning
+
+    w = coverage_warning(50, 4)
+    assert f"{UNDERCOVERAGE_90[40]:.2f} of them at 40 strides" in w
+    assert f"{UNDERCOVERAGE_90[60]:.2f} of them at 60 strides" in w
+    assert "fewer strides: less" in coverage_warning(20, 4)
+    assert "not 7" in coverage_warning(100, 7)
+    assert "95% intervals to cover less than 95%" in coverage_warning(60, 4, 0.95)
+    for M, d in ((60, 3), (60, 2), (300, 4), (1000, 8)):
+        assert coverage_warning(M, d) is None, (M, d)
+
+
+def test_warnings_of_phase_multipliers():
+    """A 4-D compass-walker stride map at 40 strides warns of under-coverage; a 2-D map at
+    60 strides, where the intervals are nominal, does not, whatever its bootstrap bias."""
     from symgait.floquet.montecarlo import simulate
     from symgait.gait.phasewise import phase_multipliers
     from symgait.walkers.poincare import find_gait
 
     J = find_gait("compass").jacobian
-    short = phase_multipliers(simulate(J, 40, 9, seed=1), n_boot=100, seed=1)
-    assert np.median(short.bootstrap_bias) > 0.25
-    assert any("bootstrap finds" in w for w in short.warnings)
-    long = phase_multipliers(simulate(0.5, 300, 3, seed=1), n_boot=100, seed=1)
-    assert not any("bootstrap finds" in w for w in long.warnings)
+    short = phase_multipliers(simulate(J, 40, 3, seed=1), n_boot=50, seed=1)
+    assert sum("intervals to cover less" in w for w in short.warnings) == 1
+    two = phase_multipliers(simulate([[0.2, 0.5], [-0.4, 0.3]], 60, 9, seed=1), n_boot=50)
+    assert not any("cover less" in w for w in two.warnings)
+    assert np.all(np.isfinite(two.bootstrap_bias))
+
+
+def test_cli_prints_the_coverage_warning(tmp_path, capsys):
+    """`gait floquet` on a 4-D compass recording of ~40 strides: the warning on stderr and in
+    the JSON `warnings`."""
+    out = tmp_path / "rec"
+    assert main(["walker", "record", "--model", "compass", "--duration", "30", "--rate", "100",
+                 "--engine", "compiled", "--noise", "1e-5", "--out", str(out), "--quiet"]) == 0
+    capsys.readouterr()
+    assert main(["gait", "floquet", str(out / "recording.csv"), "--events",
+                 str(out / "events.csv"), "--channels", "theta_s,theta_ns,theta_sdot,theta_nsdot",
+                 "--phases", "50", "--bootstrap", "50", "--json"]) == 0
+    cap = capsys.readouterr()
+    res = json.loads(cap.out)
+    assert res["dimension"] == 4 and res["n_strides"] < 300
+    assert sum("intervals to cover less than 95%" in w for w in res["warnings"]) == 1
+    assert "warning: expect the 95% intervals to cover less" in cap.err

@@ -22,102 +22,86 @@ import numpy as np
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "gait"
-#: Coverage design: compass walker, strides per recording, nominal level, resamples, sampling
-#: rate, measurement and per-stride process noise.  The process noise is small enough for the
-#: walker to stay in its linear regime (at 1e-3 its nonlinearity adds about +0.02 to the
-#: largest modulus the data show, 0.5 SD at 240 strides), so the exact multipliers of the
-#: linearised stride map are the truth; the measurement noise is a tenth of it.
-COVER = {"model": "compass", "strides": 60, "level": 0.90, "n_boot": 200, "rate": 100.0,
-         "noise": 1e-5, "process_noise": 1e-4}
-#: Stride counts of the heavy coverage check: the short one (where the interval is known to
-#: under-cover, docs/gait.md) and a long one (where it should be nominal).
-COVER_FULL = (60, 240)
+#: Coverage checks: (design, strides, recordings).  ``section2d`` is an exactly 2-D walker
+#: section, where the intervals are nominal; ``compass4d`` the compass walker's 4-D state,
+#: where they under-cover (docs/gait.md).  Sizes chosen so that each verdict held for every
+#: one of 10 seeds (docs/gait.md lists the rates).
+NOMINAL = ("section2d", 60, 200)
+UNDER_QUICK = ("compass4d", 30, 100)
+UNDER_FULL = ("compass4d", 60, 800)
+#: Seed of the coverage checks' recordings.
+COVERAGE_SEED = 11
+#: Slack of a nominal coverage beyond 3 binomial SEs (the bootstrap's own approximation).
+COVERAGE_SLACK = 0.01
+#: Misses on the high side, as a fraction of all misses, that mark a one-sided (biased)
+#: interval: an unbiased equal-tailed interval misses on each side about equally (0.5).
+ONE_SIDED = 0.9
 
 
-def walker_recording_states(r, phases: str, derivatives: bool = False, channels=None):
-    from symgait.gait.recording import Recording
-    from symgait.gait.strides import cut_strides, phase_states
+def nominal_coverage_results(design: str, strides: int, reps: int) -> list[CheckResult]:
+    """Coverage within 3 SE + :data:`COVERAGE_SLACK` of the level, mean estimate within 3 SE."""
+    from symgait.gait.interval_coverage import coverage_study
 
-    names = channels or r.names[:4]
-    rec = Recording(r.time, r.data, r.names).select(list(names))
-    return phase_states(rec, cut_strides(r.events), phases, derivatives=derivatives)
+    st = coverage_study(design, strides, reps, seed=COVERAGE_SEED)
+    tag = f"gait.floquet.coverage.{design}.M{strides}"
+    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; |coverage - level| "
+                        f"(3 SE + {COVERAGE_SLACK})", st.level, st.coverage,
+                        abs(st.coverage - st.level), 3 * st.coverage_se + COVERAGE_SLACK),
+            CheckResult(f"{tag}.bias", MODEL, "the same recordings: mean estimate vs the exact "
+                        "largest modulus, |difference| / its SE (3)", st.truth, st.mean_estimate,
+                        abs(st.mean_estimate - st.truth) / st.mean_se, 3.0)]
 
 
-def coverage_study(reps: int, phases: str = "50", seed: int = 11,
-                   strides: int | None = None) -> dict:
-    """Recordings of the compass walker, phase-wise intervals, coverage of the exact multiplier.
+def undercoverage_results(design: str, strides: int, reps: int) -> list[CheckResult]:
+    """The documented under-coverage, its cause, and the number the user's warning quotes.
 
-    The recordings' states at each phase are stacked (recordings in place of
-    phases) into one vectorised :func:`~symgait.gait.phasewise.phase_multipliers`
-    call per phase, with independent bootstrap draws per recording.
+    Rows: coverage below the level by more than 3 SE (``coverage / (level - 3 SE) <= 1``);
+    the mean estimate above the truth by more than 3 SE (``(truth + 3 SE) / mean <= 1``) and
+    the misses one-sided (above the truth); and the coverage the pipeline's warning quotes for
+    this size (:data:`symgait.gait.phasewise.UNDERCOVERAGE_90`) within 3 SE + 0.01 of the
+    fresh measurement, so a change that fixes or worsens the intervals fails a row.
     """
-    from symgait.gait.phasewise import BOOT_BIAS_WARN, phase_multipliers
-    from symgait.walkers.record import record_batch
+    from symgait.gait.interval_coverage import coverage_study
+    from symgait.gait.phasewise import UNDERCOVERAGE_90
 
-    c = COVER
-    recs = record_batch(c["model"], strides or c["strides"], c["rate"], c["noise"],
-                        process_noise=c["process_noise"], reps=reps, seed=seed)
-    truth = float(np.max(np.abs(recs[0].stride_multipliers)))
-    per_rec = [walker_recording_states(r, phases).states for r in recs]      # (P, M, d) each
-    m = min(s.shape[1] for s in per_rec)
-    S = np.stack([s[:, :m] for s in per_rec], axis=1)                         # (P, reps, M, d)
-    hits, above, est, width, warned = [], [], [], [], []
-    for p, X in enumerate(S):
-        res = phase_multipliers(X, "vaah", n_boot=c["n_boot"], level=c["level"],
-                                seed=seed * 1000 + p, common_draws=False)
-        lo, hi = res.max_abs_interval[:, 0], res.max_abs_interval[:, 1]
-        hits.append((lo <= truth) & (truth <= hi))
-        above.append(lo > truth)
-        est.append(res.max_abs)
-        width.append(hi - lo)
-        warned.append(res.bootstrap_bias > BOOT_BIAS_WARN)
-    return {"truth": truth, "coverage": np.mean(hits, axis=1), "n": reps, "strides": m,
-            "above": np.mean(above, axis=1), "mean_estimate": np.mean(est, axis=1),
-            "mean_width": np.mean(width, axis=1), "warned": np.mean(warned, axis=1)}
-
-
-def _coverage_results(reps: int, phases: str, tag: str, strides: int | None = None,
-                      nominal: bool = True) -> list[CheckResult]:
-    """Coverage against the nominal level per phase, or (``nominal=False``) the documented
-    under-coverage: the mean over the phases is below the level by more than 3 SE."""
-    st = coverage_study(reps, phases, strides=strides)
-    lvl = COVER["level"]
-    se = math.sqrt(lvl * (1 - lvl) / reps)
-    design = (f"over {reps} recordings of {st['strides']} strides (compiled engine, process "
-              f"noise {COVER['process_noise']}, measurement noise {COVER['noise']}, "
-              f"{COVER['rate']:g} Hz)")
-    head = (f"{100 * lvl:.0f}% bias-corrected interval of max |multiplier|: coverage of the "
-            f"compass walker's exact {st['truth']:.4f} {design}")
-    if not nominal:
-        cov = float(np.mean(st["coverage"]))
-        per = ", ".join(f"{c:.3f} at {p}%" for p, c in zip(phases.split(","), st["coverage"],
-                                                            strict=True))
-        return [CheckResult(f"gait.floquet.coverage.{tag}", MODEL,
-                            f"{head}: {per}, {100 * float(np.mean(st['above'])):.0f}% of "
-                            f"intervals above it; mean / ({lvl} - 3 SE) <= 1 confirms the "
-                            "documented under-coverage at short records", lvl, cov,
-                            cov / (lvl - 3 * se), 1.0)]
-    out = []
-    for p, cov, above in zip(phases.split(","), st["coverage"], st["above"], strict=True):
-        out.append(CheckResult(f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
-                               f"{head} at phase {p}%, {100 * above:.0f}% of intervals above "
-                               f"it; |coverage - {lvl}| (3 SE + 0.01)", lvl, float(cov),
-                               abs(float(cov) - lvl), 3 * se + 0.01))
-    return out
+    st = coverage_study(design, strides, reps, seed=COVERAGE_SEED)
+    tag = f"gait.floquet.undercoverage.{design}.M{strides}"
+    se = st.coverage_se
+    miss = 1.0 - st.coverage
+    stated = UNDERCOVERAGE_90[strides]
+    obs_se = math.sqrt(max(st.coverage * miss, 1e-12) / reps)
+    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; coverage / (level - 3 SE) "
+                        "<= 1: the documented under-coverage", st.level, st.coverage,
+                        st.coverage / (st.level - 3 * se), 1.0),
+            CheckResult(f"{tag}.bias", MODEL, "its cause, the upward small-sample bias of the "
+                        "largest modulus: (exact + 3 SE) / mean estimate <= 1", st.truth,
+                        st.mean_estimate, (st.truth + 3 * st.mean_se) / st.mean_estimate, 1.0),
+            CheckResult(f"{tag}.one_sided", MODEL, "the misses lie above the exact value: "
+                        f"1 - (misses above / all misses) <= {1 - ONE_SIDED:.1f}", 1.0,
+                        st.above / miss if miss else 0.0,
+                        1.0 - (st.above / miss if miss else 0.0), 1 - ONE_SIDED),
+            CheckResult(f"{tag}.stated", MODEL, "the coverage the pipeline's warning quotes "
+                        "for this size vs the measured one (3 SE of the measurement + 0.01)",
+                        stated, st.coverage, abs(st.coverage - stated),
+                        3 * obs_se + COVERAGE_SLACK)]
 
 
 @check(MODEL)
 def floquet_coverage() -> list[CheckResult]:
-    """Interval coverage over 100 synthetic recordings (phase 50%)."""
-    return _coverage_results(100, "50", "quick")
+    """Nominal coverage at an exactly 2-D walker section (simplest walker, 200 recordings)."""
+    return nominal_coverage_results(*NOMINAL)
+
+
+@check(MODEL)
+def floquet_undercoverage() -> list[CheckResult]:
+    """Documented under-coverage of the compass walker's 4-D state at 30 strides."""
+    return undercoverage_results(*UNDER_QUICK)
 
 
 @check(MODEL, heavy=True)
-def floquet_coverage_full() -> list[CheckResult]:
-    """Coverage over 400 recordings: under-coverage at 60 strides (3 phases), nominal at 240."""
-    short, long = COVER_FULL
-    return (_coverage_results(400, "25,50,75", f"full.M{short}", short, nominal=False)
-            + _coverage_results(400, "50", f"full.M{long}", long))
+def floquet_undercoverage_full() -> list[CheckResult]:
+    """The same at 60 strides over 800 recordings (the size of the documented 0.82)."""
+    return undercoverage_results(*UNDER_FULL)
 
 
 @check(MODEL)

@@ -23,25 +23,28 @@ vectorised call (chunks bounded to ~200 MB).  By default resample ``b`` draws
 the same residual indices at every phase, so for one phase the interval is
 exactly :func:`symgait.floquet.bootstrap.bootstrap_intervals` with the same
 seed; ``common_draws=False`` draws them independently per phase (independent
-series stacked as phases, as the coverage check does with 100 recordings).
+series stacked as phases, as the coverage studies do with many recordings).
 
-**Coverage**: for a 4-D stride map (the compass walker) at 60 strides the 90%
-interval of the largest modulus covers 0.82 (0.84 at 120 strides, 0.87 at
-240), nearly every miss above the truth: the largest modulus of the estimated
-map is biased upwards by the curvature of the eigenvalue modulus, which the
-first-order matrix correction does not remove (docs/gait.md gives the numbers
-and the alternatives tried).
+**Coverage**: over synthetic walker recordings the 90% interval of the largest
+modulus is nominal where the state is an exact 1-D to 3-D walker section (0.92
+for the simplest walker's pre-impact pair at 60 strides) but under-covers for
+the compass walker's 4-D state: 0.63 at 30 strides, 0.82 at 60, 0.86 at 240,
+nearly every miss above the truth: the largest modulus of the estimated map is
+biased upwards by the curvature of the eigenvalue modulus, which the
+first-order matrix correction does not remove (docs/gait.md gives the numbers,
+the alternatives tried, and :mod:`symgait.gait.interval_coverage` the studies).
 
-**Bias warning**: the estimators' small-sample bias is ``O(1/M)`` (seed 000;
-the first-order law ``-(1 + 3 lambda)/(M - 1)`` in 1-D with the mean removed,
-the Nicholls-Pope matrix in ``d`` dimensions, :mod:`symgait.floquet.var_bias`).
-With fewer than ``10 (d + 1)`` stride pairs (ten per parameter of each
-regression) or an expected bias of the largest modulus above 0.05, a warning
-gives the bias that law predicts at the bias-corrected fit.  A second warning
-comes from the bootstrap itself: when the resampled largest modulus lies above
-that of the fit it was resampled from by more than :data:`BOOT_BIAS_WARN`
-bootstrap SDs (median over phases), the intervals are expected to cover less
-than their level.
+**Warnings** (:func:`bias_warnings`): the estimators' small-sample bias is
+``O(1/M)`` (seed 000; the first-order law ``-(1 + 3 lambda)/(M - 1)`` in 1-D
+with the mean removed, the Nicholls-Pope matrix in ``d`` dimensions,
+:mod:`symgait.floquet.var_bias`).  With fewer than ``10 (d + 1)`` stride pairs
+(ten per parameter of each regression) or an expected bias of the largest
+modulus above 0.05, a warning gives the bias that law predicts at the
+bias-corrected fit.  With ``d >= 4`` and fewer than 300 strides a second one
+(:func:`coverage_warning`) says the intervals are expected to under-cover and
+by how much that was measured.  The bootstrap's own bias of the largest modulus
+(``bootstrap_bias``, in bootstrap SDs) stays in the results as a per-recording
+diagnostic, not a warning: it is too noisy to tell recordings apart.
 
 Examples
 --------
@@ -75,8 +78,20 @@ KINDS = ("bias-corrected", "basic")
 PAIRS_PER_PARAMETER = 10
 #: Warn when the first-order law expects a larger bias of the largest modulus.
 BIAS_WARN = 0.05
-#: Warn when the bootstrap's bias of the largest modulus exceeds this many bootstrap SDs.
+#: ``bootstrap_bias`` above this many bootstrap SDs is an upward bias the intervals leave (a
+#: per-recording diagnostic in the results; no longer a warning: see :func:`coverage_warning`).
 BOOT_BIAS_WARN = 0.25
+#: Measured coverage of the 90% bias-corrected interval of the largest modulus (vaah, 200
+#: resamples) over synthetic compass-walker recordings, 4-D state at phase 50, by strides
+#: (:func:`symgait.gait.interval_coverage.coverage_study`, design ``compass4d``): 1900
+#: recordings at 30 strides, 800 at 40, 8800 at 60, 800 at 120 and at 240 (docs/gait.md).
+#: The checks ``gait.floquet.undercoverage.*`` re-measure it at 30 and 60 strides.
+UNDERCOVERAGE_90 = {30: 0.63, 40: 0.75, 60: 0.82, 120: 0.85, 240: 0.86}
+#: The coverage warning's regime: at least this many state variables and fewer strides than
+#: :data:`UNDERCOVER_STRIDES` (4-D compass recordings under-covered at every size measured, up
+#: to 240 strides; 1-D to 3-D walker sections and 4-D simplest-walker states did not).
+UNDERCOVER_DIM = 4
+UNDERCOVER_STRIDES = 300
 #: Memory for one chunk of stacked resamples (bytes).
 CHUNK_BYTES = 2e8
 
@@ -101,8 +116,8 @@ class PhaseMultipliers(Result):
         First-order bias of the (uncorrected) largest modulus at the corrected fit.
     bootstrap_bias : numpy.ndarray, shape (P,)
         Mean resampled largest modulus minus that of the fit resampled from, in
-        bootstrap SDs: the bias the intervals do not remove (above
-        :data:`BOOT_BIAS_WARN` they cover less than ``level``; see docs/gait.md).
+        bootstrap SDs: the bias the intervals do not remove (a per-recording
+        diagnostic; the coverage warning is :func:`coverage_warning`'s).
     n_strides, dimension : int
         Strides ``M`` and state dimension ``d``.
     method, kind : str
@@ -114,7 +129,8 @@ class PhaseMultipliers(Result):
     names : tuple of str
         State variables.
     warnings : list of str
-        Too few strides for the dimension, with the expected bias.
+        Too few strides for the dimension, with the expected bias; intervals
+        expected to under-cover (:func:`bias_warnings`).
 
     Examples
     --------
@@ -253,14 +269,13 @@ def expected_bias(Z: np.ndarray, Jc: np.ndarray) -> np.ndarray:
 
 
 def bias_warnings(M: int, d: int, bias: np.ndarray, phases: np.ndarray, method: str,
-                  boot_ratio: np.ndarray | None = None, level: float = 0.95) -> list:
+                  level: float = 0.95) -> list:
     """Warnings of too few strides for the dimension (empty when there are enough).
 
-    Two criteria: the first-order bias law (fewer than ten stride pairs per
+    Two rules: the first-order bias law (fewer than ten stride pairs per
     regression parameter, or an expected bias of the uncorrected largest modulus
-    above :data:`BIAS_WARN`), and the bootstrap's own bias of the largest modulus
-    (median over phases above :data:`BOOT_BIAS_WARN` bootstrap SDs), which is
-    what makes the intervals cover less than their level (see docs/gait.md).
+    above :data:`BIAS_WARN`), and the measured under-coverage of the intervals
+    (:func:`coverage_warning`).
     """
     out = []
     pairs = M - 1
@@ -277,14 +292,63 @@ def bias_warnings(M: int, d: int, bias: np.ndarray, phases: np.ndarray, method: 
                 f"by {bias[worst]:+.3f} at phase {phases[worst]:g} (median over phases "
                 f"{np.median(bias):+.3f}); the point estimates of {method} "
                 + ("are bias-reduced, not bias-free" if corrected else "carry that bias")]
-    if boot_ratio is not None and np.median(boot_ratio) > BOOT_BIAS_WARN:
-        out.append(f"the bootstrap finds the largest modulus biased upwards by "
-                   f"{np.median(boot_ratio):.2f} bootstrap SDs (median over phases; the "
-                   f"eigenvalue nonlinearity the first-order correction leaves): expect the "
-                   f"{100 * level:g}% intervals to cover less than {100 * level:g}% "
-                   f"(simulated: 90% intervals cover 0.82 for a 4-D stride map at 60 "
-                   f"strides); more strides reduce it")
+    cover = coverage_warning(M, d, level)
+    if cover:
+        out.append(cover)
     return out
+
+
+def coverage_warning(M: int, d: int, level: float = 0.90) -> str | None:
+    """The warning that the intervals are expected to under-cover, or ``None``.
+
+    It fires for ``d >= UNDERCOVER_DIM`` state variables and fewer than
+    :data:`UNDERCOVER_STRIDES` strides, and quotes the coverage measured on
+    synthetic compass-walker recordings at the nearest measured stride counts
+    (:data:`UNDERCOVERAGE_90`).  The rule depends on ``d`` and ``M`` only, not
+    on the recording: coverage is a property of the procedure over repeated
+    recordings, and the per-recording bootstrap bias (``bootstrap_bias``) fired
+    for 57% of the under-covering 60-stride compass recordings but also for
+    8-44% of recordings whose intervals were nominal (docs/gait.md).
+
+    Parameters
+    ----------
+    M : int
+        Strides.
+    d : int
+        State dimension.
+    level : float
+        Interval level.
+
+    Returns
+    -------
+    str or None
+
+    Examples
+    --------
+    >>> coverage_warning(50, 4).split(":")[0]
+    'expect the 90% intervals to cover less than 90% with 4 state variables and 50 strides'
+    >>> coverage_warning(60, 2) is None, coverage_warning(400, 4) is None
+    (True, True)
+    """
+    if d < UNDERCOVER_DIM or M >= UNDERCOVER_STRIDES:
+        return None
+    sizes = sorted(UNDERCOVERAGE_90)
+    lower = [m for m in sizes if m <= M][-1:] or sizes[:1]
+    upper = [m for m in sizes if m >= M][:1] or sizes[-1:]
+    near = sorted(set(lower + upper))
+    measured = " and ".join(f"{UNDERCOVERAGE_90[m]:.2f} of them at {m} strides" for m in near)
+    if M < sizes[0]:
+        measured += " (fewer strides: less)"
+    pct = f"{100 * level:g}%"
+    return (f"expect the {pct} intervals to cover less than {pct} with {d} state variables "
+            f"and {M} strides: on synthetic compass-walker recordings (4-D) the 90% intervals "
+            f"of the largest modulus held the exact value in {measured}, nearly every miss "
+            f"above it (the upward small-sample bias of the largest modulus, which the "
+            f"first-order correction leaves), and {UNDERCOVERAGE_90[sizes[-1]]:.2f} at "
+            f"{sizes[-1]} strides; 4-D simplest-walker recordings covered 0.93 at 60 strides, "
+            f"so how much depends on the gait"
+            + (f" (measured for 4 state variables, not {d})" if d > UNDERCOVER_DIM else "")
+            + "; more strides reduce it (docs/gait.md)")
 
 
 def _as_states(states: object, phases: np.ndarray | None, names: tuple | None
@@ -399,4 +463,4 @@ def phase_multipliers(states, method: str = "vaah", *, n_boot: int = 1000, level
     return PhaseMultipliers(phases, w, np.abs(w).max(axis=-1), interval,
                             np.stack([iv.lo, iv.hi], axis=-1), bias, ratio, int(M), int(d), method,
                             kind, float(level), n_boot, names,
-                            bias_warnings(M, d, bias, phases, method, ratio, level))
+                            bias_warnings(M, d, bias, phases, method, level))

@@ -15,8 +15,8 @@ import numpy as np
 
 def report_section(outdir: Path, full: bool) -> str:
     """Markdown; writes ``gait_walker_fm.png``, ``gait_real_fm.png``, ``gait_placement.png``."""
-    from symgait.gait.checks import COVER, walker_recording_states
     from symgait.gait.figures import plot_max_modulus, plot_placement
+    from symgait.gait.interval_coverage import DESIGNS, walker_recording_states
     from symgait.gait.phasewise import phase_multipliers
     from symgait.gait.pipeline import prepare
     from symgait.gait.placement import fit_recording
@@ -26,19 +26,21 @@ def report_section(outdir: Path, full: bool) -> str:
     from symgait.walking.tracks import hof_tracks
 
     outdir.mkdir(parents=True, exist_ok=True)
+    c = DESIGNS["compass4d"]
     lines = ["## gait: from a recording to stability numbers", ""]
-    r = record_batch("compass", 100 if full else 60, COVER["rate"], COVER["noise"],
-                     process_noise=COVER["process_noise"], seed=1)[0]
+    r = record_batch("compass", 100 if full else 60, c["rate"], c["noise"],
+                     process_noise=c["process_noise"], seed=1)[0]
     res = phase_multipliers(walker_recording_states(r, "0:100:5"), n_boot=300)
     truth = float(np.max(np.abs(r.stride_multipliers)))
     plot_max_modulus(res, outdir / "gait_walker_fm.png", truth=truth,
                      title=f"compass walker recording, {res.n_strides} strides")
     inside = np.mean((res.max_abs_interval[:, 0] <= truth) & (truth <= res.max_abs_interval[:, 1]))
     lines += [f"Synthetic compass recording ({res.n_strides} heel-strike-to-heel-strike strides, "
-              f"state = the walker's 4 coordinates with measurement noise {COVER['noise']}): "
+              f"state = the walker's 4 coordinates with measurement noise {c['noise']}): "
               f"largest modulus against phase, exact {truth:.4f}; the 95% bias-corrected "
               f"interval holds it at {100 * inside:.0f}% of the 21 phases (the phases share one "
-              "recording, so this is not a coverage rate; `gait.floquet.coverage.*` is).",
+              "recording, so this is not a coverage rate; `gait.floquet.coverage.*` and "
+              "`gait.floquet.undercoverage.*` are).",
               "", "![walker](gait_walker_fm.png)", ""]
     sd = prepare(example_recording(), events=example_events())
     rr = phase_multipliers(sd.states, n_boot=500)

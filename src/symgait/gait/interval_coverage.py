@@ -1,0 +1,207 @@
+"""Coverage of the phase-wise bootstrap intervals over synthetic walker recordings.
+
+A coverage study records ``reps`` independent walks of a walker with known
+multipliers (:func:`symgait.walkers.record.record_batch`: a process-noise kick
+after each heel strike, measurement noise on every sample), runs the gait
+pipeline on each (strides cut at the heel strikes, the state read at one phase,
+:func:`~symgait.gait.phasewise.phase_multipliers`) and counts how often the
+interval of the largest modulus holds the truth: the largest modulus of the
+walker's exact stride Jacobian (algorithmic differentiation of the stride map,
+:mod:`symgait.walkers.poincare`), never an estimate.
+
+Two designs (:data:`DESIGNS`):
+
+``section2d``
+    The simplest walker, channels ``theta, thetadot`` at phase 100 (just before
+    heel strike).  Its impact depends on the stance angle and velocity before
+    the strike only, so that pair is closed under the stride map: an exact 2-D
+    Markov chain whose multipliers are the non-zero pair of the 4x4 stride
+    Jacobian (the other two are exactly 0).  At other phases the same two
+    channels are not closed (the kick of ``phi, phidot`` enters): from 3000
+    noise-free strides they give 0.605 (phase 0) and 0.599 (phase 50) against
+    the exact 0.589, and 0.590 at phase 100.  The pre-impact pair is nearly
+    collinear (correlation 0.9988), so measurement noise must be small against
+    the weak direction: at 1/30 of the process noise the 3000-stride estimate
+    falls to 0.55 and at 1/10 coverage collapses (0.53); the design uses 1/300.
+``compass4d``
+    The compass walker's 4 coordinates at phase 50, the state whose 90%
+    intervals under-cover at short records (docs/gait.md).
+
+Examples
+--------
+>>> st = coverage_study("section2d", strides=12, reps=3, seed=1)
+>>> round(st.truth, 4), st.reps, st.strides, 0.0 <= st.coverage <= 1.0
+(0.5891, 3, 12, True)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from symgait.results import Result
+
+#: Level, resamples and estimator of every coverage study.
+LEVEL, N_BOOT, METHOD = 0.90, 200, "vaah"
+#: Designs: walker, channels (None: the walker's 4 coordinates), phase (percent), sampling
+#: rate (per time unit of the model), measurement and per-stride process noise SDs.  The
+#: process noise keeps the walkers in their linear regime (the compass walker's nonlinearity
+#: adds about +0.02 to the largest modulus at its default 1e-3), so the exact multipliers of the
+#: linearised stride map are the truth.
+DESIGNS = {
+    "section2d": {"model": "simplest", "channels": ("theta", "thetadot"), "phase": "100",
+                  "rate": 25.0, "noise": 1e-7, "process_noise": 3e-5},
+    "compass4d": {"model": "compass", "channels": None, "phase": "50",
+                  "rate": 100.0, "noise": 1e-5, "process_noise": 1e-4},
+}
+
+
+@dataclass(frozen=True)
+class CoverageStudy(Result):
+    """Coverage of the interval of the largest modulus over repeated recordings.
+
+    Attributes
+    ----------
+    design : str
+        Key of :data:`DESIGNS`.
+    truth : float
+        Largest modulus of the exact stride Jacobian.
+    reps, strides : int
+        Recordings and strides per recording.
+    coverage : float
+        Fraction of intervals holding the truth.
+    above, below : float
+        Fractions of intervals lying entirely above / below it.
+    mean_estimate, sd_estimate : float
+        Mean and SD of the point estimates over the recordings.
+    mean_width : float
+        Mean interval width.
+    level : float
+        Interval level.
+
+    Examples
+    --------
+    >>> st = coverage_study("compass4d", strides=12, reps=2, seed=3)
+    >>> st.design, round(st.truth, 4), st.coverage_se > 0
+    ('compass4d', 0.58, True)
+    """
+
+    design: str
+    truth: float
+    reps: int
+    strides: int
+    coverage: float
+    above: float
+    below: float
+    mean_estimate: float
+    sd_estimate: float
+    mean_width: float
+    level: float
+
+    @property
+    def coverage_se(self) -> float:
+        """Binomial standard error of the coverage at the nominal level."""
+        return math.sqrt(self.level * (1 - self.level) / self.reps)
+
+    @property
+    def mean_se(self) -> float:
+        """Standard error of the mean estimate."""
+        return self.sd_estimate / math.sqrt(self.reps)
+
+    def describe(self) -> str:
+        """One line: the design and what was found."""
+        d = DESIGNS[self.design]
+        chans = ",".join(d["channels"]) if d["channels"] else "its 4 coordinates"
+        return (f"{100 * self.level:.0f}% bias-corrected interval of max |multiplier| over "
+                f"{self.reps} {d['model']}-walker recordings of {self.strides} strides "
+                f"({chans} at phase {d['phase']}%, process noise {d['process_noise']:g}, "
+                f"measurement noise {d['noise']:g}): exact {self.truth:.4f}, coverage "
+                f"{self.coverage:.3f}, {100 * self.above:.1f}% of intervals above it and "
+                f"{100 * self.below:.1f}% below, mean estimate {self.mean_estimate:.4f}")
+
+
+def walker_recording_states(r, phases: str, derivatives: bool = False, channels=None):
+    """Phase states of a :class:`~symgait.walkers.record.WalkerRecording` at its heel strikes.
+
+    Parameters
+    ----------
+    r : WalkerRecording
+        The recording.
+    phases : str
+        Phases (``"0:100:10"``).
+    derivatives : bool
+        Append Savitzky-Golay derivatives.
+    channels : sequence of str, optional
+        Channels (default: the walker's 4 coordinates).
+
+    Returns
+    -------
+    PhaseStates
+
+    Examples
+    --------
+    >>> from symgait.walkers.record import record_batch
+    >>> r = record_batch("compass", 5, 100.0, seed=0)[0]
+    >>> walker_recording_states(r, "0,50").states.shape
+    (2, 5, 4)
+    """
+    from symgait.gait.recording import Recording
+    from symgait.gait.strides import cut_strides, phase_states
+
+    names = channels or r.names[:4]
+    rec = Recording(r.time, r.data, r.names).select(list(names))
+    return phase_states(rec, cut_strides(r.events), phases, derivatives=derivatives)
+
+
+def coverage_study(design: str, strides: int, reps: int, seed: int = 11) -> CoverageStudy:
+    """Record ``reps`` walks of ``design``, estimate, count the intervals holding the truth.
+
+    The recordings' states at the design's phase are stacked (recordings in
+    place of phases) into one vectorised
+    :func:`~symgait.gait.phasewise.phase_multipliers` call with independent
+    bootstrap draws per recording (``common_draws=False``).
+
+    Parameters
+    ----------
+    design : {"section2d", "compass4d"}
+        Key of :data:`DESIGNS`.
+    strides : int
+        Strides per recording.
+    reps : int
+        Recordings.
+    seed : int
+        Seed of the recordings (and, through ``1000 seed + 1``, of the bootstrap).
+
+    Returns
+    -------
+    CoverageStudy
+
+    Examples
+    --------
+    >>> coverage_study("section2d", strides=12, reps=2).strides
+    12
+    """
+    from symgait.gait.phasewise import phase_multipliers
+    from symgait.walkers.record import record_batch
+
+    d = DESIGNS[design]
+    recs = record_batch(d["model"], strides, d["rate"], d["noise"],
+                        process_noise=d["process_noise"], reps=reps, seed=seed)
+    truth = float(np.max(np.abs(recs[0].stride_multipliers)))
+    per_rec = [walker_recording_states(r, d["phase"], channels=d["channels"]).states[0]
+               for r in recs]                                              # (M, dim) each
+    m = min(len(s) for s in per_rec)
+    X = np.stack([s[:m] for s in per_rec])                                # (reps, M, dim)
+    # bootstrap generators [boot_seed, r]: not the recordings' [seed, r, 0] (numpy's seed
+    # sequences ignore trailing zeros, so [seed, r] would replay recording r's kicks)
+    boot_seed = (1000 * seed + 1) % 2**32
+    res = phase_multipliers(X, METHOD, n_boot=N_BOOT, level=LEVEL, seed=boot_seed,
+                            common_draws=False)
+    lo, hi = res.max_abs_interval[:, 0], res.max_abs_interval[:, 1]
+    return CoverageStudy(design, truth, int(reps), int(m),
+                         float(np.mean((lo <= truth) & (truth <= hi))),
+                         float(np.mean(lo > truth)), float(np.mean(hi < truth)),
+                         float(np.mean(res.max_abs)), float(np.std(res.max_abs, ddof=1)),
+                         float(np.mean(hi - lo)), LEVEL)
