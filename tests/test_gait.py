@@ -310,17 +310,39 @@ def test_independent_draws_per_phase():
 
 def test_coverage_warning_rule():
     """The under-coverage warning fires by dimension and strides, in the measured regime only,
-    and quotes the measured coverage at the nearest measured stride counts."""
+    quotes the measured coverage at the nearest measured stride counts, and the thesis's
+    bias law (1 + 3 |lambda|)/(M - 1) at the estimate."""
     from symgait.gait.phasewise import UNDERCOVERAGE_90, coverage_warning
 
-    w = coverage_warning(50, 4)
-    assert f"{UNDERCOVERAGE_90[40]:.2f} of them at 40 strides" in w
-    assert f"{UNDERCOVERAGE_90[60]:.2f} of them at 60 strides" in w
-    assert "fewer strides: less" in coverage_warning(20, 4)
-    assert "not 7" in coverage_warning(100, 7)
-    assert "95% intervals to cover less than 95%" in coverage_warning(60, 4, 0.95)
+    w = coverage_warning(50, 4, 0.9, 0.6)
+    assert f"{UNDERCOVERAGE_90[40]:.2f} of them at 40 strides" in w.message
+    assert f"{UNDERCOVERAGE_90[60]:.2f} of them at 60 strides" in w.message
+    assert w.measured == {40: UNDERCOVERAGE_90[40], 60: UNDERCOVERAGE_90[60]}
+    assert w.bias_size == pytest.approx((1 + 3 * 0.6) / 49)
+    assert f"= {(1 + 3 * 0.6) / 49:.3f} at the median estimate 0.600" in w.message
+    assert "fewer strides: less" in coverage_warning(20, 4, 0.9, 0.6).message
+    assert "not 7" in coverage_warning(100, 7, 0.9, 0.6).message
+    assert "95% intervals to cover less than 95%" in coverage_warning(60, 4, 0.95, 0.6).message
     for M, d in ((60, 3), (60, 2), (300, 4), (1000, 8)):
-        assert coverage_warning(M, d) is None, (M, d)
+        assert coverage_warning(M, d, 0.9, 0.6) is None, (M, d)
+    js = w.as_dict()
+    assert js["measured"] == [{"strides": 40, "coverage_90": UNDERCOVERAGE_90[40]},
+                              {"strides": 60, "coverage_90": UNDERCOVERAGE_90[60]}]
+    assert json.loads(json.dumps(js)) == js
+
+
+def test_binomial_interval_against_its_definition():
+    """Clopper-Pearson ends: the binomial tail beyond the observed count is (1 - conf)/2 at
+    each end (scipy.stats.binom as the referee), 0 and 1 at the extreme counts."""
+    from scipy.stats import binom
+
+    from symgait.gait.interval_coverage import binomial_interval
+
+    for k, n in ((90, 100), (633, 1000), (3, 10)):
+        lo, hi = binomial_interval(k, n, 0.99)
+        assert binom.sf(k - 1, n, lo) == pytest.approx(0.005, rel=1e-6)
+        assert binom.cdf(k, n, hi) == pytest.approx(0.005, rel=1e-6)
+    assert binomial_interval(0, 50)[0] == 0.0 and binomial_interval(50, 50)[1] == 1.0
 
 
 def test_warnings_of_phase_multipliers():
@@ -335,12 +357,13 @@ def test_warnings_of_phase_multipliers():
     assert sum("intervals to cover less" in w for w in short.warnings) == 1
     two = phase_multipliers(simulate([[0.2, 0.5], [-0.4, 0.3]], 60, 9, seed=1), n_boot=50)
     assert not any("cover less" in w for w in two.warnings)
+    assert short.undercoverage is not None and two.undercoverage is None
     assert np.all(np.isfinite(two.bootstrap_bias))
 
 
 def test_cli_prints_the_coverage_warning(tmp_path, capsys):
-    """`gait floquet` on a 4-D compass recording of ~40 strides: the warning on stderr and in
-    the JSON `warnings`."""
+    """`gait floquet` on a 4-D compass recording of ~40 strides: the warning on stderr, in the
+    JSON `warnings` and as the JSON `undercoverage` record."""
     out = tmp_path / "rec"
     assert main(["walker", "record", "--model", "compass", "--duration", "30", "--rate", "100",
                  "--engine", "compiled", "--noise", "1e-5", "--out", str(out), "--quiet"]) == 0
@@ -353,3 +376,8 @@ def test_cli_prints_the_coverage_warning(tmp_path, capsys):
     assert res["dimension"] == 4 and res["n_strides"] < 300
     assert sum("intervals to cover less than 95%" in w for w in res["warnings"]) == 1
     assert "warning: expect the 95% intervals to cover less" in cap.err
+    under = res["undercoverage"]
+    assert under["dimension"] == 4 and under["n_strides"] == res["n_strides"]
+    assert under["message"] in res["warnings"]
+    top = res["phases"][0]["max_abs"]
+    assert under["bias_size"] == pytest.approx((1 + 3 * top) / (res["n_strides"] - 1))

@@ -22,86 +22,139 @@ import numpy as np
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "gait"
-#: Coverage checks: (design, strides, recordings).  ``section2d`` is an exactly 2-D walker
-#: section, where the intervals are nominal; ``compass4d`` the compass walker's 4-D state,
-#: where they under-cover (docs/gait.md).  Sizes chosen so that each verdict held for every
-#: one of 10 seeds (docs/gait.md lists the rates).
-NOMINAL = ("section2d", 60, 200)
-UNDER_QUICK = ("compass4d", 30, 100)
-UNDER_FULL = ("compass4d", 60, 800)
-#: Seed of the coverage checks' recordings.
-COVERAGE_SEED = 11
-#: Slack of a nominal coverage beyond 3 binomial SEs (the bootstrap's own approximation).
-COVERAGE_SLACK = 0.01
+#: Coverage checks: (design, strides, recordings per seed, seeds).  ``section2d`` is an exactly
+#: 2-D walker section, where the intervals are nominal at 120 strides (conservative at 60:
+#: docs/gait.md); ``compass4d`` the compass walker's 4-D state, where they under-cover.
+NOMINAL = ("section2d", 120, 100, tuple(range(1, 11)))
+UNDER_QUICK = ("compass4d", 30, 100, tuple(range(1, 11)))
+UNDER_FULL = ("compass4d", 60, 100, tuple(range(1, 9)))
+CONSERVATIVE_FULL = ("section2d", 60, 100, tuple(range(1, 21)))
+#: Confidence of the exact binomial intervals of an observed coverage.
+CONFIDENCE = 0.99
+#: Seeds whose own binomial interval may miss the level without failing the check: for a
+#: nominal interval and 10 seeds at 99% the chance of two or more such seeds is below 0.5%.
+SEEDS_ALLOWED = 1
+#: "About the size of the thesis's law" (the warning's words): the measured upward bias of
+#: the largest modulus within this fraction of ``(1 + 3 |lambda|)/(M - 1)``.
+BIAS_LAW_REL = 0.25
 #: Misses on the high side, as a fraction of all misses, that mark a one-sided (biased)
 #: interval: an unbiased equal-tailed interval misses on each side about equally (0.5).
 ONE_SIDED = 0.9
 
 
-def nominal_coverage_results(design: str, strides: int, reps: int) -> list[CheckResult]:
-    """Coverage within 3 SE + :data:`COVERAGE_SLACK` of the level, mean estimate within 3 SE."""
-    from symgait.gait.interval_coverage import coverage_study
+def _seed_rows(st, tag: str, inside: bool) -> CheckResult:
+    """Stability over seeds.
 
-    st = coverage_study(design, strides, reps, seed=COVERAGE_SEED)
+    ``inside=True``: seeds whose own binomial interval excludes the level, at most
+    :data:`SEEDS_ALLOWED`.  ``inside=False`` (under-coverage): seeds whose coverage is at or
+    above the level, none (for a nominal interval each seed would be so about half the time,
+    all ``S`` below by chance ``2**-S``; a seed's own interval is too wide to exclude the level
+    when the shortfall is a few points, as at 60 strides).
+    """
+    n = len(st.seeds)
+    if inside:
+        bad, allowed = st.seeds_excluding(st.level), SEEDS_ALLOWED
+        what = (f"seeds (of {n}, {st.studies[0].reps} recordings each) whose own "
+                f"{100 * st.confidence:g}% binomial interval excludes the level {st.level:g} "
+                f"(at most {allowed})")
+    else:
+        bad, allowed = sum(x.coverage >= st.level for x in st.studies), 0
+        what = (f"seeds (of {n}, {st.studies[0].reps} recordings each) whose coverage reaches "
+                f"the level {st.level:g} (none; chance 2^-{n} for a nominal interval)")
+    return CheckResult(f"{tag}.seeds", MODEL, what, 0.0, float(bad), float(bad), float(allowed))
+
+
+def nominal_coverage_results(design: str, strides: int, reps: int,
+                             seeds: tuple) -> list[CheckResult]:
+    """Level inside the pooled binomial interval, per seed too; mean estimate within 3 SE."""
+    from symgait.gait.interval_coverage import coverage_over_seeds
+
+    st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)
     tag = f"gait.floquet.coverage.{design}.M{strides}"
-    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; |coverage - level| "
-                        f"(3 SE + {COVERAGE_SLACK})", st.level, st.coverage,
-                        abs(st.coverage - st.level), 3 * st.coverage_se + COVERAGE_SLACK),
+    lo, hi = st.interval
+    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; |coverage - level| within "
+                        "the binomial interval's half on the level's side (the level inside it)",
+                        st.level, st.coverage, abs(st.coverage - st.level),
+                        st.coverage - lo if st.level <= st.coverage else hi - st.coverage),
+            _seed_rows(st, tag, inside=True),
             CheckResult(f"{tag}.bias", MODEL, "the same recordings: mean estimate vs the exact "
                         "largest modulus, |difference| / its SE (3)", st.truth, st.mean_estimate,
                         abs(st.mean_estimate - st.truth) / st.mean_se, 3.0)]
 
 
-def undercoverage_results(design: str, strides: int, reps: int) -> list[CheckResult]:
+def undercoverage_results(design: str, strides: int, reps: int,
+                          seeds: tuple) -> list[CheckResult]:
     """The documented under-coverage, its cause, and the number the user's warning quotes.
 
-    Rows: coverage below the level by more than 3 SE (``coverage / (level - 3 SE) <= 1``);
-    the mean estimate above the truth by more than 3 SE (``(truth + 3 SE) / mean <= 1``) and
-    the misses one-sided (above the truth); and the coverage the pipeline's warning quotes for
-    this size (:data:`symgait.gait.phasewise.UNDERCOVERAGE_90`) within 3 SE + 0.01 of the
-    fresh measurement, so a change that fixes or worsens the intervals fails a row.
+    Rows: the level above the pooled binomial interval (its upper end / level < 1), and
+    per seed; the mean estimate above the truth by more than 3 SE
+    (``(truth + 3 SE) / mean <= 1``), by about the size of the thesis's bias law (the
+    size the warning quotes); the misses one-sided (above the truth); and the
+    coverage the pipeline's warning quotes for this size
+    (:data:`symgait.gait.phasewise.UNDERCOVERAGE_90`) inside the pooled binomial interval,
+    so a change that fixes or worsens the intervals fails a row.
     """
-    from symgait.gait.interval_coverage import coverage_study
-    from symgait.gait.phasewise import UNDERCOVERAGE_90
+    from symgait.gait.interval_coverage import coverage_over_seeds
+    from symgait.gait.phasewise import UNDERCOVERAGE_90, thesis_bias_size
 
-    st = coverage_study(design, strides, reps, seed=COVERAGE_SEED)
+    st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)
     tag = f"gait.floquet.undercoverage.{design}.M{strides}"
-    se = st.coverage_se
+    lo, hi = st.interval
     miss = 1.0 - st.coverage
     stated = UNDERCOVERAGE_90[strides]
-    obs_se = math.sqrt(max(st.coverage * miss, 1e-12) / reps)
-    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; coverage / (level - 3 SE) "
-                        "<= 1: the documented under-coverage", st.level, st.coverage,
-                        st.coverage / (st.level - 3 * se), 1.0),
+    side = st.above / miss if miss else 0.0
+    law = thesis_bias_size(st.truth, st.studies[0].strides)
+    bias = st.mean_estimate - st.truth
+    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; the documented "
+                        "under-coverage: upper end of the binomial interval / level < 1",
+                        st.level, st.coverage, hi / st.level, 1.0),
+            _seed_rows(st, tag, inside=False),
             CheckResult(f"{tag}.bias", MODEL, "its cause, the upward small-sample bias of the "
                         "largest modulus: (exact + 3 SE) / mean estimate <= 1", st.truth,
                         st.mean_estimate, (st.truth + 3 * st.mean_se) / st.mean_estimate, 1.0),
+            CheckResult(f"{tag}.bias_law", MODEL, "the size the warning quotes: mean estimate - "
+                        f"exact (SE {st.mean_se:.4f}) vs the thesis's (1 + 3 |lambda|)/(M - 1) "
+                        f"at the exact value, |relative difference| <= {BIAS_LAW_REL}",
+                        law, bias, abs(bias - law) / law, BIAS_LAW_REL),
             CheckResult(f"{tag}.one_sided", MODEL, "the misses lie above the exact value: "
-                        f"1 - (misses above / all misses) <= {1 - ONE_SIDED:.1f}", 1.0,
-                        st.above / miss if miss else 0.0,
-                        1.0 - (st.above / miss if miss else 0.0), 1 - ONE_SIDED),
+                        f"1 - (misses above / all misses) <= {1 - ONE_SIDED:.1f}", 1.0, side,
+                        1.0 - side, 1 - ONE_SIDED),
             CheckResult(f"{tag}.stated", MODEL, "the coverage the pipeline's warning quotes "
-                        "for this size vs the measured one (3 SE of the measurement + 0.01)",
-                        stated, st.coverage, abs(st.coverage - stated),
-                        3 * obs_se + COVERAGE_SLACK)]
+                        f"for this size inside the binomial interval [{lo:.3f}, {hi:.3f}] of the "
+                        "measured one: |stated - measured| within its half on that side",
+                        stated, st.coverage, abs(stated - st.coverage),
+                        st.coverage - lo if stated <= st.coverage else hi - st.coverage)]
+
+
+def conservative_results(design: str, strides: int, reps: int,
+                         seeds: tuple) -> list[CheckResult]:
+    """The exact 2-D section at 60 strides over-covers slightly: level below the interval."""
+    from symgait.gait.interval_coverage import coverage_over_seeds
+
+    st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)
+    lo, _ = st.interval
+    return [CheckResult(f"gait.floquet.conservative.{design}.M{strides}.coverage", MODEL,
+                        f"{st.describe()}; the documented slight over-coverage: level / lower "
+                        "end of the binomial interval < 1", st.level, st.coverage,
+                        st.level / lo, 1.0)]
 
 
 @check(MODEL)
 def floquet_coverage() -> list[CheckResult]:
-    """Nominal coverage at an exactly 2-D walker section (simplest walker, 200 recordings)."""
+    """Nominal coverage at an exactly 2-D walker section (simplest walker, 10 x 100 recordings)."""
     return nominal_coverage_results(*NOMINAL)
 
 
 @check(MODEL)
 def floquet_undercoverage() -> list[CheckResult]:
-    """Documented under-coverage of the compass walker's 4-D state at 30 strides."""
+    """Documented under-coverage of the compass walker's 4-D state at 30 strides (10 x 100)."""
     return undercoverage_results(*UNDER_QUICK)
 
 
 @check(MODEL, heavy=True)
-def floquet_undercoverage_full() -> list[CheckResult]:
-    """The same at 60 strides over 800 recordings (the size of the documented 0.82)."""
-    return undercoverage_results(*UNDER_FULL)
+def floquet_coverage_full() -> list[CheckResult]:
+    """Under-coverage at 60 strides (8 x 100, the documented 0.82); the 2-D section at 60."""
+    return undercoverage_results(*UNDER_FULL) + conservative_results(*CONSERVATIVE_FULL)
 
 
 @check(MODEL)
@@ -115,7 +168,8 @@ def record_engines() -> list[CheckResult]:
     d_state = float(np.max(np.abs(a.data[:n, :2] - b.data[:n, :2])))
     d_ev = float(np.max(np.abs(a.steps[: len(b.steps)] - b.steps[: len(a.steps)])))
     return [CheckResult("gait.record.engines.angles", MODEL, "compass recording with process "
-                        "noise: compiled RK4 + Hermite engine vs solve_ivp, max |angle diff| (rad)",
+                        "noise: compiled engine (the stride driver's RK8 with heel-strike "
+                        "location) vs solve_ivp, max |angle diff| (rad)",
                         0.0, d_state, d_state, 1e-6),
             CheckResult("gait.record.engines.heel_strikes", MODEL, "the same: max |heel-strike "
                         "time diff| (s)", 0.0, d_ev, d_ev, 1e-6)]

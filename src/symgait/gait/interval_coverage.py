@@ -70,8 +70,10 @@ class CoverageStudy(Result):
         Largest modulus of the exact stride Jacobian.
     reps, strides : int
         Recordings and strides per recording.
+    hits : int
+        Intervals holding the truth.
     coverage : float
-        Fraction of intervals holding the truth.
+        Fraction of intervals holding the truth (``hits / reps``).
     above, below : float
         Fractions of intervals lying entirely above / below it.
     mean_estimate, sd_estimate : float
@@ -92,6 +94,7 @@ class CoverageStudy(Result):
     truth: float
     reps: int
     strides: int
+    hits: int
     coverage: float
     above: float
     below: float
@@ -200,8 +203,149 @@ def coverage_study(design: str, strides: int, reps: int, seed: int = 11) -> Cove
     res = phase_multipliers(X, METHOD, n_boot=N_BOOT, level=LEVEL, seed=boot_seed,
                             common_draws=False)
     lo, hi = res.max_abs_interval[:, 0], res.max_abs_interval[:, 1]
-    return CoverageStudy(design, truth, int(reps), int(m),
-                         float(np.mean((lo <= truth) & (truth <= hi))),
+    inside = (lo <= truth) & (truth <= hi)
+    return CoverageStudy(design, truth, int(reps), int(m), int(inside.sum()), float(inside.mean()),
                          float(np.mean(lo > truth)), float(np.mean(hi < truth)),
                          float(np.mean(res.max_abs)), float(np.std(res.max_abs, ddof=1)),
                          float(np.mean(hi - lo)), LEVEL)
+
+
+def binomial_interval(hits: int, n: int, confidence: float = 0.99) -> tuple[float, float]:
+    """Exact (Clopper-Pearson) interval of a coverage rate from ``hits`` of ``n`` recordings.
+
+    Parameters
+    ----------
+    hits, n : int
+        Intervals holding the truth, and recordings.
+    confidence : float
+        Confidence of the interval.
+
+    Returns
+    -------
+    tuple of float
+        ``(lo, hi)``.
+
+    Examples
+    --------
+    >>> lo, hi = binomial_interval(90, 100)
+    >>> round(lo, 3), round(hi, 3)
+    (0.798, 0.962)
+    """
+    from scipy.stats import binomtest
+
+    ci = binomtest(int(hits), int(n)).proportion_ci(confidence_level=confidence, method="exact")
+    return float(ci.low), float(ci.high)
+
+
+@dataclass(frozen=True)
+class SeedsStudy(Result):
+    """One coverage study per seed, pooled, with exact binomial intervals.
+
+    Attributes
+    ----------
+    studies : tuple of CoverageStudy
+        One per seed (each ``reps`` recordings).
+    seeds : tuple of int
+        The seeds.
+    confidence : float
+        Confidence of the binomial intervals.
+    hits, n : int
+        Pooled: intervals holding the truth, and recordings.
+    coverage : float
+        Pooled coverage ``hits / n``.
+    interval : tuple of float
+        Exact binomial interval of the pooled coverage.
+    seed_intervals : numpy.ndarray, shape (S, 2)
+        Exact binomial interval of each seed's coverage.
+    above : float
+        Pooled fraction of intervals lying entirely above the truth.
+    mean_estimate, mean_se : float
+        Pooled mean point estimate and its standard error.
+
+    Examples
+    --------
+    >>> st = coverage_over_seeds("section2d", strides=12, reps=3, seeds=(1, 2))
+    >>> st.n, len(st.seed_intervals), st.interval[0] <= st.coverage <= st.interval[1]
+    (6, 2, True)
+    """
+
+    studies: tuple
+    seeds: tuple
+    confidence: float
+    hits: int
+    n: int
+    coverage: float
+    interval: tuple
+    seed_intervals: np.ndarray
+    above: float
+    mean_estimate: float
+    mean_se: float
+
+    @property
+    def truth(self) -> float:
+        """The exact largest modulus (the same for every seed)."""
+        return self.studies[0].truth
+
+    @property
+    def level(self) -> float:
+        """The nominal level of the bootstrap intervals."""
+        return self.studies[0].level
+
+    def seeds_excluding(self, value: float) -> int:
+        """Seeds whose binomial interval does not contain ``value``."""
+        lo, hi = self.seed_intervals[:, 0], self.seed_intervals[:, 1]
+        return int(np.sum((value < lo) | (value > hi)))
+
+    def describe(self) -> str:
+        """One line: the design, the pooled and per-seed coverage."""
+        s0 = self.studies[0]
+        d = DESIGNS[s0.design]
+        chans = ",".join(d["channels"]) if d["channels"] else "its 4 coordinates"
+        per = ", ".join(f"{st.coverage:.2f}" for st in self.studies)
+        lo, hi = self.interval
+        return (f"{100 * self.level:.0f}% bias-corrected interval of max |multiplier| over "
+                f"{len(self.seeds)} seeds x {s0.reps} {d['model']}-walker recordings of "
+                f"{s0.strides} strides ({chans} at phase {d['phase']}%, process noise "
+                f"{d['process_noise']:g}, measurement noise {d['noise']:g}): exact "
+                f"{self.truth:.4f}, coverage {self.coverage:.3f} "
+                f"({100 * self.confidence:g}% binomial interval [{lo:.3f}, {hi:.3f}]; per seed "
+                f"{per}), {100 * self.above:.1f}% of intervals above the exact value, mean "
+                f"estimate {self.mean_estimate:.4f}")
+
+
+def coverage_over_seeds(design: str, strides: int, reps: int, seeds, *,
+                        confidence: float = 0.99) -> SeedsStudy:
+    """:func:`coverage_study` for each seed, pooled, with exact binomial intervals.
+
+    Parameters
+    ----------
+    design : {"section2d", "compass4d"}
+        Key of :data:`DESIGNS`.
+    strides, reps : int
+        Strides per recording and recordings per seed.
+    seeds : iterable of int
+        Seeds (each an independent set of recordings and bootstrap draws).
+    confidence : float
+        Confidence of the binomial intervals (:func:`binomial_interval`).
+
+    Returns
+    -------
+    SeedsStudy
+
+    Examples
+    --------
+    >>> coverage_over_seeds("compass4d", strides=12, reps=2, seeds=(1, 2)).n
+    4
+    """
+    seeds = tuple(int(s) for s in seeds)
+    studies = tuple(coverage_study(design, strides, reps, seed=s) for s in seeds)
+    hits, n = sum(st.hits for st in studies), sum(st.reps for st in studies)
+    mean = sum(st.mean_estimate * st.reps for st in studies) / n
+    ss = sum((st.reps - 1) * st.sd_estimate**2 + st.reps * (st.mean_estimate - mean) ** 2
+             for st in studies)
+    return SeedsStudy(studies, seeds, float(confidence), int(hits), int(n), hits / n,
+                      binomial_interval(hits, n, confidence),
+                      np.array([binomial_interval(st.hits, st.reps, confidence)
+                                for st in studies]),
+                      sum(st.above * st.reps for st in studies) / n, float(mean),
+                      math.sqrt(ss / (n - 1) / n))

@@ -26,13 +26,14 @@ seed; ``common_draws=False`` draws them independently per phase (independent
 series stacked as phases, as the coverage studies do with many recordings).
 
 **Coverage**: over synthetic walker recordings the 90% interval of the largest
-modulus is nominal where the state is an exact 1-D to 3-D walker section (0.92
-for the simplest walker's pre-impact pair at 60 strides) but under-covers for
-the compass walker's 4-D state: 0.63 at 30 strides, 0.82 at 60, 0.86 at 240,
-nearly every miss above the truth: the largest modulus of the estimated map is
-biased upwards by the curvature of the eigenvalue modulus, which the
-first-order matrix correction does not remove (docs/gait.md gives the numbers,
-the alternatives tried, and :mod:`symgait.gait.interval_coverage` the studies).
+modulus is nominal where the state is an exact 2-D walker section (the simplest
+walker's pre-impact pair: 0.902 over 1000 recordings of 120 strides; slightly
+conservative, 0.93, at 60) but under-covers for the compass walker's 4-D
+state: 0.63 at 30 strides, 0.82 at 60, 0.86 at 240, nearly every miss above
+the truth: the largest modulus of the estimated map is biased upwards by the
+curvature of the eigenvalue modulus, which the first-order matrix correction
+does not remove (docs/gait.md gives the numbers, the alternatives tried, and
+:mod:`symgait.gait.interval_coverage` the studies).
 
 **Warnings** (:func:`bias_warnings`): the estimators' small-sample bias is
 ``O(1/M)`` (seed 000; the first-order law ``-(1 + 3 lambda)/(M - 1)`` in 1-D
@@ -41,8 +42,11 @@ with the mean removed, the Nicholls-Pope matrix in ``d`` dimensions,
 (ten per parameter of each regression) or an expected bias of the largest
 modulus above 0.05, a warning gives the bias that law predicts at the
 bias-corrected fit.  With ``d >= 4`` and fewer than 300 strides a second one
-(:func:`coverage_warning`) says the intervals are expected to under-cover and
-by how much that was measured.  The bootstrap's own bias of the largest modulus
+(:func:`coverage_warning`, also the result's ``undercoverage``) says the
+intervals are expected to under-cover, by how much that was measured, and the
+size of the bias by the thesis's law, ``(1 + 3 |lambda|)/(M - 1)``
+(:func:`thesis_bias_size`; on the compass walker's 4-D state the bias is of
+that size but upwards).  The bootstrap's own bias of the largest modulus
 (``bootstrap_bias``, in bootstrap SDs) stays in the results as a per-recording
 diagnostic, not a warning: it is too noisy to tell recordings apart.
 
@@ -131,6 +135,10 @@ class PhaseMultipliers(Result):
     warnings : list of str
         Too few strides for the dimension, with the expected bias; intervals
         expected to under-cover (:func:`bias_warnings`).
+    undercoverage : CoverageWarning or None
+        Set when the intervals are expected to cover less than ``level``
+        (:func:`coverage_warning`: the rule, the measured coverage, the size of
+        the bias by the thesis's law); its message is the last of ``warnings``.
 
     Examples
     --------
@@ -138,8 +146,8 @@ class PhaseMultipliers(Result):
     >>> r = phase_multipliers(simulate(0.6, 15, 1, seed=2), "yw", n_boot=50)
     >>> r.multipliers.shape, r.max_abs_interval.shape, r.warnings[0].split(",")[0]
     ((1, 1), (1, 2), '15 strides for dimension 1: 14 stride pairs')
-    >>> sorted(r.as_dict())
-    ['dimension', 'interval', 'method', 'n_strides', 'phases', 'state', 'warnings']
+    >>> sorted(r.as_dict())[:4], r.undercoverage is None
+    (['dimension', 'interval', 'method', 'n_strides'], True)
     """
 
     phases: np.ndarray
@@ -157,6 +165,7 @@ class PhaseMultipliers(Result):
     n_boot: int
     names: tuple
     warnings: list
+    undercoverage: CoverageWarning | None = None
 
     def as_dict(self) -> dict:
         """The JSON of ``symgait gait floquet``: ``n_strides``, ``dimension``, ``phases`` [...]."""
@@ -172,7 +181,10 @@ class PhaseMultipliers(Result):
         return {"n_strides": self.n_strides, "dimension": self.dimension,
                 "state": list(self.names), "method": self.method,
                 "interval": {"kind": self.kind, "level": self.level, "n_boot": self.n_boot},
-                "warnings": list(self.warnings), "phases": phases}
+                "warnings": list(self.warnings),
+                "undercoverage": (None if self.undercoverage is None
+                                  else self.undercoverage.as_dict()),
+                "phases": phases}
 
 
 def standardise(X: np.ndarray, names: tuple) -> np.ndarray:
@@ -269,13 +281,38 @@ def expected_bias(Z: np.ndarray, Jc: np.ndarray) -> np.ndarray:
 
 
 def bias_warnings(M: int, d: int, bias: np.ndarray, phases: np.ndarray, method: str,
-                  level: float = 0.95) -> list:
+                  cover: CoverageWarning | None = None) -> list:
     """Warnings of too few strides for the dimension (empty when there are enough).
 
     Two rules: the first-order bias law (fewer than ten stride pairs per
     regression parameter, or an expected bias of the uncorrected largest modulus
     above :data:`BIAS_WARN`), and the measured under-coverage of the intervals
-    (:func:`coverage_warning`).
+    (``cover``, from :func:`coverage_warning`).
+
+    Parameters
+    ----------
+    M, d : int
+        Strides and state dimension.
+    bias : numpy.ndarray, shape (P,)
+        First-order bias of the largest modulus per phase (:func:`expected_bias`).
+    phases : numpy.ndarray, shape (P,)
+        Phase labels.
+    method : str
+        Estimator.
+    cover : CoverageWarning, optional
+        The under-coverage warning, appended last.
+
+    Returns
+    -------
+    list of str
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> bias_warnings(200, 2, np.array([0.01]), np.array([50.0]), "vaah")
+    []
+    >>> len(bias_warnings(20, 2, np.array([0.08]), np.array([50.0]), "vaah"))
+    2
     """
     out = []
     pairs = M - 1
@@ -292,19 +329,96 @@ def bias_warnings(M: int, d: int, bias: np.ndarray, phases: np.ndarray, method: 
                 f"by {bias[worst]:+.3f} at phase {phases[worst]:g} (median over phases "
                 f"{np.median(bias):+.3f}); the point estimates of {method} "
                 + ("are bias-reduced, not bias-free" if corrected else "carry that bias")]
-    cover = coverage_warning(M, d, level)
-    if cover:
-        out.append(cover)
+    if cover is not None:
+        out.append(cover.message)
     return out
 
 
-def coverage_warning(M: int, d: int, level: float = 0.90) -> str | None:
+def thesis_bias_size(max_abs: float, M: int) -> float:
+    """Size of the small-sample bias by the thesis's law: ``(1 + 3 |lambda|) / (M - 1)``.
+
+    Seed 000's first-order bias of a multiplier estimated with the mean removed
+    is ``-(1 + 3 lambda)/(M - 1)`` (1-D; VAAH applies it per eigenvalue).  For
+    the compass walker's 4-D state the largest modulus of the (bias-corrected)
+    estimate lies *above* the exact value by about this size (checked:
+    ``gait.floquet.undercoverage.*.bias_law``), not below it.
+
+    Parameters
+    ----------
+    max_abs : float
+        Largest modulus.
+    M : int
+        Strides.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(thesis_bias_size(0.58, 30), 4)
+    0.0945
+    """
+    return (1.0 + 3.0 * abs(float(max_abs))) / (M - 1)
+
+
+@dataclass(frozen=True)
+class CoverageWarning(Result):
+    """The intervals are expected to cover less than their level.
+
+    Attributes
+    ----------
+    level : float
+        Level of the user's intervals.
+    dimension, n_strides : int
+        The data's ``d`` and ``M``.
+    rule : str
+        The rule that fired.
+    measured : dict
+        Coverage of 90% intervals measured on synthetic compass-walker
+        recordings (4-D) at the nearest measured stride counts (strides ->
+        coverage; :data:`UNDERCOVERAGE_90`).
+    max_abs : float
+        Median over phases of the estimated largest modulus.
+    bias_size : float
+        The thesis's bias law at it, :func:`thesis_bias_size`: the expected size
+        of the upward bias of the largest modulus.
+    message : str
+        The warning text.
+
+    Examples
+    --------
+    >>> w = coverage_warning(60, 4, 0.95, 0.58)
+    >>> w.measured, round(w.bias_size, 3), sorted(w.as_dict())[:3]
+    ({60: 0.82}, 0.046, ['bias_size', 'dimension', 'level'])
+    """
+
+    level: float
+    dimension: int
+    n_strides: int
+    rule: str
+    measured: dict
+    max_abs: float
+    bias_size: float
+    message: str
+
+    def as_dict(self) -> dict:
+        """Plain JSON; ``measured`` as ``[{"strides", "coverage_90"}, ...]``."""
+        return {"level": self.level, "dimension": self.dimension, "n_strides": self.n_strides,
+                "rule": self.rule, "max_abs": self.max_abs, "bias_size": self.bias_size,
+                "measured": [{"strides": int(m), "coverage_90": float(c)}
+                             for m, c in sorted(self.measured.items())],
+                "message": self.message}
+
+
+def coverage_warning(M: int, d: int, level: float, max_abs: float) -> CoverageWarning | None:
     """The warning that the intervals are expected to under-cover, or ``None``.
 
     It fires for ``d >= UNDERCOVER_DIM`` state variables and fewer than
-    :data:`UNDERCOVER_STRIDES` strides, and quotes the coverage measured on
+    :data:`UNDERCOVER_STRIDES` strides, quotes the coverage measured on
     synthetic compass-walker recordings at the nearest measured stride counts
-    (:data:`UNDERCOVERAGE_90`).  The rule depends on ``d`` and ``M`` only, not
+    (:data:`UNDERCOVERAGE_90`) and the size of the bias by the thesis's law
+    (:func:`thesis_bias_size`).  The rule depends on ``d`` and ``M`` only, not
     on the recording: coverage is a property of the procedure over repeated
     recordings, and the per-recording bootstrap bias (``bootstrap_bias``) fired
     for 57% of the under-covering 60-stride compass recordings but also for
@@ -318,16 +432,18 @@ def coverage_warning(M: int, d: int, level: float = 0.90) -> str | None:
         State dimension.
     level : float
         Interval level.
+    max_abs : float
+        Estimated largest modulus (median over phases).
 
     Returns
     -------
-    str or None
+    CoverageWarning or None
 
     Examples
     --------
-    >>> coverage_warning(50, 4).split(":")[0]
+    >>> coverage_warning(50, 4, 0.9, 0.6).message.split(":")[0]
     'expect the 90% intervals to cover less than 90% with 4 state variables and 50 strides'
-    >>> coverage_warning(60, 2) is None, coverage_warning(400, 4) is None
+    >>> coverage_warning(60, 2, 0.9, 0.6) is None, coverage_warning(400, 4, 0.9, 0.6) is None
     (True, True)
     """
     if d < UNDERCOVER_DIM or M >= UNDERCOVER_STRIDES:
@@ -335,20 +451,25 @@ def coverage_warning(M: int, d: int, level: float = 0.90) -> str | None:
     sizes = sorted(UNDERCOVERAGE_90)
     lower = [m for m in sizes if m <= M][-1:] or sizes[:1]
     upper = [m for m in sizes if m >= M][:1] or sizes[-1:]
-    near = sorted(set(lower + upper))
-    measured = " and ".join(f"{UNDERCOVERAGE_90[m]:.2f} of them at {m} strides" for m in near)
+    near = {m: UNDERCOVERAGE_90[m] for m in sorted(set(lower + upper))}
+    measured = " and ".join(f"{c:.2f} of them at {m} strides" for m, c in near.items())
     if M < sizes[0]:
         measured += " (fewer strides: less)"
+    size = thesis_bias_size(max_abs, M)
     pct = f"{100 * level:g}%"
-    return (f"expect the {pct} intervals to cover less than {pct} with {d} state variables "
-            f"and {M} strides: on synthetic compass-walker recordings (4-D) the 90% intervals "
-            f"of the largest modulus held the exact value in {measured}, nearly every miss "
-            f"above it (the upward small-sample bias of the largest modulus, which the "
-            f"first-order correction leaves), and {UNDERCOVERAGE_90[sizes[-1]]:.2f} at "
-            f"{sizes[-1]} strides; 4-D simplest-walker recordings covered 0.93 at 60 strides, "
-            f"so how much depends on the gait"
-            + (f" (measured for 4 state variables, not {d})" if d > UNDERCOVER_DIM else "")
-            + "; more strides reduce it (docs/gait.md)")
+    msg = (f"expect the {pct} intervals to cover less than {pct} with {d} state variables "
+           f"and {M} strides: the largest modulus carries a small-sample bias of about the "
+           f"size of the thesis's law (1 + 3 |lambda|)/(M - 1) = {size:.3f} at the median "
+           f"estimate {max_abs:.3f}, upwards for 4-D states, and the first-order correction "
+           f"leaves it; on synthetic compass-walker recordings (4-D) the 90% intervals held the "
+           f"exact value in {measured} (mean estimate above it by the law's size, nearly every "
+           f"miss above it) and {UNDERCOVERAGE_90[sizes[-1]]:.2f} at {sizes[-1]} strides; "
+           f"4-D simplest-walker recordings covered 0.93 at 60 strides, so how much depends on "
+           f"the gait" + (f" (measured for 4 state variables, not {d})" if d > UNDERCOVER_DIM
+                          else "") + "; more strides reduce it (docs/gait.md)")
+    return CoverageWarning(float(level), int(d), int(M),
+                           f"dimension >= {UNDERCOVER_DIM} and strides < {UNDERCOVER_STRIDES}",
+                           near, float(max_abs), float(size), msg)
 
 
 def _as_states(states: object, phases: np.ndarray | None, names: tuple | None
@@ -460,7 +581,8 @@ def phase_multipliers(states, method: str = "vaah", *, n_boot: int = 1000, level
     ratio = iv.boot_bias / np.maximum(iv.boot_sd, 1e-300)
     for what, v in (("multiplier", w), ("interval", interval), ("bias", bias), ("bias", ratio)):
         require_finite_result(what, v, {"channels": ",".join(names)})
-    return PhaseMultipliers(phases, w, np.abs(w).max(axis=-1), interval,
-                            np.stack([iv.lo, iv.hi], axis=-1), bias, ratio, int(M), int(d), method,
-                            kind, float(level), n_boot, names,
-                            bias_warnings(M, d, bias, phases, method, level))
+    top = np.abs(w).max(axis=-1)
+    cover = coverage_warning(M, d, level, float(np.median(top)))
+    return PhaseMultipliers(phases, w, top, interval, np.stack([iv.lo, iv.hi], axis=-1), bias,
+                            ratio, int(M), int(d), method, kind, float(level), n_boot, names,
+                            bias_warnings(M, d, bias, phases, method, cover), cover)
