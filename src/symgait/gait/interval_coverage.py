@@ -27,6 +27,11 @@ Two designs (:data:`DESIGNS`):
     The compass walker's 4 coordinates at phase 50, the state whose 90%
     intervals under-cover at short records (docs/gait.md).
 
+:func:`coverage_over_seeds` repeats a study over seeds and pools them, with
+exact (Clopper-Pearson) binomial intervals of the observed coverage
+(:func:`binomial_interval`): the registered checks compare the level with
+those, pooled and per seed, so no verdict rests on one seed.
+
 Examples
 --------
 >>> st = coverage_study("section2d", strides=12, reps=3, seed=1)
