@@ -12,7 +12,8 @@ FIFO, a symbolic link, a missing or read-only directory).  Every run must
 - print no traceback; on exit 2 end with one line ``symgait ...: error: ...``;
 - print JSON (with ``--json``) that holds no NaN or infinity;
 - leave every file as it was when it fails, and change nothing but ``--out``
-  when it succeeds.
+  when it succeeds;
+- leave no worker process running.
 
 Under CI the examples are derandomized (``conftest.py``).  A longer random
 run for developers: ``SYMGAIT_FUZZ_EXAMPLES=500 pytest tests/test_fuzz_cli.py``;
@@ -391,11 +392,29 @@ def _no_nonfinite(text: str) -> None:
     json.loads(text, parse_constant=bad)
 
 
+def _leaked_children() -> list[int]:
+    """Worker processes a command left running (they are stopped, and the run fails)."""
+    import multiprocessing
+    import time
+
+    kids = multiprocessing.active_children()
+    deadline = time.monotonic() + 5.0
+    while kids and time.monotonic() < deadline:  # a pool shutting down may take a moment
+        time.sleep(0.05)
+        kids = multiprocessing.active_children()
+    for k in kids:
+        k.kill()
+        k.join(1)
+    return [k.pid for k in kids]
+
+
 def check_run(name: str, argv: list[str], ws: Workspace) -> None:
     before = ws.snapshot()
     rc, out, err = run_cli(argv)
     TRIED[name] += 1
     shown = " ".join(argv)
+    leaked = _leaked_children()
+    assert not leaked, f"{shown}: left {len(leaked)} worker processes running"
     assert rc != -1, f"{shown}: ran longer than {TIMEOUT_S} s"
     assert rc in (0, 2), f"{shown}: exit {rc}\n{err[-2000:]}"
     assert "Traceback" not in err, f"{shown}: traceback\n{err[-2000:]}"
