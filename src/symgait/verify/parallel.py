@@ -2,9 +2,10 @@
 
 Checks and report sections are independent and seeded, so running them in
 ``jobs`` processes gives the same results as one process, sooner.  Workers
-are started with ``spawn`` (no state shared with the parent), tasks are
-submitted longest first (durations of earlier runs are remembered in the
-cache), and an interrupt stops every worker before it propagates.
+are started with ``spawn`` (no state shared with the parent) and end with
+it, tasks are submitted longest first (durations of earlier runs are
+remembered in the cache), and an interrupt stops every worker before it
+propagates.
 
 Examples
 --------
@@ -46,6 +47,18 @@ def default_jobs() -> int:
     except AttributeError:  # pragma: no cover - not Linux
         n = os.cpu_count() or 1
     return max(1, min(4, n))
+
+
+def _die_with_parent() -> None:
+    """Worker initializer: on Linux, end this worker when the parent process dies."""
+    import ctypes
+    import signal
+
+    try:
+        libc = ctypes.CDLL("libc.so.6", use_errno=True)
+        libc.prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # pragma: no cover - not Linux
+        pass
 
 
 def _call(path: str, args: tuple) -> tuple[Any, float]:
@@ -113,7 +126,7 @@ def run_parallel(tasks: Sequence[Task], *, jobs: int,
         return results
     order = sorted(range(len(tasks)), key=lambda i: -times.get(key[i], 0.0))
     ctx = multiprocessing.get_context("spawn")
-    ex = ProcessPoolExecutor(min(jobs, len(tasks)), mp_context=ctx)
+    ex = ProcessPoolExecutor(min(jobs, len(tasks)), mp_context=ctx, initializer=_die_with_parent)
     try:
         pending = {ex.submit(_call, *tasks[i]): i for i in order}
         while pending:
