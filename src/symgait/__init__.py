@@ -27,7 +27,10 @@ _SUBPACKAGES = (
     "floquet",
     "lyapunov",
     "walkers",
+    "gait",
     "errors",
+    "results",
+    "io",
     "models",
 )
 

@@ -17,8 +17,7 @@ Examples
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from symgait.lazy import lazy_exports
 
 #: public name -> module that defines it
 _WHERE = {
@@ -34,15 +33,4 @@ _WHERE = {
     "simulate_coloured": "coloured",
 }
 
-__all__ = sorted(_WHERE)
-
-
-def __getattr__(name: str) -> Any:
-    if name in _WHERE:
-        mod = importlib.import_module(f"symgait.floquet.{_WHERE[name]}")
-        return getattr(mod, name)
-    raise AttributeError(name)
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _WHERE)

@@ -18,56 +18,30 @@ section titles: the reference pages would label them twice):
 
 from __future__ import annotations
 
-from typing import Any
+from symgait.lazy import lazy_exports
 
-__all__ = [
-    "BasinResult",
-    "DesignResult",
-    "Family",
-    "FamilyEnd",
-    "Gait",
-    "GaitFailure",
-    "StabilityLoss",
-    "StrideBatch",
-    "StrideMap",
-    "basin",
-    "continue_gait",
-    "family_end",
-    "find_gait",
-    "multipliers",
-    "optimise_design",
-    "simulate",
-    "stability_boundary",
-    "stride_batch",
-    "stride_data",
-    "stride_map",
-]
-
+#: Public name -> defining module (``module:attr`` where the name differs).
 _WHERE = {
-    "BasinResult": ("basins", "BasinResult"), "basin": ("basins", "basin"),
-    "DesignResult": ("gaitopt", "DesignResult"), "optimise_design": ("gaitopt", "optimise"),
-    "Family": ("continuation", "Family"), "FamilyEnd": ("continuation", "FamilyEnd"),
-    "StabilityLoss": ("continuation", "StabilityLoss"),
-    "continue_gait": ("continuation", "continue_gait"),
-    "family_end": ("continuation", "family_end"),
-    "stability_boundary": ("continuation", "stability_boundary"),
-    "Gait": ("fixedpoint", "Gait"), "GaitFailure": ("stridemap", "GaitFailure"),
-    "StrideBatch": ("stridemap", "StrideBatch"), "StrideMap": ("stridemap", "StrideMap"),
-    "stride_map": ("stridemap", "stride_map"),
-    "find_gait": ("poincare", "find_gait"), "multipliers": ("poincare", "multipliers"),
-    "simulate": ("poincare", "simulate"),
-    "stride_batch": ("strides", "stride_batch"), "stride_data": ("strides", "stride_data"),
+    "BasinResult": "basins",
+    "DesignResult": "gaitopt",
+    "Family": "continuation",
+    "FamilyEnd": "continuation",
+    "Gait": "fixedpoint",
+    "GaitFailure": "stridemap",
+    "StabilityLoss": "continuation",
+    "StrideBatch": "stridemap",
+    "StrideMap": "stridemap",
+    "basin": "basins",
+    "continue_gait": "continuation",
+    "family_end": "continuation",
+    "find_gait": "poincare",
+    "multipliers": "poincare",
+    "optimise_design": "gaitopt:optimise",
+    "simulate": "poincare",
+    "stability_boundary": "continuation",
+    "stride_batch": "strides",
+    "stride_data": "strides",
+    "stride_map": "stridemap",
 }
 
-
-def __getattr__(name: str) -> Any:
-    if name not in _WHERE:
-        raise AttributeError(f"module 'symgait.walkers' has no attribute {name!r}")
-    import importlib
-
-    module, attr = _WHERE[name]
-    return getattr(importlib.import_module(f"symgait.walkers.{module}"), attr)
-
-
-def __dir__() -> list[str]:
-    return sorted(__all__)
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _WHERE)

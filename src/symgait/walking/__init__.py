@@ -19,8 +19,7 @@ Nothing heavy is imported until a function is used.  For instance::
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from symgait.lazy import lazy_exports
 
 #: Public name -> defining module.
 _WHERE = {
@@ -47,14 +46,4 @@ _WHERE = {
     "Inequality": "symgait.walking.admissible",
 }
 
-__all__ = sorted(_WHERE)
-
-
-def __getattr__(name: str) -> Any:
-    if name in _WHERE:
-        return getattr(importlib.import_module(_WHERE[name]), name)
-    raise AttributeError(f"module 'symgait.walking' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _WHERE)
