@@ -6,6 +6,8 @@ import json
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from symgait.cli import main
 
@@ -329,6 +331,33 @@ def test_coverage_warning_rule():
     assert js["measured"] == [{"strides": 40, "coverage_90": UNDERCOVERAGE_90[40]},
                               {"strides": 60, "coverage_90": UNDERCOVERAGE_90[60]}]
     assert json.loads(json.dumps(js)) == js
+
+
+@settings(max_examples=200, deadline=None)
+@given(M=st.integers(3, 5000), d=st.integers(1, 12), level=st.floats(0.5, 0.999),
+       top=st.floats(0.0, 1.5))
+def test_coverage_warning_law(M, d, level, top):
+    """For every size: the warning fires exactly in its regime, quotes measured sizes that
+    bracket M (or the nearest one), and the bias law's size (1 + 3 |lambda|)/(M - 1)."""
+    from symgait.gait.phasewise import (
+        UNDERCOVER_DIM,
+        UNDERCOVER_STRIDES,
+        UNDERCOVERAGE_90,
+        coverage_warning,
+    )
+
+    w = coverage_warning(M, d, level, top)
+    assert (w is not None) == (d >= UNDERCOVER_DIM and M < UNDERCOVER_STRIDES)
+    if w is None:
+        return
+    sizes = sorted(w.measured)
+    assert all(UNDERCOVERAGE_90[m] == w.measured[m] for m in sizes)
+    lo, hi = min(UNDERCOVERAGE_90), max(UNDERCOVERAGE_90)
+    assert ((sizes[0] <= M <= sizes[-1]) or (M < lo and sizes == [lo])
+            or (M > hi and sizes == [hi]))
+    assert not any(sizes[0] < m < sizes[-1] for m in UNDERCOVERAGE_90)
+    assert w.bias_size * (M - 1) == pytest.approx(1 + 3 * top)
+    assert f"{100 * level:g}% intervals" in w.message
 
 
 def test_binomial_interval_against_its_definition():

@@ -27,6 +27,7 @@ _WHERE = {
     "StrideData": "symgait.gait.pipeline",
     "phase_multipliers": "symgait.gait.phasewise",
     "PhaseMultipliers": "symgait.gait.phasewise",
+    "CoverageWarning": "symgait.gait.phasewise",
     "xcom": "symgait.gait.placement",
     "margin_of_stability": "symgait.gait.placement",
     "fit_foot_placement": "symgait.gait.placement",
