@@ -42,7 +42,7 @@ BIAS_LAW_REL = 0.25
 ONE_SIDED = 0.9
 
 
-def _seed_rows(st, tag: str, inside: bool) -> CheckResult:
+def _seeds_row(st, tag: str, inside: bool) -> CheckResult:
     """Stability over seeds.
 
     ``inside=True``: seeds whose own binomial interval excludes the level, at most
@@ -76,7 +76,7 @@ def nominal_coverage_results(design: str, strides: int, reps: int,
                         "the binomial interval's half on the level's side (the level inside it)",
                         st.level, st.coverage, abs(st.coverage - st.level),
                         st.coverage - lo if st.level <= st.coverage else hi - st.coverage),
-            _seed_rows(st, tag, inside=True),
+            _seeds_row(st, tag, inside=True),
             CheckResult(f"{tag}.bias", MODEL, "the same recordings: mean estimate vs the exact "
                         "largest modulus, |difference| / its SE (3)", st.truth, st.mean_estimate,
                         abs(st.mean_estimate - st.truth) / st.mean_se, 3.0)]
@@ -108,7 +108,7 @@ def undercoverage_results(design: str, strides: int, reps: int,
     return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; the documented "
                         "under-coverage: upper end of the binomial interval / level < 1",
                         st.level, st.coverage, hi / st.level, 1.0),
-            _seed_rows(st, tag, inside=False),
+            _seeds_row(st, tag, inside=False),
             CheckResult(f"{tag}.bias", MODEL, "its cause, the upward small-sample bias of the "
                         "largest modulus: (exact + 3 SE) / mean estimate <= 1", st.truth,
                         st.mean_estimate, (st.truth + 3 * st.mean_se) / st.mean_estimate, 1.0),
