@@ -43,7 +43,37 @@ def cache_dir() -> Path:
 
 
 def source_key(modules: list[str] | tuple[str, ...], *extra: str) -> str:
-    """SHA-256 of the given modules' source code and the library versions."""
+    """SHA-256 of the given modules' source code and the library versions.
+
+    The ``symgait.symbolic`` modules that build derivations are always included,
+    so a change in them invalidates every cached derivation.
+
+    Parameters
+    ----------
+    modules : list of str or tuple of str
+        Dotted names of importable modules whose source files are hashed
+        (they are imported).
+    *extra : str
+        Further strings mixed into the key (e.g. a model's option).
+
+    Returns
+    -------
+    str
+        The 64-character hexadecimal digest.
+
+    Raises
+    ------
+    ModuleNotFoundError
+        If a module in ``modules`` cannot be imported.
+
+    Examples
+    --------
+    >>> key = source_key(["symgait.symbolic.document"])
+    >>> len(key), key == source_key(("symgait.symbolic.document",))
+    (64, True)
+    >>> key == source_key(["symgait.symbolic.document"], "other")
+    False
+    """
     import sympy
 
     import symgait
@@ -85,6 +115,25 @@ def cached(name: str, key: str, build: Any) -> Any:
         Hex digest identifying what produced the value.
     build : callable
         Computes the value when the entry is missing, stale or corrupt.
+
+    Returns
+    -------
+    object
+        The value, as unpickled from the cache entry (a fresh value is pickled
+        and unpickled too, so fresh and cached runs return equal objects). A
+        read-only cache directory is not an error: the value is returned unsaved.
+
+    Examples
+    --------
+    >>> import uuid
+    >>> name = "doctest-" + uuid.uuid4().hex
+    >>> cached(name, "k1", lambda: {"a": 1})
+    {'a': 1}
+    >>> cached(name, "k1", lambda: {"a": 2})  # same key: the stored value
+    {'a': 1}
+    >>> cached(name, "k2", lambda: {"a": 2})  # new key: rebuilt
+    {'a': 2}
+    >>> (cache_dir() / "derivations" / f"{name}.pkl").unlink()
     """
     path = cache_dir() / "derivations" / f"{name}.pkl"
     if path.exists():
@@ -114,6 +163,24 @@ def cached_derivation(model: ModuleType) -> Any:
     """The model's :class:`~symgait.symbolic.DerivationSet`, from cache or derived.
 
     Loaded once per process (then kept in memory, keyed like the disk cache).
+
+    Parameters
+    ----------
+    model : module
+        A model plug-in module (``symgait.<pkg>.model``) with ``NAME``,
+        ``DERIVATION_MODULES`` and ``derive()``.
+
+    Returns
+    -------
+    DerivationSet
+        The derivation set of the model (shared: do not mutate it).
+
+    Examples
+    --------
+    >>> from symgait.models import model_module
+    >>> ds = cached_derivation(model_module("standing"))  # doctest: +SKIP
+    >>> ds.model  # doctest: +SKIP
+    'standing'
     """
     key = source_key(tuple(model.DERIVATION_MODULES) + (model.__name__,))
     if (model.NAME, key) not in _LOADED:

@@ -71,11 +71,60 @@ class DerivationSet:
         raise KeyError(key)
 
     def expr(self, key: str) -> sp.Basic:
-        """The expression of the equation with id or name ``key``."""
+        """The expression of the equation with id or name ``key``.
+
+        Parameters
+        ----------
+        key : str
+            Equation id (``"yang2007:3.7c"``) or name (``"tau_lift"``).
+
+        Returns
+        -------
+        sympy.Basic
+            The right-hand side of the equation.
+
+        Raises
+        ------
+        KeyError
+            If no equation has that id or name.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from symgait.symbolic import Equation
+        >>> x = sp.Symbol("x")
+        >>> ds = DerivationSet("demo", "Demo", [Equation("demo:1", "f", x + 1, "f")])
+        >>> ds.expr("f"), ds.expr("demo:1")
+        (x + 1, x + 1)
+        """
         return self[key].expr
 
     def function(self, name: str) -> FunctionSpec:
-        """The function spec called ``name``."""
+        """The function spec called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            The C identifier of the spec (:attr:`FunctionSpec.name`).
+
+        Returns
+        -------
+        FunctionSpec
+            The first spec with that name.
+
+        Raises
+        ------
+        KeyError
+            If no spec has that name.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> x = sp.Symbol("x")
+        >>> spec = FunctionSpec("f", (("x", (x,)),), (("y", (x**2,)),))
+        >>> DerivationSet("demo", "Demo", [], functions=[spec]).function("f").outputs
+        (('y', (x**2,)),)
+        """
         for f in self.functions:
             if f.name == name:
                 return f
