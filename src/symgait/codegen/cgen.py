@@ -76,6 +76,18 @@ def function_c(f: ca.Function, description: str = "") -> dict[str, str]:
     clean), for functions not built from a :class:`FunctionSpec`; the files
     are named after ``f.name()``.
 
+    Parameters
+    ----------
+    f : casadi.Function
+        Any CasADi function (SX or MX); its name must be a C identifier.
+    description : str, optional
+        One line for the header comment (default: the function's name).
+
+    Returns
+    -------
+    dict of str to str
+        ``{"<name>.c": source, "<name>.h": header}`` with ``<name> = f.name()``.
+
     Examples
     --------
     >>> x = ca.MX.sym("x", 2)
