@@ -23,7 +23,31 @@ from typing import Any
 
 
 def median_time(fn: Callable[[], Any], repeats: int = 5) -> float:
-    """Median wall time of ``fn()`` over ``repeats`` calls, in seconds."""
+    """Median wall time of ``fn()`` over ``repeats`` calls, in seconds.
+
+    Parameters
+    ----------
+    fn : callable
+        Called with no arguments; its result is discarded.
+    repeats : int, optional
+        Number of timed calls (default 5; at least 1).
+
+    Returns
+    -------
+    float
+        The median of the ``repeats`` wall times (``time.perf_counter``), in seconds.
+
+    Raises
+    ------
+    statistics.StatisticsError
+        If ``repeats`` < 1 (no timings).
+
+    Examples
+    --------
+    >>> t = median_time(lambda: sum(range(100)), repeats=3)
+    >>> 0 <= t < 1
+    True
+    """
     times = []
     for _ in range(repeats):
         t0 = time.perf_counter()
@@ -33,7 +57,34 @@ def median_time(fn: Callable[[], Any], repeats: int = 5) -> float:
 
 
 def row(name: str, ours_s: float, baseline: str, baseline_s: float, **extra: Any) -> dict:
-    """One benchmark result row (the public JSON fields plus extras)."""
+    """One benchmark result row (the public JSON fields plus extras).
+
+    Parameters
+    ----------
+    name : str
+        What was measured.
+    ours_s : float
+        Our median time, in seconds.
+    baseline : str
+        The baseline a user would reach for (library and call).
+    baseline_s : float
+        The baseline's median time, measured in the same run, in seconds.
+    **extra
+        Further fields (``note``, sizes, ...), added to the row as given.
+
+    Returns
+    -------
+    dict
+        ``name``, ``ours_s``, ``baseline``, ``baseline_s``, ``ratio``
+        (``baseline_s / ours_s``, > 1 means we are faster; ``inf`` when
+        ``ours_s`` is 0) and the extras.
+
+    Examples
+    --------
+    >>> r = row("demo", 0.5, "numpy", 1.0, note="n=10")
+    >>> r["ratio"], r["note"]
+    (2.0, 'n=10')
+    """
     out = {"name": name, "ours_s": ours_s, "baseline": baseline, "baseline_s": baseline_s,
            "ratio": baseline_s / ours_s if ours_s > 0 else float("inf")}
     out.update(extra)
@@ -160,7 +211,24 @@ def run_benchmarks(*, quick: bool = False, only: str | None = None) -> list[dict
 
 
 def format_bench(rows: list[dict]) -> str:
-    """A text table of benchmark rows."""
+    """A text table of benchmark rows.
+
+    Parameters
+    ----------
+    rows : list of dict
+        Rows as made by :func:`row` (or with a ``skipped`` reason).
+
+    Returns
+    -------
+    str
+        One header line and one line per row (name, times, baseline, ratio,
+        note; a skipped row shows its reason).
+
+    Examples
+    --------
+    >>> print(format_bench([row("demo", 0.5, "numpy", 1.0)]).splitlines()[1].split())
+    ['demo', '0.5', 'numpy', '1', '2']
+    """
     head = f"{'name':44s} {'ours [s]':>10s} {'baseline':34s} {'base [s]':>10s} {'ratio':>8s}"
     lines = [head]
     for r in rows:

@@ -60,6 +60,25 @@ def _jobs(value: int | None) -> int:
 
 # --------------------------------------------------------------------------- derive
 def cmd_derive(args: argparse.Namespace) -> int:
+    """Run ``symgait derive``: regenerate (or, with ``--check``, compare) ``derivations/``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (attributes ``model``, ``dir``, ``check``, ``quiet``).
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success; 1 when ``--check`` finds out-of-date
+        files (listed on stderr).
+
+    Raises
+    ------
+    InputError
+        If ``--dir`` is not a directory (or has no ``derivations/`` to compare
+        with), or there is no source checkout and no ``--dir`` (argument ``dir``).
+    """
     from symgait.derive import derive_files, write_or_check
 
     root = _derive_root(args)
@@ -99,6 +118,23 @@ def _derive_root(args: argparse.Namespace) -> Path:
 
 # --------------------------------------------------------------------------- check
 def cmd_check(args: argparse.Namespace) -> int:
+    """Run ``symgait check``: the registered checks, as a table or JSON.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (attributes ``model``, ``full``, ``json``, ``jobs``).
+
+    Returns
+    -------
+    int
+        The exit status: 0 when every check passes, else 1.
+
+    Raises
+    ------
+    InputError
+        If ``--jobs`` is not an integer in [1, 64] (argument ``jobs``).
+    """
     from symgait.verify.checks import format_table, run_checks
 
     results = run_checks(_models_arg(args.model), full=args.full,
@@ -112,6 +148,18 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 # --------------------------------------------------------------------------- errata
 def cmd_errata(args: argparse.Namespace) -> int:
+    """Run ``symgait errata``: list the printed formulas that disagree with the derivation.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (attributes ``model``, ``json``).
+
+    Returns
+    -------
+    int
+        The exit status: 0.
+    """
     from symgait.derive import all_errata
 
     errata = all_errata(_models_arg(args.model))
@@ -132,6 +180,25 @@ def cmd_errata(args: argparse.Namespace) -> int:
 
 # --------------------------------------------------------------------------- codegen
 def cmd_codegen(args: argparse.Namespace) -> int:
+    """Run ``symgait codegen``: write the generated C sources of the models into ``--out``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (attributes ``model``, ``out``).
+
+    Returns
+    -------
+    int
+        The exit status: 0.
+
+    Raises
+    ------
+    InputError
+        If ``--out`` cannot be a folder (a file, a missing parent, no
+        permission) or a target is not a regular file (argument ``out``);
+        nothing is written then.
+    """
     from symgait.derive import derive_files
     from symgait.io import write_text
 
@@ -172,6 +239,23 @@ def _output_folder(value: str) -> Path:
 
 # --------------------------------------------------------------------------- coverage
 def cmd_coverage(args: argparse.Namespace) -> int:
+    """Run ``symgait coverage``: what of each thesis is reproduced, as a table or JSON.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (attributes ``seed``, ``model``, ``json``).
+
+    Returns
+    -------
+    int
+        The exit status: 0.
+
+    Raises
+    ------
+    InputError
+        If ``--seed`` is not a seed file name or short key (argument ``seed``).
+    """
     from symgait.results import dumps
     from symgait.verify.contents import CONTENTS, SEEDS
     from symgait.verify.coverage import coverage
@@ -195,6 +279,23 @@ def cmd_coverage(args: argparse.Namespace) -> int:
 
 # --------------------------------------------------------------------------- reproduce
 def cmd_reproduce(args: argparse.Namespace) -> int:
+    """Run ``symgait reproduce``: write the report folder ``--out``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (attributes ``out``, ``full``, ``model``, ``jobs``).
+
+    Returns
+    -------
+    int
+        The exit status: 0.
+
+    Raises
+    ------
+    InputError
+        If ``--jobs`` is out of range or ``--out`` cannot be written.
+    """
     from symgait.verify.report import reproduce
 
     out = reproduce(args.out, full=args.full, models=_models_arg(args.model),
@@ -205,6 +306,18 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
 # --------------------------------------------------------------------------- bench
 def cmd_bench(args: argparse.Namespace) -> int:
+    """Run ``symgait bench``: time our code against the baselines.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (attributes ``quick``, ``only``, ``json``).
+
+    Returns
+    -------
+    int
+        The exit status: 0.
+    """
     from symgait.bench import format_bench, run_benchmarks
 
     results = run_benchmarks(quick=args.quick, only=args.only)

@@ -16,7 +16,29 @@ from symgait.symbolic.errata import Erratum
 
 
 def all_errata(models: list[str] | None = None) -> list[Erratum]:
-    """Errata of every derivable model (or of ``models``), in model order."""
+    """Errata of every derivable model (or of ``models``), in model order.
+
+    Parameters
+    ----------
+    models : list of str, optional
+        Model keys (``"standing"``, ...); default: every derivable model.
+
+    Returns
+    -------
+    list of Erratum
+        The errata each model's ``errata(ds)`` reports for its derivation.
+
+    Raises
+    ------
+    InputError
+        If a name in ``models`` is not a model (argument ``model``).
+
+    Examples
+    --------
+    >>> errata = all_errata(["standing"])  # doctest: +SKIP
+    >>> all(e.equation for e in errata)  # doctest: +SKIP
+    True
+    """
     from symgait.models import derivable_models, derivation, model_module
 
     out: list[Erratum] = []
@@ -32,6 +54,32 @@ def derive_files(models: list[str] | None = None, *, progress: bool = True) -> d
 
     A model's rendered derivation plus, if its ``model.py`` defines
     ``extra_files(ds) -> {path relative to derivations/<model>/: text}``, those files.
+
+    Parameters
+    ----------
+    models : list of str, optional
+        Model keys; default: every derivable model, plus ``docs/errata.md``.
+    progress : bool, optional
+        Show a tqdm progress bar on stderr (default True).
+
+    Returns
+    -------
+    dict of str to str
+        Relative path (``derivations/<model>/...``, ``docs/errata.md``) to text.
+
+    Raises
+    ------
+    InputError
+        If a name in ``models`` is not a model (argument ``model``).
+    ValueError
+        If a model's ``extra_files`` names a path outside its folder or one
+        symgait already generates.
+
+    Examples
+    --------
+    >>> files = derive_files(["standing"], progress=False)  # doctest: +SKIP
+    >>> "derivations/standing/equations.md" in files  # doctest: +SKIP
+    True
     """
     from tqdm.auto import tqdm
 
@@ -70,10 +118,43 @@ def _extra_files(model: str, extra: dict[str, str], files: dict[str, str]) -> di
 
 def write_or_check(root: Path, files: dict[str, str], *, check: bool,
                    models: list[str] | None = None) -> list[str]:
-    """Write ``files`` under ``root`` (or only compare); return what differs.
+    r"""Write ``files`` under ``root`` (or only compare); return what differs.
 
     In check mode, generated files on disk that the code no longer produces
     (under ``derivations/<model>/``) also count as differences.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The project root the relative paths of ``files`` are under.
+    files : dict of str to str
+        Relative path to text, as from :func:`derive_files`.
+    check : bool
+        Only compare (write and delete nothing) when True.
+    models : list of str, optional
+        Unused; kept for compatibility (the model folders compared are those
+        that occur in ``files``).
+
+    Returns
+    -------
+    list of str
+        Relative paths whose content differs (or that are missing), then stale
+        generated files, each with the suffix ``" (stale)"``; empty when
+        everything is up to date. Without ``check`` the differing files are
+        written (atomically) and stale ones deleted.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> root = Path(tempfile.mkdtemp())
+    >>> files = {"derivations/demo/a.md": "x\\n"}
+    >>> write_or_check(root, files, check=True)
+    ['derivations/demo/a.md']
+    >>> write_or_check(root, files, check=False)
+    ['derivations/demo/a.md']
+    >>> write_or_check(root, files, check=True)
+    []
     """
     changed = []
     for rel, text in sorted(files.items()):
@@ -96,7 +177,24 @@ def write_or_check(root: Path, files: dict[str, str], *, check: bool,
 
 
 def render_errata_doc(errata: list[Erratum]) -> str:
-    """``docs/errata.md``: every erratum with its explanation and counter-example."""
+    """``docs/errata.md``: every erratum with its explanation and counter-example.
+
+    Parameters
+    ----------
+    errata : list of Erratum
+        The errata to list, in order (e.g. from :func:`all_errata`).
+
+    Returns
+    -------
+    str
+        The Markdown document: a heading, the count, and one section per
+        erratum (note, printed and derived forms, counter-example).
+
+    Examples
+    --------
+    >>> print(render_errata_doc([]).splitlines()[-1])
+    0 errata.
+    """
     lines = [
         "# Errata: printed formulas that disagree with the derivation",
         "",

@@ -59,7 +59,32 @@ def available_models() -> list[str]:
 
 
 def model_module(name: str) -> ModuleType:
-    """Import and return the ``model`` module of model ``name``."""
+    """Import and return the ``model`` module of model ``name``.
+
+    Parameters
+    ----------
+    name : str
+        A model key of :data:`MODEL_MODULES` (``"standing"``, ``"walking"``, ...).
+
+    Returns
+    -------
+    module
+        The plug-in module ``symgait.<pkg>.model``.
+
+    Raises
+    ------
+    InputError
+        If ``name`` is not a model key (argument ``model``).
+
+    Examples
+    --------
+    >>> model_module("standing").NAME
+    'standing'
+    >>> model_module("nope")
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: model = 'nope' is not allowed: must be one of ...
+    """
     if name not in MODEL_MODULES:
         from symgait.errors import InputError
 
@@ -68,7 +93,28 @@ def model_module(name: str) -> ModuleType:
 
 
 def derivation(name: str) -> DerivationSet:
-    """The (cached) derivation of model ``name``; see :mod:`symgait.symbolic.cache`."""
+    """The (cached) derivation of model ``name``; see :mod:`symgait.symbolic.cache`.
+
+    Parameters
+    ----------
+    name : str
+        A model key with a symbolic derivation (see :func:`derivable_models`).
+
+    Returns
+    -------
+    DerivationSet
+        The model's derivation (shared between callers: do not mutate it).
+
+    Raises
+    ------
+    InputError
+        If ``name`` is not a model key (argument ``model``).
+
+    Examples
+    --------
+    >>> derivation("standing").model  # doctest: +SKIP
+    'standing'
+    """
     from symgait.symbolic.cache import cached_derivation
 
     return cached_derivation(model_module(name))
