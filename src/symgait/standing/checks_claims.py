@@ -18,7 +18,31 @@ MODEL = "standing"
 
 
 def table_3_1_columns(theta_star: float, n: int = 25) -> list[np.ndarray]:
-    """Sample angles of each column of Table 3.1, closed ends included as printed."""
+    """Sample angles of each column of Table 3.1, closed ends included as printed.
+
+    Parameters
+    ----------
+    theta_star : float
+        The critical angle theta* [rad], ``0 < theta_star < pi/2``.
+    n : int, optional
+        Interior samples per open column (default 25).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Seven 1-D arrays of angles [rad], one per column of Table 3.1 from
+        ``-pi/2`` to ``pi/2``: the open ranges hold ``n`` interior points plus the
+        end the table prints as closed, the singular columns ``-theta*``, 0 and
+        ``theta*`` one point each.
+
+    Examples
+    --------
+    >>> cols = table_3_1_columns(1.0, n=3)
+    >>> [len(c) for c in cols]
+    [4, 1, 4, 1, 4, 1, 4]
+    >>> float(cols[1][0]), float(cols[5][0])
+    (-1.0, 1.0)
+    """
     ts = theta_star
     half = np.pi / 2
 

@@ -52,6 +52,20 @@ def tidy(expr: sp.Expr, eliminate: str = "sin") -> sp.Expr:
     Deterministic and fast,
     unlike ``sympy.simplify`` on these expressions.
 
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A rational expression in ``sin(theta)`` and ``cos(theta)`` (and the
+        parameters).
+    eliminate : {"sin", "cos"}, optional
+        Which function's powers above one are reduced away in the numerator
+        (default ``"sin"``; any other value means ``"cos"``).
+
+    Returns
+    -------
+    sympy.Expr
+        An equal expression: factored numerator over factored denominator.
+
     Examples
     --------
     >>> import sympy as sp
@@ -353,6 +367,24 @@ def combined_bounds(A, B, bound):
     tau drops out); ``value`` is the bound, or at a singular state ``-oo``
     when the remaining velocity condition holds and ``+oo`` when it fails,
     which is the limit of the bound seen as a lower bound.
+
+    Parameters
+    ----------
+    A, B : dict of str to sympy.Expr
+        Slope and offset of each constraint ``g_k = A_k tau + B_k >= 0``, keyed by
+        the names of :data:`CONSTRAINTS`.
+    bound : dict of str to sympy.Expr
+        The single-constraint bounds ``-B_k / A_k`` (unused; kept for the
+        caller's symmetry with :func:`table_3_2`).
+
+    Returns
+    -------
+    tau_lower, tau_upper : sympy.Expr
+        Max of the lower-bound terms and min of the upper-bound terms.
+    controllable : sympy.Rel
+        ``tau_lower <= tau_upper``.
+    sides, values : dict of str to sympy.Piecewise
+        Per constraint: +1 / -1 / 0 and the bound (or +-oo at singular states).
     """
     delta_dimless = {
         "lift": _S,
@@ -390,6 +422,22 @@ def table_3_2(bound, theta_star, cr1) -> list[Equation]:
 
     The singular columns theta = -theta* and theta = theta* are taken as
     ``|theta -+ theta*| <= 1e-12`` so that a floating-point theta* selects them.
+
+    Parameters
+    ----------
+    bound : dict of str to sympy.Expr
+        The single-constraint torque bounds, keyed by constraint name (uses
+        ``slip_posterior`` and ``slip_anterior``).
+    theta_star : sympy.Expr
+        The critical angle theta* (3.13).
+    cr1 : sympy.Expr
+        The friction critical velocity (3.11c).
+
+    Returns
+    -------
+    list of Equation
+        One equation ``yang2007:T3.2``: the matrix ``(lower, upper)`` as
+        nested piecewise expressions in theta and thetadot.
     """
     ts = theta_star
     eps = sp.Float(SINGULAR_EPS)
@@ -418,7 +466,29 @@ def table_3_2(bound, theta_star, cr1) -> list[Equation]:
 
 
 def bounds_function(bound, values, sides, tau_lower, tau_upper, controllable, cr1, cr2):
-    """The generated function ``standing_bounds(x, p)`` and its state Jacobians."""
+    """The generated function ``standing_bounds(x, p)`` and its state Jacobians.
+
+    Parameters
+    ----------
+    bound : dict of str to sympy.Expr
+        Single-constraint bounds (unused; the generated outputs use ``values``).
+    values, sides : dict of str to sympy.Expr
+        Per constraint: the bound (+-oo at singular states) and its side
+        (+1 lower, -1 upper, 0 singular), as from :func:`combined_bounds`.
+    tau_lower, tau_upper : sympy.Expr
+        Combined bounds.
+    controllable : sympy.Rel
+        ``tau_lower <= tau_upper``.
+    cr1, cr2 : sympy.Expr
+        Friction and centre-of-pressure critical velocities.
+
+    Returns
+    -------
+    FunctionSpec
+        ``standing_bounds`` with inputs ``x = (theta, thetadot)`` and
+        ``p = (m, m_f, g, r, I, a, b, L_f, mu, c)``, one output per bound and
+        the Jacobians of the bounds and critical velocities with respect to ``x``.
+    """
     outputs = tuple((f"tau_{k}", (values[k],)) for k in CONSTRAINTS)
     outputs += (
         ("tau_lower", (tau_lower,)),

@@ -21,7 +21,29 @@ from symgait.standing.params import StandingParams
 
 
 def theta_ddot(theta, tau, params: StandingParams) -> np.ndarray:
-    """Angular acceleration from (3.1a): ``(m g r sin(theta) - tau) / (I + m r^2)``."""
+    """Angular acceleration from (3.1a): ``(m g r sin(theta) - tau) / (I + m r^2)``.
+
+    Parameters
+    ----------
+    theta : array_like
+        Lean angle from upright [rad].
+    tau : array_like
+        Ankle torque [N m] (broadcast with ``theta``).
+    params : StandingParams
+        The parameters.
+
+    Returns
+    -------
+    numpy.ndarray
+        Angular acceleration [rad/s^2], the broadcast shape of the inputs.
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> p = StandingParams.table33()
+    >>> float(theta_ddot(0.1, p.m * p.g * p.r * np.sin(0.1), p))  # torque holds the lean
+    0.0
+    """
     p = params
     return (p.m * p.g * p.r * np.sin(theta) - np.asarray(tau, dtype=float)) / p.M
 
@@ -57,7 +79,29 @@ def ground_reactions(theta, thetadot, tau, params: StandingParams):
 
 
 def cop_moments(theta, thetadot, tau, params: StandingParams):
-    """``F_gy * x_cop`` and ``F_gy * (L_f - x_cop)``: the COP constraints times F_gy."""
+    """``F_gy * x_cop`` and ``F_gy * (L_f - x_cop)``: the COP constraints times F_gy.
+
+    Parameters
+    ----------
+    theta, thetadot, tau : array_like
+        State [rad, rad/s] and ankle torque [N m] (broadcast together).
+    params : StandingParams
+        The parameters.
+
+    Returns
+    -------
+    toe, heel : numpy.ndarray
+        ``F_gy * x_cop`` and ``F_gy * (L_f - x_cop)`` [N m]; both >= 0 exactly
+        when the centre of pressure lies on the foot. Defined also where the
+        foot lifts (``F_gy <= 0``).
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> toe, heel = cop_moments(0.0, 0.0, 0.0, StandingParams.table33())
+    >>> round(float(toe), 3), round(float(heel), 3)
+    (170.547, 41.133)
+    """
     _, F_gy, moment = _reactions(theta, thetadot, tau, params)
     return moment, params.L_f * F_gy - moment
 
@@ -83,7 +127,29 @@ def _reactions(theta, thetadot, tau, p: StandingParams):
 
 
 def constraint_values(theta, thetadot, tau, params: StandingParams) -> dict[str, np.ndarray]:
-    """The five constraints of (3.4) as values that must be >= 0."""
+    """The five constraints of (3.4) as values that must be >= 0.
+
+    Parameters
+    ----------
+    theta, thetadot, tau : array_like
+        State [rad, rad/s] and ankle torque [N m] (broadcast together).
+    params : StandingParams
+        The parameters.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``lift`` (``F_gy``), ``slip_posterior``, ``slip_anterior`` (friction
+        cone), ``cop_heel`` and ``cop_toe`` (centre of pressure times ``F_gy``),
+        in N or N m; all >= 0 exactly when the foot stays flat.
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> g = constraint_values(0.0, 0.0, 0.0, StandingParams.table33())
+    >>> sorted(k for k, v in g.items() if v > 0)
+    ['cop_heel', 'cop_toe', 'lift', 'slip_anterior', 'slip_posterior']
+    """
     p = params
     F_gx, F_gy, moment = _reactions(theta, thetadot, tau, p)
     return {

@@ -12,7 +12,25 @@ from symgait.symbolic import DerivationSet, Erratum, compare_printed
 
 
 def sample_subs(rng: np.random.Generator) -> Mapping[sp.Symbol, float]:
-    """A random valid parameter set and state (c = L_f/2 - a, as Table 3.3 defines it)."""
+    """A random valid parameter set and state (c = L_f/2 - a, as Table 3.3 defines it).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of the random numbers.
+
+    Returns
+    -------
+    Mapping of sympy.Symbol to float
+        A value for every parameter, state, torque and reaction symbol of
+        :mod:`symgait.standing.symbols` (angles within ``0.95 theta*``).
+
+    Examples
+    --------
+    >>> subs = sample_subs(np.random.default_rng(0))
+    >>> float(subs[S.c]) == float(subs[S.L_f] / 2 - subs[S.a])
+    True
+    """
     L_f = rng.uniform(0.1, 0.4)
     a = rng.uniform(0.1, 0.45) * L_f
     mu = rng.uniform(0.2, 1.5)
@@ -33,7 +51,25 @@ def sample_subs(rng: np.random.Generator) -> Mapping[sp.Symbol, float]:
 
 
 def standing_errata(ds: DerivationSet) -> list[Erratum]:
-    """Compare every printed form with its derivation; add the non-formula errata."""
+    """Compare every printed form with its derivation; add the non-formula errata.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The standing derivation (``derivation("standing")``).
+
+    Returns
+    -------
+    list of Erratum
+        The printed formulas that disagree with the derivation, the wrong
+        cross-references and the errata of :func:`claim_errata`.
+
+    Examples
+    --------
+    >>> from symgait.models import derivation
+    >>> len(standing_errata(derivation("standing"))) > 0  # doctest: +SKIP
+    True
+    """
     out: list[Erratum] = []
     for pr in ds.printed:
         target = ds[pr.derived_name or pr.id]
@@ -63,7 +99,19 @@ def standing_errata(ds: DerivationSet) -> list[Erratum]:
 
 
 def claim_errata(ds: DerivationSet) -> list[Erratum]:
-    """Errata of tables, printed numbers and trend claims, with the numbers of the study."""
+    """Errata of tables, printed numbers and trend claims, with the numbers of the study.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The standing derivation (uses ``Delta_1`` and ``theta_tilde``).
+
+    Returns
+    -------
+    list of Erratum
+        The Table 3.1 heading, the sign of theta_tilde (A5) and every
+        contradicted trend claim of section 3.5.2 (runs the parameter study).
+    """
     from symgait.standing.parametric import CONTRADICTED, SIGNIFICANT, evaluate_claims
     from symgait.standing.params import StandingParams
     from symgait.standing.printed import THETA_TILDE_DEG

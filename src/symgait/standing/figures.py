@@ -26,7 +26,26 @@ def _grid_bounds(p: StandingParams, n: int):
 
 def region_figure(family: str, members: list[tuple[float, StandingParams]], path: Path,
                   n: int = 400) -> dict[float, dict[str, float]]:
-    """Controllable regions in the phase plane (Figs 3.2, 3.4, 3.6); returns region fractions."""
+    """Controllable regions in the phase plane (Figs 3.2, 3.4, 3.6); returns region fractions.
+
+    Parameters
+    ----------
+    family : {"mu", "L_f", "r"}
+        The parameter family (sets the panel titles).
+    members : list of (float, StandingParams)
+        One panel per ``(value, parameters)``, as from
+        :func:`symgait.standing.regions.parameter_families`.
+    path : pathlib.Path
+        PNG file to write (parent folders are created).
+    n : int, optional
+        Grid points per axis of the phase-plane window (default 400).
+
+    Returns
+    -------
+    dict of float to dict of str to float
+        Per member value, the fraction of the window in each region of
+        :data:`REGION_NAMES`.
+    """
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
 
@@ -61,7 +80,23 @@ def region_figure(family: str, members: list[tuple[float, StandingParams]], path
 
 def surface_figure(family: str, members: list[tuple[float, StandingParams]], path: Path,
                    n: int = 60) -> None:
-    """Upper and lower torque bounds over the controllable states (Figs 3.3, 3.5, 3.7)."""
+    """Upper and lower torque bounds over the controllable states (Figs 3.3, 3.5, 3.7).
+
+    Parameters
+    ----------
+    family : {"mu", "L_f", "r"}
+        The parameter family (sets the panel titles).
+    members : list of (float, StandingParams)
+        One 3-D panel per ``(value, parameters)``.
+    path : pathlib.Path
+        PNG file to write.
+    n : int, optional
+        Grid points per axis (default 60).
+
+    Returns
+    -------
+    None
+    """
     fig = pyplot().figure(figsize=(4.4 * len(members), 4.0))
     for i, (value, p) in enumerate(members):
         T, TD, b, _ = _grid_bounds(p, n)
@@ -79,7 +114,20 @@ def surface_figure(family: str, members: list[tuple[float, StandingParams]], pat
 
 
 def inertia_figure(path: Path) -> list[tuple[float, float, float]]:
-    """theta_tilde and the controllable fraction against I (the sensitivity to the inferred I)."""
+    """theta_tilde and the controllable fraction against I (the sensitivity to the inferred I).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    list of (float, float, float)
+        For 15 moments of inertia from 0.25 to 2 times Table 3.3's:
+        ``(I [kg m^2], theta_tilde [deg], controllable fraction of a 200 x 200
+        phase-plane grid)``.
+    """
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.regions import phase_grid
 
@@ -115,6 +163,21 @@ def model_figure(path: Path, theta: float = 0.03, thetadot: float = 0.2) -> dict
     lean statically (``m g r sin theta``); the forces are the ground reaction, the ankle
     force and the weights from :mod:`symgait.standing.dynamics` (Newton-Euler), drawn at
     the computed centre of pressure.  Returns the numbers drawn.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        PNG file to write.
+    theta : float, optional
+        Lean angle [rad] (default 0.03).
+    thetadot : float, optional
+        Angular velocity [rad/s] (default 0.2).
+
+    Returns
+    -------
+    dict of str to float
+        ``theta``, ``thetadot``, ``tau`` [N m], ``F_gx``, ``F_gy`` [N] and
+        ``x_cop`` [m] as drawn.
     """
     from symgait.standing.dynamics import ground_reactions
 

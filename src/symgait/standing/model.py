@@ -24,21 +24,55 @@ def derive() -> Any:
 
 
 def errata(ds: Any) -> list:
-    """Printed-versus-derived disagreements of chapter 3 and appendix A."""
+    """Printed-versus-derived disagreements of chapter 3 and appendix A.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The standing derivation.
+
+    Returns
+    -------
+    list of Erratum
+        See :func:`symgait.standing.errata.standing_errata`.
+    """
     from symgait.standing.errata import standing_errata
 
     return standing_errata(ds)
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Figures 3.2-3.7 and the parameter study, as Markdown."""
+    """Figures 3.2-3.7 and the parameter study, as Markdown.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the figures are written into.
+    full : bool
+        Finer surface grids (the full report).
+
+    Returns
+    -------
+    str
+        The Markdown section; see :func:`symgait.standing.report.report_section`.
+    """
     from symgait.standing.report import report_section as _section
 
     return _section(outdir, full)
 
 
 def add_cli(subparsers: Any) -> None:
-    """``symgait standing ...``."""
+    """``symgait standing ...``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level parser's subcommands; ``standing`` is added to them.
+
+    Returns
+    -------
+    None
+    """
     from symgait.standing.cli import add_cli as _add
 
     _add(subparsers)

@@ -126,7 +126,34 @@ def _region_means(values: np.ndarray, lab: np.ndarray, mask: np.ndarray) -> dict
 
 def member_stats(family: str, value: float, params: StandingParams, n: int = 240
                  ) -> MemberStats:
-    """Measure one member (see :class:`MemberStats`)."""
+    """Measure one member (see :class:`MemberStats`).
+
+    Parameters
+    ----------
+    family : {"mu", "L_f", "r"}
+        The family the member belongs to (stored in the result).
+    value : float
+        The member's value of the varied quantity (``mu``, ``L_f/H`` or ``r/H``).
+    params : StandingParams
+        The member's parameters.
+    n : int, optional
+        Midpoints per axis of the window ``|theta| < theta*``,
+        ``|thetadot| < v_max`` (default 240).
+
+    Returns
+    -------
+    MemberStats
+        Region areas, widths, critical velocities and sensitivities measured
+        with the numeric referees (no generated code).
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> p = StandingParams.table33()
+    >>> s = member_stats("mu", p.mu, p, n=20)
+    >>> s.n, sorted(s.area) == [0, 1, 2, 3, 4]
+    (20, True)
+    """
     from symgait.standing.referees import constraint_lines, critical_velocity, feasible_interval
 
     p = params
@@ -180,7 +207,25 @@ def member_stats(family: str, value: float, params: StandingParams, n: int = 240
 
 @functools.cache
 def family_study(n: int = 240) -> dict[str, tuple[MemberStats, ...]]:
-    """Every member of the dense families of section 3.5.2 (memoised per process)."""
+    """Every member of the dense families of section 3.5.2 (memoised per process).
+
+    Parameters
+    ----------
+    n : int, optional
+        Grid points per axis for every member (default 240).
+
+    Returns
+    -------
+    dict of str to tuple of MemberStats
+        The ``mu``, ``L_f`` and ``r`` families, five members each, in order of
+        the varied value.
+
+    Examples
+    --------
+    >>> study = family_study(20)
+    >>> sorted(study), len(study["mu"])
+    (['L_f', 'mu', 'r'], 5)
+    """
     from symgait.standing.regions import parameter_families
 
     return {fam: tuple(member_stats(fam, v, p, n) for v, p in members)
@@ -459,7 +504,19 @@ def _claim_appendix(study: dict[str, tuple[MemberStats, ...]]) -> tuple[bool, st
 
 @functools.cache
 def evaluate_claims(n: int = 240) -> dict[str, ClaimResult]:
-    """A :class:`ClaimResult` for every claim of :data:`symgait.standing.printed.CLAIMS`."""
+    """A :class:`ClaimResult` for every claim of :data:`symgait.standing.printed.CLAIMS`.
+
+    Parameters
+    ----------
+    n : int, optional
+        Grid points per axis of the study (default 240). Coarse grids (e.g.
+        20) can leave a region empty and fail with ``ZeroDivisionError``.
+
+    Returns
+    -------
+    dict of str to ClaimResult
+        By claim key; a few seconds at the default size (memoised).
+    """
     study = family_study(n)
     raw = {**_claims_mu(study["mu"]), **_claims_lf(study["L_f"]), **_claims_r(study["r"]),
            "A.cr_order": _claim_appendix(study)}

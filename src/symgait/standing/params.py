@@ -273,6 +273,19 @@ class StandingParams:
 def random_params(rng: np.random.Generator, n: int) -> list[StandingParams]:
     """``n`` random valid parameter sets of human-like proportions (for checks).
 
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of the random numbers.
+    n : int
+        Number of parameter sets (>= 0).
+
+    Returns
+    -------
+    list of StandingParams
+        ``n`` sets with masses, lengths, inertia and friction drawn uniformly
+        from human-like ranges (``c`` at its default ``L_f/2 - a``).
+
     Examples
     --------
     >>> ps = random_params(np.random.default_rng(0), 3)

@@ -19,7 +19,29 @@ NAMES = ("lift", "slip_posterior", "slip_anterior", "cop_heel", "cop_toe")
 
 
 def constraint_lines(theta, thetadot, params: StandingParams):
-    """Slopes ``A`` and offsets ``B`` of ``g_i(tau) = A_i tau + B_i`` (last axis: constraint)."""
+    """Slopes ``A`` and offsets ``B`` of ``g_i(tau) = A_i tau + B_i`` (last axis: constraint).
+
+    Parameters
+    ----------
+    theta, thetadot : array_like
+        States [rad, rad/s] (broadcast together).
+    params : StandingParams
+        The parameters.
+
+    Returns
+    -------
+    A, B : numpy.ndarray
+        Shape ``(*broadcast shape, 5)``: slope [per N m] and offset of each
+        constraint of :data:`NAMES`, from the numeric mechanics evaluated at
+        tau = 0 and tau = 1 (the constraints are affine in tau).
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> A, B = constraint_lines([0.0, 0.1], [0.0, 0.0], StandingParams.table33())
+    >>> A.shape, B.shape
+    ((2, 5), (2, 5))
+    """
     g0 = constraint_values(theta, thetadot, 0.0, params)
     g1 = constraint_values(theta, thetadot, 1.0, params)
     A = np.stack([g1[k] - g0[k] for k in NAMES], axis=-1)
@@ -82,6 +104,28 @@ def interval_gap(theta, thetadot, params: StandingParams, constraints: tuple[str
 
     ``-inf`` where one of them is violated whatever the torque; ``+inf`` where a side is
     unbounded.  Only the constraint lines of the numeric mechanics are used.
+
+    Parameters
+    ----------
+    theta, thetadot : array_like
+        States [rad, rad/s] (broadcast together).
+    params : StandingParams
+        The parameters.
+    constraints : tuple of str
+        Names from :data:`NAMES` (e.g. the friction pair
+        ``("slip_posterior", "slip_anterior")``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Width of the torque interval [N m], the broadcast shape of the states.
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> gap = interval_gap(0.0, 0.0, StandingParams.table33(), ("slip_posterior", "slip_anterior"))
+    >>> round(float(gap), 3)
+    986.975
     """
     A, B = constraint_lines(theta, thetadot, params)
     idx = [NAMES.index(k) for k in constraints]
@@ -107,6 +151,25 @@ def critical_velocity(theta, params: StandingParams, constraints: tuple[str, ...
     by bisection on ``[0, thetadot_max]`` instead.  Assumes one sign change of
     :func:`interval_gap` in ``|thetadot|`` (true for the friction pair and the COP pair).
     ``nan`` where the interval is empty already at rest.
+
+    Parameters
+    ----------
+    theta : array_like
+        Angles [rad]; flattened to 1-D.
+    params : StandingParams
+        The parameters.
+    constraints : tuple of str
+        Names from :data:`NAMES` whose joint interval is tested.
+    thetadot_max : float, optional
+        Upper end of the bisection bracket [rad/s] (default 50).
+    iterations : int, optional
+        Bisection steps where the closed-form root fails verification
+        (default 80).
+
+    Returns
+    -------
+    numpy.ndarray
+        Critical velocity [rad/s] per angle, 1-D.
 
     Examples
     --------
@@ -144,6 +207,31 @@ def brute_force_interval(theta: float, thetadot: float, params: StandingParams,
 
     Uses the centre of pressure itself (``0 <= x_cop <= L_f`` with
     ``F_gy > 0``), not the multiplied-out form.
+
+    Parameters
+    ----------
+    theta, thetadot : float
+        The state [rad, rad/s].
+    params : StandingParams
+        The parameters.
+    tau_range : tuple of float, optional
+        Torque range searched [N m] (default +-3000).
+    n : int, optional
+        Grid points over ``tau_range`` (default 200001); the answer is exact to
+        the grid spacing.
+
+    Returns
+    -------
+    tuple of (float, float, bool)
+        ``(lowest, highest, True)`` feasible grid torques [N m], or
+        ``(nan, nan, False)`` when no grid torque meets every constraint.
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> lo, hi, ok = brute_force_interval(0.05, 0.1, StandingParams.table33(), n=20_001)
+    >>> ok, round(lo), round(hi)
+    (True, -158, 41)
     """
     from symgait.standing.dynamics import ground_reactions
 
@@ -158,7 +246,21 @@ def brute_force_interval(theta: float, thetadot: float, params: StandingParams,
 
 
 def linprog_interval(theta: float, thetadot: float, params: StandingParams):
-    """Minimum and maximum feasible torque by linear programming (scipy HiGHS)."""
+    """Minimum and maximum feasible torque by linear programming (scipy HiGHS).
+
+    Parameters
+    ----------
+    theta, thetadot : float
+        The state [rad, rad/s].
+    params : StandingParams
+        The parameters.
+
+    Returns
+    -------
+    tuple of (float, float, bool)
+        ``(lower, upper, True)`` [N m] (``-inf`` / ``inf`` for an unbounded
+        side), or ``(nan, nan, False)`` when no torque is feasible.
+    """
     from scipy.optimize import linprog
 
     A, B = constraint_lines(theta, thetadot, params)

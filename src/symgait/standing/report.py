@@ -8,7 +8,21 @@ import numpy as np
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Write Figs 3.2-3.7 and the inertia study into ``outdir``; return Markdown."""
+    """Write Figs 3.2-3.7 and the inertia study into ``outdir``; return Markdown.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder; ``standing_fig3.1.png`` to ``standing_fig3.7.png`` and
+        ``standing_inertia.png`` are written into it.
+    full : bool
+        Finer grids for the torque-bound surfaces (80 instead of 50 per axis).
+
+    Returns
+    -------
+    str
+        The Markdown section of the report (figures, tables, region fractions).
+    """
     from symgait.standing.figures import (
         REGION_NAMES,
         inertia_figure,

@@ -30,6 +30,16 @@ M = I + m * r**2
 def param_subs(params) -> dict[sp.Symbol, float]:  # noqa: ANN001 - a StandingParams
     """Substitution ``{symbol: value}`` for a :class:`~symgait.standing.params.StandingParams`.
 
+    Parameters
+    ----------
+    params : StandingParams
+        The parameters.
+
+    Returns
+    -------
+    dict of sympy.Symbol to float
+        One entry per symbol of :data:`PARAMS`.
+
     Examples
     --------
     >>> from symgait.standing.params import StandingParams
@@ -41,6 +51,16 @@ def param_subs(params) -> dict[sp.Symbol, float]:  # noqa: ANN001 - a StandingPa
 
 def param_subs_json(params) -> dict[str, float]:  # noqa: ANN001 - a StandingParams
     """The parameters as a JSON dict by symbol name (for errata counter-examples).
+
+    Parameters
+    ----------
+    params : StandingParams
+        The parameters.
+
+    Returns
+    -------
+    dict of str to float
+        Symbol name (``"m"``, ``"L_f"``, ...) to value.
 
     Examples
     --------
