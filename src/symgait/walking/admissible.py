@@ -422,6 +422,32 @@ def placement_disturbance(m: Any, delta: float = 0.0, delta_x: float = 0.0
     An error ``d`` in where the foot lands enters exactly as the placement offset does
     (``u_z = ... + b_z + d``), so its input columns are the offset's columns ``B``, ``D``
     of :class:`~symgait.walking.maps.AffineMap`.
+
+    Parameters
+    ----------
+    m : AffineMap
+        The step map (from :func:`symgait.walking.maps.step_map`).
+    delta : float, optional
+        Bound on the lateral placement error [m] (default 0: none).
+    delta_x : float, optional
+        Bound on the sagittal placement error [m] (default 0: none).
+
+    Returns
+    -------
+    G, H : numpy.ndarray
+        Shapes ``(dim, k)`` and ``(outputs, k)``: how the ``k`` bounded errors
+        enter the state and the outputs (``k`` = number of positive bounds on
+        an axis the map has).
+    bound : numpy.ndarray
+        Shape ``(k,)``: the bounds, ``|d_i| <= bound_i``.
+
+    Examples
+    --------
+    >>> from symgait.walking.maps import step_map
+    >>> from symgait.walking.params import WalkingParams
+    >>> G, H, bound = placement_disturbance(step_map("offset_z", WalkingParams()), delta=0.004)
+    >>> G.shape, H.shape, bound.tolist()
+    ((2, 1), (1, 1), [0.004])
     """
     cols, bound = [], []
     for axis, value in (("lateral", delta), ("sagittal", delta_x)):
@@ -478,10 +504,46 @@ def step_admissible(controller: str, p: WalkingParams, *, l_max: float | None = 
 
 
 def offset_admissible(p: WalkingParams) -> AdmissibleSet:
-    """Gilbert-Tan basin of the lateral offset controller, state (z, zdot)."""
+    """Gilbert-Tan basin of the lateral offset controller, state (z, zdot).
+
+    Parameters
+    ----------
+    p : WalkingParams
+        The parameters.
+
+    Returns
+    -------
+    AdmissibleSet
+        ``step_admissible("offset_z", p)``: the strip on ``z + zdot/omega``.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> s = offset_admissible(WalkingParams())
+    >>> s.steps, s.empty, len(s.inequalities)
+    (1, False, 1)
+    """
     return step_admissible("offset_z", p)
 
 
 def positional_admissible(p: WalkingParams) -> AdmissibleSet:
-    """Gilbert-Tan basin of the positional controller, state (z, zdot, z_c)."""
+    """Gilbert-Tan basin of the positional controller, state (z, zdot, z_c).
+
+    Parameters
+    ----------
+    p : WalkingParams
+        The parameters (the gain ``k`` matters).
+
+    Returns
+    -------
+    AdmissibleSet
+        ``step_admissible("positional", p)``.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> s = positional_admissible(WalkingParams(k=0.101))
+    >>> s.steps, s.empty, len(s.inequalities)
+    (2, False, 2)
+    """
     return step_admissible("positional", p)

@@ -242,7 +242,20 @@ def _strip_offset(p: WalkingParams) -> tuple[float, float]:
 
 @functools.cache
 def predicate_function(controller: str, backend: str = "auto") -> Any:
-    """The compiled ``walking_is_recoverable_<controller>`` (generated C; built once)."""
+    """The compiled ``walking_is_recoverable_<controller>`` (generated C; built once).
+
+    Parameters
+    ----------
+    controller : {"offset", "positional"}
+        Which basin predicate.
+    backend : {"auto", "c", "casadi"}, optional
+        How to evaluate it (see :func:`symgait.codegen.compile_function`).
+
+    Returns
+    -------
+    CompiledFunction
+        The batch-callable predicate (memoised per ``controller``, ``backend``).
+    """
     from symgait.codegen import compile_function
     from symgait.models import derivation
 
@@ -288,7 +301,24 @@ def recoverable(controller: str, params: WalkingParams | None, points: Any) -> n
 
 
 def recoverable_sympy(controller: str, p: WalkingParams, X: np.ndarray) -> np.ndarray:
-    """:func:`recoverable` through ``sympy.lambdify`` (the benchmark's baseline)."""
+    """:func:`recoverable` through ``sympy.lambdify`` (the benchmark's baseline).
+
+    Parameters
+    ----------
+    controller : {"offset", "positional"}
+        The controller (any value other than ``"offset"`` selects the
+        positional basin; not validated).
+    p : WalkingParams
+        The parameters.
+    X : numpy.ndarray
+        States ``(n, 2)`` = (z, zdot) or ``(n, 3)`` = (z, zdot, z_c); one
+        state may be 1-D.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n,)``, bool: inside the closed-form basin.
+    """
     X = np.atleast_2d(np.asarray(X, dtype=float))
     key = "corvino2024:D.basin_offset" if controller == "offset" else \
         "corvino2024:D.basin_positional"

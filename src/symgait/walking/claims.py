@@ -224,7 +224,23 @@ _CLAIMS = {
 
 
 def claim_key(label: str) -> str:
-    """The check-id suffix of a claim: ``"Chapter 4: offset"`` -> ``"chapter_4_offset"``."""
+    """The check-id suffix of a claim: ``"Chapter 4: offset"`` -> ``"chapter_4_offset"``.
+
+    Parameters
+    ----------
+    label : str
+        The claim's label as listed in this module.
+
+    Returns
+    -------
+    str
+        Lower case, colons and dots removed or replaced, spaces as underscores.
+
+    Examples
+    --------
+    >>> claim_key("Chapter 4: offset")
+    'chapter_4_offset'
+    """
     return label.lower().replace(":", "").replace(".", "_").replace(" ", "_")
 
 

@@ -92,7 +92,20 @@ def _flow2(phi: sp.Matrix, q: sp.Expr, qd: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
 
 
 def step_maps(phi: sp.Matrix) -> dict[str, sp.Basic]:
-    """Heel strike (2.14) composed with the flow (2.13) for the three placement rules."""
+    """Heel strike (2.14) composed with the flow (2.13) for the three placement rules.
+
+    Parameters
+    ----------
+    phi : sympy.Matrix
+        The 2 x 2 stance flow (2.13) over one step, in omega and T.
+
+    Returns
+    -------
+    dict of str to sympy.Basic
+        By equation label: the heel-strike maps ``hs_x``, ``hs_z`` (2.14), the
+        step maps ``2.15a/b`` (constant step), ``2.18a/b`` (offset), ``2.21``
+        (positional) and the placement laws ``2.16a/b``, ``2.19``, ``2.20``.
+    """
     xm, xdm = _flow2(phi, x, xdot)  # pre-strike sagittal state
     zm, zdm = _flow2(phi, z, zdot)  # pre-strike lateral state
     u_x, u_z = sp.symbols("u_x u_z", real=True)
@@ -131,21 +144,82 @@ def step_maps(phi: sp.Matrix) -> dict[str, sp.Basic]:
 
 def affine_parts(f: sp.Matrix, state: tuple[sp.Symbol, ...]) -> tuple[sp.ImmutableMatrix,
                                                                       sp.ImmutableMatrix]:
-    """Split an affine map ``f(x) = A x + c`` into ``(A, c)``."""
+    """Split an affine map ``f(x) = A x + c`` into ``(A, c)``.
+
+    Parameters
+    ----------
+    f : sympy.Matrix
+        Column of expressions affine in ``state``.
+    state : tuple of sympy.Symbol
+        The state variables.
+
+    Returns
+    -------
+    A, c : sympy.ImmutableMatrix
+        Jacobian ``df/dstate`` and ``f`` at state 0, simplified.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> a, b, u = sp.symbols("a b u")
+    >>> affine_parts(sp.Matrix([2 * a + b + u, a - 1]), (a, b))
+    (Matrix([
+    [2, 1],
+    [1, 0]]), Matrix([
+    [ u],
+    [-1]]))
+    """
     a = sp.ImmutableMatrix(f.jacobian(sp.Matrix(state))).applyfunc(sp.simplify)
     c = sp.ImmutableMatrix(f.subs({s: 0 for s in state})).applyfunc(sp.simplify)
     return a, c
 
 
 def fixed_point(a: sp.Matrix, c: sp.Matrix) -> sp.ImmutableMatrix:
-    """Solve x = A x + c (exact rational algebra in E)."""
+    """Solve x = A x + c (exact rational algebra in E).
+
+    Parameters
+    ----------
+    a : sympy.Matrix
+        Square matrix ``A`` (in cosh/sinh/exp of omega T).
+    c : sympy.Matrix
+        Column ``c`` of the same height.
+
+    Returns
+    -------
+    sympy.ImmutableMatrix
+        The fixed point ``(I - A)^{-1} c``, factored.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> fixed_point(sp.Matrix([[sp.Rational(1, 2)]]), sp.Matrix([1]))
+    Matrix([[2]])
+    """
     ae, ce = to_E(a), to_E(c)
     sol = (sp.eye(a.shape[0]) - ae).LUsolve(ce)
     return sp.ImmutableMatrix(sol.applyfunc(lambda e: from_E(sp.factor(e))))
 
 
 def charpoly(a: sp.Matrix) -> sp.Expr:
-    """det(lambda I - A), expanded in lambda with coefficients in cosh/sinh/exp."""
+    """det(lambda I - A), expanded in lambda with coefficients in cosh/sinh/exp.
+
+    Parameters
+    ----------
+    a : sympy.Matrix
+        Square matrix in cosh/sinh/exp of omega T.
+
+    Returns
+    -------
+    sympy.Expr
+        The factored characteristic polynomial in ``lambda``, written in the
+        symbol ``E`` = e^{omega T} (see :func:`symgait.walking.symbols.to_E`).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> charpoly(sp.Matrix([[2, 0], [0, 3]]))
+    (lambda - 3)*(lambda - 2)
+    """
     p = sp.factor(to_E(a).charpoly(lam).as_expr())
     return p
 
@@ -154,6 +228,21 @@ def eigen(a: sp.Matrix, norm_index: list[int]) -> tuple[list[sp.Expr], sp.Immuta
     """Eigenvalues (sorted as for E > 1, distinct ones) and eigenvectors as columns.
 
     ``norm_index[j]`` is the component set to 1 in the j-th eigenvector.
+
+    Parameters
+    ----------
+    a : sympy.Matrix
+        Square matrix in cosh/sinh/exp of omega T, with distinct eigenvalues.
+    norm_index : list of int
+        Per eigenvalue (in sorted order), the component of its eigenvector that
+        is scaled to 1.
+
+    Returns
+    -------
+    eigenvalues : list of sympy.Expr
+        Sorted by their value at E = 3, k = 3/4, omega = 5.
+    eigenvectors : sympy.ImmutableMatrix
+        The eigenvectors as columns, in the same order.
     """
     ae = to_E(a).applyfunc(sp.factor)
     roots = sp.roots(sp.Poly(ae.charpoly(lam).as_expr(), lam))

@@ -68,7 +68,24 @@ def _strip(expr_s: sp.Expr, s: sp.Symbol, lo: sp.Expr, hi: sp.Expr,
 
 
 def sagittal(add: Callable[[Equation], None], ns: dict[str, Any]) -> dict[str, sp.Basic]:
-    """The sagittal offset basin under 0 < step length < l_max."""
+    """The sagittal offset basin under 0 < step length < l_max.
+
+    Parameters
+    ----------
+    add : callable
+        ``add(equation)`` appends an :class:`~symgait.symbolic.Equation` to the
+        derivation.
+    ns : dict
+        The derivation's intermediate results by name (``maps``, ``l_star``,
+        ``w1_off``, ``basin_off``, ``w_star``, ``lam3``, ``a_pos``, ...).
+
+    Returns
+    -------
+    dict of str to sympy.Basic
+        ``basin`` (the strip, a ``sympy.And``), ``empty`` (``l* >= l_max``) and
+        ``steps`` (after which the set stops shrinking); the equations
+        ``D.length_offset`` ... ``D.steps_offset_x`` are added.
+    """
     maps, l_star = ns["maps"], ns["l_star"]
     length = maps["2.16a"]  # u_x: the length of the step that ends the current stance
     length_s = _in_s(length, S.x, S.xdot, s_x)
@@ -102,7 +119,24 @@ def sagittal(add: Callable[[Equation], None], ns: dict[str, Any]) -> dict[str, s
 
 def products(add: Callable[[Equation], None], ns: dict[str, Any],
              sag: dict[str, sp.Basic]) -> None:
-    """The 4-D offset and 5-D (offset x, positional z) basins as products of strips."""
+    """The 4-D offset and 5-D (offset x, positional z) basins as products of strips.
+
+    Parameters
+    ----------
+    add : callable
+        ``add(equation)`` appends an :class:`~symgait.symbolic.Equation` to the
+        derivation.
+    ns : dict
+        The derivation's intermediate results by name (``maps``, ``l_star``,
+        ``w1_off``, ``basin_off``, ``w_star``, ``lam3``, ``a_pos``, ...).
+    sag : dict of str to sympy.Basic
+        The result of :func:`sagittal`.
+
+    Returns
+    -------
+    None
+        Adds ``D.basin_4d``, ``D.steps_4d``, ``D.basin_xz``, ``D.steps_xz``.
+    """
     empty_z = sp.Ge(ns["w1_off"], w_max)
     for label, name, lat_basin, lat_empty, lat_steps, state, lat_label in (
             ("4d", "offset (x, xdot, z, zdot)", ns["basin_off"], empty_z, ns["steps_off"],
@@ -124,7 +158,23 @@ def products(add: Callable[[Equation], None], ns: dict[str, Any],
 
 
 def robust_offset(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
-    """The lateral offset basin under a placement error |d_n| <= delta at every step."""
+    """The lateral offset basin under a placement error |d_n| <= delta at every step.
+
+    Parameters
+    ----------
+    add : callable
+        ``add(equation)`` appends an :class:`~symgait.symbolic.Equation` to the
+        derivation.
+    ns : dict
+        The derivation's intermediate results by name (``maps``, ``l_star``,
+        ``w1_off``, ``basin_off``, ``w_star``, ``lam3``, ``a_pos``, ...).
+
+    Returns
+    -------
+    None
+        Adds ``D.width_error_offset``, the robust strip, ``D.basin_offset_robust``
+        and ``D.delta_max_offset``.
+    """
     maps = ns["maps"]
     d0, d1 = sp.symbols("d_0 d_1", real=True)
     width = maps["2.16b"]  # u_z, the width of the step that ends the current stance
@@ -183,6 +233,21 @@ def robust_positional(add: Callable[[Equation], None], ns: dict[str, Any]) -> No
     tends to ``delta (1 + |h_1| + |h_2| / (1 - |D*|))``.  Every width tends to ``w*``, so
     the robust basin is empty when that exceeds ``min(w*, w_max - w*)``, and holds the
     fixed point (hence is not empty) when it is below.
+
+    Parameters
+    ----------
+    add : callable
+        ``add(equation)`` appends an :class:`~symgait.symbolic.Equation` to the
+        derivation.
+    ns : dict
+        The derivation's intermediate results by name (``maps``, ``l_star``,
+        ``w1_off``, ``basin_off``, ``w_star``, ``lam3``, ``a_pos``, ...).
+
+    Returns
+    -------
+    None
+        Adds ``D.width_error_positional``, ``D.error_gain_positional`` and
+        ``D.delta_max_positional``.
     """
     maps, w_star, lam3 = ns["maps"], ns["w_star"], ns["lam3"]
     state = sp.Matrix(S.STATE_POSITIONAL)
@@ -214,7 +279,21 @@ def robust_positional(add: Callable[[Equation], None], ns: dict[str, Any]) -> No
 
 
 def extensions(add: Callable[[Equation], None], ns: dict[str, Any]) -> None:
-    """Every closed form of this module, appended after the thesis's equations."""
+    """Every closed form of this module, appended after the thesis's equations.
+
+    Parameters
+    ----------
+    add : callable
+        ``add(equation)`` appends an :class:`~symgait.symbolic.Equation` to the
+        derivation.
+    ns : dict
+        The derivation's intermediate results by name (``maps``, ``l_star``,
+        ``w1_off``, ``basin_off``, ``w_star``, ``lam3``, ``a_pos``, ...).
+
+    Returns
+    -------
+    None
+    """
     sag = sagittal(add, ns)
     products(add, ns, sag)
     robust_offset(add, ns)

@@ -37,6 +37,26 @@ def sample(rng: np.random.Generator, kind: str = "default") -> dict[sp.Symbol, f
     ``"k_signed"`` (gain of either sign), ``"k_any"`` (stable or unstable
     gain), ``"alternating"`` (D* < 0), ``"inside_offset_strip"`` (a state in
     the strip (3.25)).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of the random numbers.
+    kind : str, optional
+        The sampling regime above (default ``"default"``; an unknown value
+        samples as ``"default"``).
+
+    Returns
+    -------
+    dict of sympy.Symbol to float
+        A value for every parameter, state and auxiliary symbol of the model.
+
+    Examples
+    --------
+    >>> from symgait.walking import symbols as S
+    >>> v = sample(np.random.default_rng(0))
+    >>> bool(np.isclose(v[S.Es], np.exp(v[S.omega] * v[S.T])))
+    True
     """
     om = rng.uniform(2.0, 8.0)
     tt = rng.uniform(0.2, 0.8)
@@ -77,7 +97,19 @@ def sample(rng: np.random.Generator, kind: str = "default") -> dict[sp.Symbol, f
 
 
 def printed_errata(ds: Any) -> list[Erratum]:
-    """Compare every printed formula with its derived equation."""
+    """Compare every printed formula with its derived equation.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The walking derivation.
+
+    Returns
+    -------
+    list of Erratum
+        One per printed formula that disagrees with its derivation (seeded:
+        the same list on every run).
+    """
     from symgait.walking.printed import SAMPLERS
 
     out = []
@@ -233,5 +265,16 @@ def _erratum_r3() -> Erratum:
 
 
 def errata(ds: Any) -> list[Erratum]:
-    """All errata of the walking model."""
+    """All errata of the walking model.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The walking derivation.
+
+    Returns
+    -------
+    list of Erratum
+        :func:`printed_errata` followed by the errata of the running text.
+    """
     return printed_errata(ds) + text_errata(ds)

@@ -19,7 +19,21 @@ from symgait.walking.params import K_STABLE, K_UNSTABLE, STEP_LENGTH, STEP_WIDTH
 
 
 def fig_3_1(outdir: Path) -> tuple[str, dict]:
-    """Constant step: from the fixed point (3.1), to machine precision, the walk diverges."""
+    """Constant step: from the fixed point (3.1), to machine precision, the walk diverges.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG files are written into.
+
+    Returns
+    -------
+    name : str
+        File name written (``walking_fig3_1.png``).
+    stats : dict
+        ``steps_to_5cm``: the first step more than 5 cm from the fixed point
+        (None if never within 15 steps).
+    """
     from symgait.walking.maps import inertial_path, step_map
 
     plt = pyplot()
@@ -55,7 +69,18 @@ def _bundle(ax: Any, ctrl: str, p: WalkingParams, x0s: list, steps: int, title: 
 
 
 def fig_3_2(outdir: Path) -> list[str]:
-    """Offset controller: (a) a bundle converging, (b) an extreme start (backward crossover)."""
+    """Offset controller: (a) a bundle converging, (b) an extreme start (backward crossover).
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG files are written into.
+
+    Returns
+    -------
+    list of str
+        The file names written (``walking_fig3_2a.png``, ``walking_fig3_2b.png``).
+    """
     from symgait.walking.maps import step_map
 
     plt = pyplot()
@@ -75,7 +100,18 @@ def fig_3_2(outdir: Path) -> list[str]:
 
 
 def fig_3_3(outdir: Path) -> list[str]:
-    """Positional controller, sagittal offset: (a) k = 0.101 stable, (b) k = 0.193 unstable."""
+    """Positional controller, sagittal offset: (a) k = 0.101 stable, (b) k = 0.193 unstable.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG files are written into.
+
+    Returns
+    -------
+    list of str
+        The file names written (``walking_fig3_3a.png``, ``walking_fig3_3b.png``).
+    """
     from symgait.walking.maps import step_map
 
     plt = pyplot()
@@ -96,7 +132,18 @@ def fig_3_3(outdir: Path) -> list[str]:
 
 
 def fig_3_4(outdir: Path) -> str:
-    """Eigenvalues of the positional map vs omega T: analytic lines, numeric dots."""
+    """Eigenvalues of the positional map vs omega T: analytic lines, numeric dots.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG files are written into.
+
+    Returns
+    -------
+    str
+        The file name written (``walking_fig3_4.png``).
+    """
     from symgait.walking.maps import step_map
 
     plt = pyplot()
@@ -120,7 +167,28 @@ def fig_3_4(outdir: Path) -> str:
 
 
 def fig_basin(outdir: Path, controller: str, p: WalkingParams, n: int) -> tuple[str, dict]:
-    """Figs 3.5 / 3.6: brute-force viable grid with the closed-form boundaries."""
+    """Figs 3.5 / 3.6: brute-force viable grid with the closed-form boundaries.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG files are written into.
+    controller : {"offset", "positional"}
+        Fig 3.5 (offset, the (z, zdot) plane) or Fig 3.6 (positional, the
+        (z_c, z + zdot/omega) slice at z = 0).
+    p : WalkingParams
+        The parameters.
+    n : int
+        Grid points per axis of the brute-force grid (``n * n`` simulations).
+
+    Returns
+    -------
+    name : str
+        The file name written.
+    stats : dict
+        ``points``, ``viable``, ``closed_form``, ``mismatches``,
+        ``unexplained`` of :func:`symgait.walking.viability.compare_grid`.
+    """
     from symgait.walking.basins import basin
     from symgait.walking.viability import compare_grid
 
@@ -152,7 +220,20 @@ def fig_basin(outdir: Path, controller: str, p: WalkingParams, n: int) -> tuple[
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Write the figures into ``outdir`` and return the Markdown section."""
+    """Write the figures into ``outdir`` and return the Markdown section.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Folder the figures are written into (created if missing).
+    full : bool
+        Finer brute-force grids (1000 instead of 500 points per axis).
+
+    Returns
+    -------
+    str
+        The Markdown section of the report.
+    """
     from symgait.walking.admissible import positional_admissible
     from symgait.walking.basins import basin
     from symgait.walking.figures_extensions import section as extensions_section

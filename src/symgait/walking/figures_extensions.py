@@ -51,7 +51,23 @@ def extended_table() -> list[str]:
 
 
 def fig_extended(outdir: Path, n: int) -> tuple[str, dict]:
-    """(a) sagittal strips for three l_max; (b) the 4-D product in the (s_x, s_z) plane."""
+    """(a) sagittal strips for three l_max; (b) the 4-D product in the (s_x, s_z) plane.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG is written into.
+    n : int
+        Grid points per axis of each panel.
+
+    Returns
+    -------
+    name : str
+        The file name written.
+    stats : dict of str to int
+        Grid points where the closed form and a 50-step simulation disagree,
+        per ``l_max`` and for the 4-D product (``"4d"``).
+    """
     from symgait.walking.basins import extended_recoverable
     from symgait.walking.maps import step_map, viable_mask
 
@@ -94,7 +110,20 @@ def fig_extended(outdir: Path, n: int) -> tuple[str, dict]:
 
 
 def robust_table(deltas: tuple[float, ...] = (0.0, 0.002, 0.004, 0.006, 0.0077)) -> list[str]:
-    """Markdown: the offset robust strip (closed form and LP) and delta_max per controller."""
+    """Markdown: the offset robust strip (closed form and LP) and delta_max per controller.
+
+    Parameters
+    ----------
+    deltas : tuple of float, optional
+        Placement-error bounds [m] of the first table's rows.
+
+    Returns
+    -------
+    list of str
+        Markdown lines of two tables: the offset robust strip by closed form
+        and by the robust LP per ``delta``, then ``delta_max`` per controller
+        with the LP just below and above it.
+    """
     from symgait.walking.admissible import step_admissible
     from symgait.walking.basins import robust_delta_max, robust_offset
 
@@ -126,7 +155,20 @@ def robust_table(deltas: tuple[float, ...] = (0.0, 0.002, 0.004, 0.006, 0.0077))
 
 
 def fig_robust(outdir: Path, n: int) -> str:
-    """(a) the offset strip shrinking with delta; (b) positional robust slices."""
+    """(a) the offset strip shrinking with delta; (b) positional robust slices.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG is written into.
+    n : int
+        Grid points per axis of the positional slices.
+
+    Returns
+    -------
+    str
+        The file name written (``walking_robust.png``).
+    """
     from symgait.walking.admissible import step_admissible
     from symgait.walking.basins import robust_offset
 
@@ -163,7 +205,20 @@ def fig_robust(outdir: Path, n: int) -> str:
 
 
 def section(outdir: Path, full: bool) -> list[str]:
-    """The report's subsection on the basins beyond the thesis."""
+    """The report's subsection on the basins beyond the thesis.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the figures are written into.
+    full : bool
+        Finer grids (300 instead of 150 points per axis).
+
+    Returns
+    -------
+    list of str
+        Markdown lines of the subsection.
+    """
     n = 300 if full else 150
     fe, stats = fig_extended(outdir, n)
     fr = fig_robust(outdir, n)

@@ -170,11 +170,50 @@ class AffineMap:
     input_names: tuple[str, ...]
 
     def step(self, X: np.ndarray) -> np.ndarray:
-        """Next state(s); ``X`` is (dim,) or (n, dim)."""
+        """Next state(s); ``X`` is (dim,) or (n, dim).
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            State ``(dim,)`` or states ``(n, dim)`` in the heel-strike frame.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``A x + c`` for each state, the shape of ``X``.
+
+        Examples
+        --------
+        >>> from symgait.walking.params import WalkingParams
+        >>> m = step_map("offset_z", WalkingParams())
+        >>> x = m.fixed_point()
+        >>> bool(np.allclose(m.step(x), x))
+        True
+        """
         return X @ self.A.T + self.c
 
     def outputs(self, X: np.ndarray) -> np.ndarray:
-        """Step outputs (length/width of the step that ends the current stance)."""
+        """Step outputs (length/width of the step that ends the current stance).
+
+        Parameters
+        ----------
+        X : numpy.ndarray
+            State ``(dim,)`` or states ``(n, dim)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``C x + d``: shape ``(outputs,)`` or ``(n, outputs)``, in metres, named
+            by :attr:`output_names`.
+
+        Examples
+        --------
+        >>> from symgait.walking.params import WalkingParams
+        >>> p = WalkingParams()
+        >>> m = step_map("offset_z", p)
+        >>> bool(np.isclose(m.outputs(m.fixed_point())[0], p.b_z * (p.E + 1)))  # w*
+        True
+        """
         return X @ self.C.T + self.d
 
     def fixed_point(self) -> np.ndarray:
@@ -208,7 +247,29 @@ class AffineMap:
                           outputs=list(self.output_names))
 
     def simulate(self, x0: np.ndarray, steps: int) -> tuple[np.ndarray, np.ndarray]:
-        """States x_0..x_steps, shape (steps + 1, dim), and outputs y_0..y_{steps-1}."""
+        """States x_0..x_steps, shape (steps + 1, dim), and outputs y_0..y_{steps-1}.
+
+        Parameters
+        ----------
+        x0 : numpy.ndarray
+            Initial state ``(dim,)``.
+        steps : int
+            Number of steps (>= 0).
+
+        Returns
+        -------
+        states : numpy.ndarray
+            Shape ``(steps + 1, dim)``.
+        outputs : numpy.ndarray
+            Shape ``(steps, outputs)`` (``(0,)`` when ``steps`` is 0).
+
+        Examples
+        --------
+        >>> from symgait.walking.params import WalkingParams
+        >>> xs, ys = step_map("offset_z", WalkingParams()).simulate([0.0, 0.0], 3)
+        >>> xs.shape, ys.shape
+        ((4, 2), (3, 1))
+        """
         xs = [np.asarray(x0, dtype=float)]
         ys = []
         for _ in range(steps):
@@ -321,6 +382,31 @@ def viable_mask(amap: AffineMap, X0: np.ndarray, lower: np.ndarray, upper: np.nd
     Vectorised over the rows of ``X0`` (held as a ``(dim, n)`` array so that each step is
     one small-by-wide matrix product); points are dropped as soon as they violate a
     constraint, so the cost falls with the basin's size.
+
+    Parameters
+    ----------
+    amap : AffineMap
+        The step map.
+    X0 : numpy.ndarray
+        Initial states, shape ``(n, dim)``.
+    lower, upper : numpy.ndarray
+        Strict bounds on the step outputs, shape ``(outputs,)`` [m].
+    steps : int, optional
+        Steps simulated (default 50).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n,)``, bool: the outputs stayed inside for every step.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> p = WalkingParams()
+    >>> m = step_map("offset_z", p)
+    >>> x = m.fixed_point()
+    >>> viable_mask(m, np.array([x, x + [0.0, 5.0]]), np.array([0.0]), np.array([p.w_max]))
+    array([ True, False])
     """
     X = np.ascontiguousarray(np.asarray(X0, dtype=float).T)
     alive = np.arange(X.shape[1])
@@ -349,7 +435,33 @@ def viable_mask(amap: AffineMap, X0: np.ndarray, lower: np.ndarray, upper: np.nd
 
 def viable_loop(amap: AffineMap, X0: np.ndarray, lower: np.ndarray, upper: np.ndarray,
                 steps: int = 50) -> np.ndarray:
-    """The same as :func:`viable_mask` with a per-point Python loop (the benchmark baseline)."""
+    """The same as :func:`viable_mask` with a per-point Python loop (the benchmark baseline).
+
+    Parameters
+    ----------
+    amap : AffineMap
+        The step map.
+    X0 : numpy.ndarray
+        Initial states, shape ``(n, dim)``.
+    lower, upper : numpy.ndarray
+        Strict bounds on the step outputs, shape ``(outputs,)`` [m].
+    steps : int, optional
+        Steps simulated (default 50).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n,)``, bool; equal to :func:`viable_mask`.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> p = WalkingParams()
+    >>> m = step_map("offset_z", p)
+    >>> x = m.fixed_point()
+    >>> viable_loop(m, np.array([x, x + [0.0, 5.0]]), np.array([0.0]), np.array([p.w_max]))
+    array([ True, False])
+    """
     A, c, C, d = (v.tolist() for v in (amap.A, amap.c, amap.C, amap.d))
     lo, hi = list(lower), list(upper)
     n, dim = len(c), len(c)
@@ -377,6 +489,36 @@ def inertial_path(amap: AffineMap, omega: float, x0: np.ndarray, steps: int,
     Returns ``X``, ``Z`` (COM), ``copx``, ``copz`` (centres of pressure, one per
     step).  The sagittal origin moves to each new foot; the lateral axis
     flips sign at every strike (Fig 2.2).
+
+    Parameters
+    ----------
+    amap : AffineMap
+        A step map with a lateral state ``z`` (and optionally ``x``) and the
+        outputs ``width`` (and ``length``).
+    omega : float
+        Pendulum eigenfrequency sqrt(g/l) [1/s].
+    x0 : numpy.ndarray
+        Initial state in the heel-strike frame.
+    steps : int
+        Number of steps.
+    samples : int, optional
+        Samples per step (default 20).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``t`` [s] and ``X``, ``Z`` [m] with ``steps * samples`` entries (``X``
+        empty without a sagittal state); ``copx``, ``copz`` [m] with
+        ``steps + 1`` entries (the first foot at the origin).
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> p = WalkingParams()
+    >>> m = step_map("offset", p)
+    >>> path = inertial_path(m, p.omega, m.fixed_point(), 2, samples=5)
+    >>> path["Z"].shape, path["copz"].shape
+    ((10,), (3,))
     """
     has_x = "x" in amap.state_names
     iz = amap.state_names.index("z")

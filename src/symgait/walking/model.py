@@ -33,21 +33,55 @@ def derive() -> Any:
 
 
 def errata(ds: Any) -> list:
-    """Printed-versus-derived disagreements, then the errata of the running text."""
+    """Printed-versus-derived disagreements, then the errata of the running text.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The walking derivation.
+
+    Returns
+    -------
+    list of Erratum
+        See :func:`symgait.walking.errata.errata`.
+    """
     from symgait.walking.errata import errata as _errata
 
     return _errata(ds)
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Figures 3.1-3.6 and tables for the reproduction report."""
+    """Figures 3.1-3.6 and tables for the reproduction report.
+
+    Parameters
+    ----------
+    outdir : path-like
+        Folder the figures are written into (created if missing).
+    full : bool
+        Finer grids (the full report).
+
+    Returns
+    -------
+    str
+        The Markdown section; see :func:`symgait.walking.figures.report_section`.
+    """
     from symgait.walking.figures import report_section as _rs
 
     return _rs(Path(outdir), full)
 
 
 def add_cli(subparsers: Any) -> None:
-    """``symgait walking ...``."""
+    """``symgait walking ...``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level parser's subcommands; ``walking`` is added to them.
+
+    Returns
+    -------
+    None
+    """
     from symgait.walking.cli import add_cli as _add
 
     _add(subparsers)

@@ -18,7 +18,18 @@ from symgait.walking.params import STEP_WIDTH, WalkingParams
 
 
 def fig_1_1(outdir: Path) -> str:
-    """Compass walker on a ramp of slope gamma: two legs, feet masses, hip mass."""
+    """Compass walker on a ramp of slope gamma: two legs, feet masses, hip mass.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG is written into.
+
+    Returns
+    -------
+    str
+        The file name written (``walking_fig1_1.png``).
+    """
     plt = pyplot()
     gamma, leg, split = 0.15, 1.0, 0.45
     fig, ax = plt.subplots(figsize=(5, 3.6))
@@ -41,7 +52,18 @@ def fig_1_1(outdir: Path) -> str:
 
 
 def fig_1_2(outdir: Path) -> str:
-    """Inverted pendulum: point mass on a massless leg over the centre of pressure."""
+    """Inverted pendulum: point mass on a massless leg over the centre of pressure.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG is written into.
+
+    Returns
+    -------
+    str
+        The file name written (``walking_fig1_2.png``).
+    """
     plt = pyplot()
     p = WalkingParams()
     L = 9.81 / p.omega**2
@@ -62,7 +84,22 @@ def fig_1_2(outdir: Path) -> str:
 
 
 def fig_2_1(outdir: Path, theta: float = 0.35, phi: float = 0.6) -> str:
-    """The spherical pendulum of (2.1)-(2.2) at (theta, phi): leg, COM and its projection."""
+    """The spherical pendulum of (2.1)-(2.2) at (theta, phi): leg, COM and its projection.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG is written into.
+    theta : float, optional
+        Polar angle of the leg from vertical [rad] (default 0.35).
+    phi : float, optional
+        Azimuth of the leg [rad] (default 0.6).
+
+    Returns
+    -------
+    str
+        The file name written (``walking_fig2_1.png``).
+    """
     plt = pyplot()
     p = WalkingParams()
     L = 9.81 / p.omega**2
@@ -84,7 +121,20 @@ def fig_2_1(outdir: Path, theta: float = 0.35, phi: float = 0.6) -> str:
 
 
 def fig_2_2(outdir: Path, steps: int = 4) -> str:
-    """Heel-strike frames along an offset walk: the origin follows the foot, z flips."""
+    """Heel-strike frames along an offset walk: the origin follows the foot, z flips.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG is written into.
+    steps : int, optional
+        Steps of the offset walk drawn (default 4).
+
+    Returns
+    -------
+    str
+        The file name written (``walking_fig2_2.png``).
+    """
     from symgait.walking.maps import inertial_path, step_map
 
     plt = pyplot()
@@ -108,5 +158,16 @@ def fig_2_2(outdir: Path, steps: int = 4) -> str:
 
 
 def sketches(outdir: Path) -> list[str]:
-    """Every sketch, in thesis order; returns the file names."""
+    """Every sketch, in thesis order; returns the file names.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing folder the PNG is written into.
+
+    Returns
+    -------
+    list of str
+        The four file names, Figs 1.1, 1.2, 2.1, 2.2.
+    """
     return [fig_1_1(outdir), fig_1_2(outdir), fig_2_1(outdir), fig_2_2(outdir)]

@@ -46,7 +46,23 @@ PARAMS_ROBUST_OFFSET = (omega, T, b_z, w_max, delta)
 
 
 def to_E(expr: sp.Basic) -> sp.Basic:
-    """Rewrite cosh/sinh/exp of omega*T in terms of the symbol ``E`` = e^{omega T}."""
+    """Rewrite cosh/sinh/exp of omega*T in terms of the symbol ``E`` = e^{omega T}.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        Expression in ``cosh(omega T)``, ``sinh(omega T)``, ``exp(+-omega T)``.
+
+    Returns
+    -------
+    sympy.Basic
+        The same expression, rational in ``E`` (the symbol ``Es``).
+
+    Examples
+    --------
+    >>> to_E(sp.cosh(omega * T))
+    E/2 + 1/(2*E)
+    """
     c = (Es + 1 / Es) / 2
     s = (Es - 1 / Es) / 2
     return expr.subs({sp.cosh(omega * T): c, sp.sinh(omega * T): s,
@@ -54,5 +70,21 @@ def to_E(expr: sp.Basic) -> sp.Basic:
 
 
 def from_E(expr: sp.Basic) -> sp.Basic:
-    """Substitute ``E`` = e^{omega T} back."""
+    """Substitute ``E`` = e^{omega T} back.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        Expression in the symbol ``E`` (``Es``).
+
+    Returns
+    -------
+    sympy.Basic
+        The same expression with ``E`` replaced by ``exp(omega T)``.
+
+    Examples
+    --------
+    >>> from_E(Es + 1)
+    exp(T*omega) + 1
+    """
     return expr.subs(Es, E)

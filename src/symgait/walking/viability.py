@@ -32,7 +32,32 @@ from symgait.walking.params import WalkingParams
 
 def grid_axes(controller: str, p: WalkingParams, n: int) -> tuple[np.ndarray, np.ndarray,
                                                                    tuple[str, str]]:
-    """The two axes of the slice (``n`` points each) and their names."""
+    """The two axes of the slice (``n`` points each) and their names.
+
+    Parameters
+    ----------
+    controller : {"offset", "positional"}
+        ``"offset"``: the (z, zdot) plane; otherwise the (z_c, s = z + zdot/omega)
+        slice at z = 0 around the closed-form basin.
+    p : WalkingParams
+        The parameters.
+    n : int
+        Points per axis.
+
+    Returns
+    -------
+    axis0, axis1 : numpy.ndarray
+        Shape ``(n,)`` each.
+    names : tuple of str
+        ``("z", "zdot")`` or ``("z_c", "s")``.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> a0, a1, names = grid_axes("offset", WalkingParams(), 5)
+    >>> a0.shape, a1.shape, names
+    ((5,), (5,), ('z', 'zdot'))
+    """
     from symgait.walking.basins import basin
 
     if controller == "offset":
@@ -59,7 +84,31 @@ def grid_axes(controller: str, p: WalkingParams, n: int) -> tuple[np.ndarray, np
 
 
 def grid_states(controller: str, p: WalkingParams, n: int) -> tuple[np.ndarray, dict]:
-    """Initial states on the slice, shape (n*n, dim), and the axes."""
+    """Initial states on the slice, shape (n*n, dim), and the axes.
+
+    Parameters
+    ----------
+    controller : {"offset", "positional"}
+        See :func:`grid_axes`.
+    p : WalkingParams
+        The parameters.
+    n : int
+        Points per axis.
+
+    Returns
+    -------
+    X : numpy.ndarray
+        Shape ``(n * n, 2)`` = (z, zdot) or ``(n * n, 3)`` = (z, zdot, z_c).
+    axes : dict
+        ``x``, ``y`` (the axes) and ``names``.
+
+    Examples
+    --------
+    >>> from symgait.walking.params import WalkingParams
+    >>> X, axes = grid_states("offset", WalkingParams(), 5)
+    >>> X.shape, axes["names"]
+    ((25, 2), ('z', 'zdot'))
+    """
     a0, a1, names = grid_axes(controller, p, n)
     g0, g1 = np.meshgrid(a0, a1, indexing="xy")
     if controller == "offset":
@@ -72,7 +121,29 @@ def grid_states(controller: str, p: WalkingParams, n: int) -> tuple[np.ndarray, 
 
 def compare_grid(controller: str, p: WalkingParams, *, n: int = 1000, steps: int = 50,
                  margin: float = 1e-9) -> dict[str, Any]:
-    """Brute-force viability versus the closed-form basin on an ``n`` x ``n`` grid."""
+    """Brute-force viability versus the closed-form basin on an ``n`` x ``n`` grid.
+
+    Parameters
+    ----------
+    controller : {"offset", "positional"}
+        The controller (see :func:`grid_axes` for the slice).
+    p : WalkingParams
+        The parameters.
+    n : int, optional
+        Points per axis (default 1000: a million simulations).
+    steps : int, optional
+        Steps each walk is simulated (default 50).
+    margin : float, optional
+        A mismatch counts as explained when some width came within
+        ``margin * max(1, w_max)`` of a bound (default 1e-9).
+
+    Returns
+    -------
+    dict
+        ``points``, ``steps``, ``viable`` (by simulation), ``closed_form``,
+        ``mismatches``, ``unexplained`` (ints), ``numeric`` and ``closed``
+        (bool ``(n, n)`` grids) and ``axes``.
+    """
     from symgait.walking.basins import recoverable
     from symgait.walking.maps import step_map, viable_mask
 
