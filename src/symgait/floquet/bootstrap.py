@@ -66,6 +66,24 @@ def resample_series(x: np.ndarray, J: np.ndarray, n_boot: int, rng: np.random.Ge
                     known_mean: bool = False) -> np.ndarray:
     """``n_boot`` residual-bootstrap series ``(n_boot, M, d)`` of one series ``(M, d)``.
 
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (M, d)
+        One stride record.
+    J : array_like, shape (d, d)
+        The fitted Jacobian that drives the resamples.
+    n_boot : int
+        Number of resamples.
+    rng : numpy.random.Generator
+        Source of the resampling indices.
+    known_mean : bool, optional
+        The strides are deviations from the fixed point (no mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n_boot, M, d)``.
+
     Examples
     --------
     >>> import numpy as np
@@ -85,6 +103,31 @@ def resample_batch(X: np.ndarray, J: np.ndarray, n_boot: int, rngs: list[np.rand
     Series ``b`` is driven by centred residuals of its fit ``J[b]`` drawn with
     ``rngs[b]`` (one generator per series, so a series' resamples do not
     depend on the others in the batch), started from its observed first stride.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (B, M, d)
+        The stride records.
+    J : numpy.ndarray, shape (B, d, d)
+        The fitted Jacobian of each record.
+    n_boot : int
+        Resamples per record.
+    rngs : list of numpy.random.Generator
+        One generator per record (length ``B``).
+    known_mean : bool, optional
+        The strides are deviations from the fixed point (no mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(B, n_boot, M, d)``; the record's mean added back.
+
+    Examples
+    --------
+    >>> X = np.random.default_rng(0).normal(size=(2, 6, 1))
+    >>> rngs = [np.random.default_rng(s) for s in (1, 2)]
+    >>> resample_batch(X, np.full((2, 1, 1), 0.5), 4, rngs).shape
+    (2, 4, 6, 1)
     """
     B, M, d = X.shape
     mu = np.zeros((B, 1, d)) if known_mean else X.mean(axis=1, keepdims=True)
@@ -112,6 +155,18 @@ def corrected_fit(x: np.ndarray, known_mean: bool = False) -> np.ndarray:
     ``delta = 1`` unless that leaves the spectral radius >= 1; then ``delta``
     is reduced in steps of 0.01 (Kilian 1998) until it is stable (``J_YW``
     when no step is).  Vectorised over leading axes of ``x``.
+
+    Parameters
+    ----------
+    x : array_like, shape (..., M) or (..., M, d)
+        Stride record(s) (1-D input means ``d = 1``).
+    known_mean : bool, optional
+        The strides are deviations from the fixed point (no mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., d, d)``.
 
     Examples
     --------
@@ -180,6 +235,30 @@ def interval_batch(X: np.ndarray, method: str, n_boot: int, seeds: list, *, leve
     values (the same random streams as one draw).  Returns ``(lo, hi)``, each
     ``(B, d + 1)``: one column per multiplier modulus (decreasing), then the
     largest modulus.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (B, M, d)
+        The stride records.
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        Estimator of the ``basic`` interval (ignored by ``bias-corrected``).
+    n_boot : int
+        Resamples per record (not validated here: see :func:`check_boot_work`).
+    seeds : list
+        One seed per record (anything :func:`numpy.random.default_rng` takes).
+    level : float
+        Nominal coverage, in (0, 1).
+    known_mean : bool
+        The strides are deviations from the fixed point.
+    correction : {"thesis", "first-order", "printed-3.14"}
+        Adjustment of ``ahn``/``vaah`` for the ``basic`` interval.
+    kind : {"bias-corrected", "basic"}
+        Interval construction (module notes).
+
+    Returns
+    -------
+    lo, hi : numpy.ndarray
+        Shape ``(B, d + 1)`` each.
     """
     rngs = [np.random.default_rng(s) for s in seeds]
     B, M, d = X.shape
@@ -307,6 +386,40 @@ def coverage(J: float | np.ndarray, M: int, datasets: int, n_boot: int, method: 
 
     Datasets are bootstrapped in vectorised batches; dataset ``r`` uses seed
     ``seed * 100003 + r`` as :func:`bootstrap_intervals` would.
+
+    Parameters
+    ----------
+    J : float or array_like
+        The true multiplier or ``(d, d)`` Jacobian (stable).
+    M : int
+        Strides per simulated dataset.
+    datasets : int
+        Number of simulated datasets (>= 1).
+    n_boot : int
+        Resamples per dataset, in [20, 1e6] (total work bounded).
+    method : {"yw", "ls", "burg", "ahn", "vaah"}, optional
+        Estimator of the ``basic`` interval (default ``"yw"``).
+    level : float, optional
+        Nominal coverage, in (0, 1) (default 0.90).
+    noise : {"normal", "uniform", "lognormal"}, optional
+        Noise distribution of the simulation.
+    known_mean : bool, optional
+        Estimate through the known fixed point.
+    kind : {"bias-corrected", "basic"}, optional
+        Interval construction.
+    seed : int, optional
+        Seed of the simulation and the resampling (default 0).
+
+    Returns
+    -------
+    float
+        The fraction of datasets covered, in [0, 1].
+
+    Raises
+    ------
+    InputError
+        If ``datasets``, ``level``, ``kind`` or ``n_boot`` is out of range
+        (named as that parameter).
 
     Examples
     --------

@@ -42,7 +42,25 @@ class Verdict:
 
 
 def pooled_z(values: Sequence[float], ses: Sequence[float]) -> float:
-    """``sum(values) / sqrt(sum(se^2))``: one z for independent estimates of the same sign."""
+    """``sum(values) / sqrt(sum(se^2))``: one z for independent estimates of the same sign.
+
+    Parameters
+    ----------
+    values : sequence of float
+        The estimates.
+    ses : sequence of float
+        Their standard errors (same length; not all zero).
+
+    Returns
+    -------
+    float
+        The pooled z-score.
+
+    Examples
+    --------
+    >>> round(pooled_z([0.3, 0.4], [0.1, 0.1]), 4)  # 0.7 / sqrt(0.02)
+    4.9497
+    """
     return float(np.sum(values) / math.sqrt(float(np.sum(np.square(ses)))))
 
 
@@ -55,17 +73,86 @@ class Design:
         self._index = {(r.table, r.fm, r.method, r.M): r for r in rows}
 
     def row(self, table: int, fm: float, method: str, M: int) -> TableRow:
-        """One cell."""
+        """One cell.
+
+        Parameters
+        ----------
+        table : int
+            Thesis table number (1-4).
+        fm : float
+            The multiplier as the thesis labels the cell.
+        method : str
+            Estimator key (``"yw"``, ``"burg"``, ...).
+        M : int
+            Strides.
+
+        Returns
+        -------
+        TableRow
+            The cell.
+
+        Raises
+        ------
+        KeyError
+            If the design has no such cell.
+        """
         return self._index[(table, fm, method, M)]
 
     def sample(self, table: int, lam: float | None, method: str, M: int, k: int = 0
                ) -> np.ndarray:
-        """Per-replication summaries of one cell (multiplier ``k`` in decreasing modulus)."""
+        """Per-replication summaries of one cell (multiplier ``k`` in decreasing modulus).
+
+        Parameters
+        ----------
+        table : int
+            Thesis table number (1-4).
+        lam : float or None
+            The multiplier label of the cell (None for the 2-D map).
+        method : str
+            Estimator key.
+        M : int
+            Strides.
+        k : int, optional
+            Multiplier index, decreasing modulus (default 0: the largest).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(replications,)``.
+
+        Raises
+        ------
+        KeyError
+            If the design has no such cell.
+        """
         return self.samples[(table, lam, method, M)][:, k]
 
     def paired_abs_bias(self, table: int, lam: float | None, k: int, a: str, b: str, M: int,
                         true: float) -> tuple[float, float]:
-        """``|bias_b| - |bias_a|`` and its paired standard error."""
+        """``|bias_b| - |bias_a|`` and its paired standard error.
+
+        Parameters
+        ----------
+        table : int
+            Thesis table number.
+        lam : float or None
+            The multiplier label of the cell.
+        k : int
+            Multiplier index, decreasing modulus.
+        a, b : str
+            The two estimators compared (paired on the same series).
+        M : int
+            Strides.
+        true : float
+            The true value of the summary.
+
+        Returns
+        -------
+        diff : float
+            ``|bias_b| - |bias_a|`` (negative: ``b`` is less biased).
+        se : float
+            Its standard error from the paired replications.
+        """
         ea, eb = self.sample(table, lam, a, M, k), self.sample(table, lam, b, M, k)
         ba, bb = ea.mean() - true, eb.mean() - true
         diff = abs(bb) - abs(ba)
@@ -79,7 +166,18 @@ def _fmt(x: float, nd: int = 4) -> str:
 
 
 def yw_biased(D: Design) -> Verdict:
-    """Figs 1-4: YW's bias, pooled over M, per multiplier (normal noise)."""
+    """Figs 1-4: YW's bias, pooled over M, per multiplier (normal noise).
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     parts, ok = [], True
     for lam in LAMBDAS_1D:
         rs = [D.row(1, lam, "yw", M) for M in M_GRID]
@@ -111,7 +209,18 @@ def _paired_counts(D: Design, tables: dict[str, int], lams: Sequence, k: int, a:
 
 
 def burg_better(D: Design) -> Verdict:
-    """Figs 5-7: Burg's |bias| against YW's, paired, every 1-D cell."""
+    """Figs 5-7: Burg's |bias| against YW's, paired, every 1-D cell.
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     better, worse, tie, (z, (noise, lam, M, diff)) = _paired_counts(
         D, TABLE_1D, LAMBDAS_1D, 0, "yw", "burg")
     detail = (f"|bias| of Burg (3.3) minus |bias| of YW (3.1), paired on the same series, 90 "
@@ -125,7 +234,18 @@ def burg_better(D: Design) -> Verdict:
 
 
 def ahn_reduces(D: Design) -> Verdict:
-    """Figs 9-11: how much of YW's bias (3.7) removes, per multiplier (normal noise)."""
+    """Figs 9-11: how much of YW's bias (3.7) removes, per multiplier (normal noise).
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     parts, ok = [], True
     for lam in LAMBDAS_1D:
         diffs, ses, yw, ahn = [], [], 0.0, 0.0
@@ -178,17 +298,50 @@ def _independent(D: Design, tables: dict[str, int], method: str, fms: Sequence[f
 
 
 def ahn_noise_free(D: Design) -> Verdict:
-    """Figs 9-11: Ahn's bias under the three noise distributions."""
+    """Figs 9-11: Ahn's bias under the three noise distributions.
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     return _independent(D, TABLE_1D, "ahn", LAMBDAS_1D, "Ahn (3.7), lambda = 0.2, 0.4, 0.8")
 
 
 def vaah_noise_free(D: Design) -> Verdict:
-    """Sec. 3.3: VAAH's bias under the three noise distributions, both multipliers."""
+    """Sec. 3.3: VAAH's bias under the three noise distributions, both multipliers.
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     return _independent(D, TABLE_2D, "vaah", (0.8631, 0.1939), "VAAH, map (3.15)")
 
 
 def vaah_reduces(D: Design) -> Verdict:
-    """Figs 12-13: VAAH against YW for each eigenvalue (normal noise)."""
+    """Figs 12-13: VAAH against YW for each eigenvalue (normal noise).
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     parts, ok = [], True
     for k, fm in ((1, 0.1939), (0, 0.8631)):
         diffs, ses, yw, va = [], [], 0.0, 0.0
@@ -210,7 +363,18 @@ def vaah_reduces(D: Design) -> Verdict:
 
 
 def variance_decreases(D: Design) -> Verdict:
-    """Figs 12-13: the spread of the estimates against M."""
+    """Figs 12-13: the spread of the estimates against M.
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     ups = 0
     worst = (0.0, "")
     for method in ("yw", "vaah"):
@@ -229,7 +393,18 @@ def variance_decreases(D: Design) -> Verdict:
 
 
 def yw_not_converged(D: Design) -> Verdict:
-    """Sec. 4.1: YW's bias at M = 90 (normal noise)."""
+    """Sec. 4.1: YW's bias at M = 90 (normal noise).
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     parts, z8 = [], 0.0
     for lam in LAMBDAS_1D:
         r = D.row(1, lam, "yw", 90)
@@ -243,7 +418,18 @@ def yw_not_converged(D: Design) -> Verdict:
 
 
 def ahn_sd_smaller(D: Design) -> Verdict:
-    """Sec. 4.1 (Figs 37-39, cited as 25-27): SD of Ahn against SD of YW."""
+    """Sec. 4.1 (Figs 37-39, cited as 25-27): SD of Ahn against SD of YW.
+
+    Parameters
+    ----------
+    D : Design
+        The simulated stated design (Tables 1-4, 1000 replications per cell).
+
+    Returns
+    -------
+    Verdict
+        ``agrees`` or ``differs``, with the numbers behind it.
+    """
     ratios = []
     for t in TABLE_1D.values():
         for lam in LAMBDAS_1D:

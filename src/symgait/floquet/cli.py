@@ -22,7 +22,27 @@ from symgait.floquet.montecarlo import NOISES
 
 
 def format_estimate(res: Any) -> str:
-    """The text output of ``floquet estimate`` for a :class:`FloquetEstimate`."""
+    """The text output of ``floquet estimate`` for a :class:`FloquetEstimate`.
+
+    Parameters
+    ----------
+    res : FloquetEstimate
+        The estimate (with or without bootstrap intervals).
+
+    Returns
+    -------
+    str
+        One line per multiplier (value, modulus, interval) and the largest
+        modulus.
+
+    Examples
+    --------
+    >>> import symgait.floquet as fq
+    >>> from symgait.floquet.montecarlo import simulate
+    >>> res = fq.estimate(simulate(0.6, 60, 1, seed=3)[0], "yw")
+    >>> print(format_estimate(res).splitlines()[0])
+    method yw, 60 strides, dimension 1
+    """
     lines = [f"method {res.method}, {res.n_strides} strides, dimension {res.dimension}"]
     ci = res.intervals
     for q, z in enumerate(res.multipliers):
@@ -40,7 +60,19 @@ def format_estimate(res: Any) -> str:
 
 
 def cmd_estimate(args: argparse.Namespace) -> int:
-    """``symgait floquet estimate``."""
+    """``symgait floquet estimate``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``path``, ``method``, ``known_mean``,
+        ``bootstrap``, ``correction``, ``interval``, ``seed``, ``json``).
+
+    Returns
+    -------
+    int
+        0 (user mistakes raise :class:`~symgait.errors.InputError`).
+    """
     from symgait.floquet.estimation import estimate_file
     from symgait.results import dumps
 
@@ -52,7 +84,36 @@ def cmd_estimate(args: argparse.Namespace) -> int:
 
 
 def parse_list(name: str, text: str, kind: type = float) -> list:
-    """A comma-separated list of numbers given for parameter ``name``."""
+    """A comma-separated list of numbers given for parameter ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter name reported in an error.
+    text : str
+        The comma-separated text (empty items are skipped).
+    kind : type, optional
+        Converter of each item (default ``float``).
+
+    Returns
+    -------
+    list
+        The converted items.
+
+    Raises
+    ------
+    InputError
+        If an item does not convert or the list is empty (argument ``name``).
+
+    Examples
+    --------
+    >>> parse_list("M", "10, 20,", int)
+    [10, 20]
+    >>> parse_list("M", "ten", int)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: M = 'ten' is not allowed: must be a comma-separated list of numbers
+    """
     try:
         vals = [kind(v) for v in text.split(",") if v.strip()]
     except ValueError:
@@ -63,7 +124,21 @@ def parse_list(name: str, text: str, kind: type = float) -> list:
 
 
 def cmd_study(args: argparse.Namespace) -> int:
-    """``symgait floquet study``: Monte Carlo bias/RMSE table (CSV) and figure (PNG)."""
+    """``symgait floquet study``: Monte Carlo bias/RMSE table (CSV) and figure (PNG).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``out``, ``multiplier`` or ``jacobian``,
+        ``M``, ``reps``, ``methods``, ``noise``, ``known_mean``, ``correction``,
+        ``target_rmse``, ``seed``).
+
+    Returns
+    -------
+    int
+        0; ``study.csv`` and ``study.png`` are in ``--out`` (written only when
+        both are complete).
+    """
     from symgait.floquet.figures import plot_study
     from symgait.floquet.planner import study
     from symgait.io import check_output_directory, output_directory, write_csv
@@ -90,7 +165,17 @@ def cmd_study(args: argparse.Namespace) -> int:
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait floquet ...``."""
+    """Register ``symgait floquet ...``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level parser's subcommands; ``floquet`` is added to them.
+
+    Returns
+    -------
+    None
+    """
     p = subparsers.add_parser("floquet", help="Floquet multipliers from noisy stride data")
     sub = p.add_subparsers(dest="floquet_command", metavar="COMMAND", required=True)
     e = sub.add_parser("estimate", help="estimate the multipliers of a stride CSV file")

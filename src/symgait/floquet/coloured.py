@@ -64,6 +64,33 @@ def augmented(J: float | Sequence, cov: float | Sequence | None, *, rho: float,
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """State space ``z_{k+1} = A z_k + w``, ``Cov w = W``, observation ``y = C z`` of the model.
 
+    Parameters
+    ----------
+    J : float or array_like
+        The map's multiplier or ``(d, d)`` Jacobian.
+    cov : float or array_like or None
+        Covariance of the map's innovations (None: identity; a scalar is used
+        on the diagonal).
+    rho : float
+        Correlation of the AR(1) noise.
+    kind : {"process", "measurement"}, optional
+        Noise model (module docstring).
+    ratio : float, optional
+        Measurement innovations' covariance as a multiple of ``cov``.
+
+    Returns
+    -------
+    A, W : numpy.ndarray
+        Shape ``(2d, 2d)``: transition and innovation covariance of the
+        augmented state ``z = (x, noise)``.
+    C : numpy.ndarray
+        Shape ``(d, 2d)``: the observed strides ``y = C z``.
+
+    Raises
+    ------
+    InputError
+        If ``kind`` is not one of :data:`KINDS`.
+
     Examples
     --------
     >>> A, W, C = augmented(0.5, 1.0, rho=0.3, kind="measurement", ratio=2.0)
@@ -217,6 +244,37 @@ def coloured_study(J: float | Sequence = 0.8, Ms: Sequence[int] = (10, 30, 100),
                    cov: float | Sequence | None = None, known_mean: bool = True,
                    seed: int = 2017) -> list[ColouredRow]:
     """Bias of each estimator under AR(1) noise of correlation ``rho``, beside the limit.
+
+    Parameters
+    ----------
+    J : float or array_like, optional
+        The true multiplier or ``(d, d)`` Jacobian (default 0.8).
+    Ms : sequence of int, optional
+        Strides per series.
+    rhos : sequence of float, optional
+        Noise correlations, each in (-1, 1).
+    reps : int, optional
+        Replications per cell (default 1000).
+    kind : {"process", "measurement"}, optional
+        Noise model.
+    ratio : float, optional
+        Measurement noise covariance as a multiple of ``cov``.
+    methods : sequence of str, optional
+        Estimators (keys of :data:`symgait.floquet.estimators.METHODS`).
+    noise : {"normal", "uniform", "lognormal"}, optional
+        Distribution of the innovations.
+    cov : float or array_like, optional
+        Innovation covariance (default identity).
+    known_mean : bool, optional
+        Estimate through the known fixed point (default True).
+    seed : int, optional
+        Base seed; each cell has its own stream (default 2017).
+
+    Returns
+    -------
+    list of ColouredRow
+        One row per rho, M, method and multiplier (decreasing modulus): the
+        true value, the probability limit, the mean bias and its standard error.
 
     Examples
     --------

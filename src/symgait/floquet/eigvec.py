@@ -52,6 +52,19 @@ STUDY_METHODS: tuple[tuple[str, str, str], ...] = (
 def eigen_sorted(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues ``(..., d)`` (decreasing modulus) and unit eigenvectors (columns).
 
+    Parameters
+    ----------
+    J : array_like, shape (..., d, d)
+        Jacobians (stacked).
+
+    Returns
+    -------
+    eigenvalues : numpy.ndarray
+        Complex, shape ``(..., d)``, by decreasing modulus (ties: real part,
+        then imaginary part, decreasing).
+    eigenvectors : numpy.ndarray
+        Complex, shape ``(..., d, d)``; column ``j`` belongs to eigenvalue ``j``.
+
     Examples
     --------
     >>> import numpy as np
@@ -69,6 +82,16 @@ def eigen_sorted(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def wrap_angle(a: np.ndarray) -> np.ndarray:
     """Angles (degrees) as directions: reduced modulo 180 into ``[-90, 90)``.
+
+    Parameters
+    ----------
+    a : array_like
+        Angles [deg].
+
+    Returns
+    -------
+    numpy.ndarray
+        Same shape, in ``[-90, 90)``.
 
     Examples
     --------
@@ -106,7 +129,24 @@ def direction_angles(J: np.ndarray) -> np.ndarray:
 
 
 def eigen_quantities(J: np.ndarray) -> np.ndarray:
-    """``(angle_1, angle_2, |lambda_1|, |lambda_2|)`` of 2 x 2 Jacobians, ``(..., 4)``."""
+    """``(angle_1, angle_2, |lambda_1|, |lambda_2|)`` of 2 x 2 Jacobians, ``(..., 4)``.
+
+    Parameters
+    ----------
+    J : array_like, shape (..., 2, 2)
+        Jacobians (stacked).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., 4)``: eigenvector angles [deg] then moduli, eigenvalues
+        by decreasing modulus (angles NaN for complex eigenvalues).
+
+    Examples
+    --------
+    >>> eigen_quantities(np.diag([0.2, -0.7])).tolist()
+    [-90.0, 0.0, 0.7, 0.2]
+    """
     w, _ = eigen_sorted(J)
     return np.concatenate([direction_angles(J), np.abs(w)], axis=-1)
 
@@ -116,6 +156,22 @@ def derivatives(f: Callable[[np.ndarray], np.ndarray], J: np.ndarray, h: float =
     """Gradient ``(n, k)`` and Hessian ``(n, n, k)`` of ``f`` (``(d, d) -> (k,)``) at ``J``.
 
     Central differences in the ``n = d*d`` row-major entries (error ``O(h^2)``).
+
+    Parameters
+    ----------
+    f : callable
+        Maps a ``(d, d)`` array to a ``(k,)`` array (or a scalar).
+    J : array_like, shape (d, d)
+        Where the derivatives are taken.
+    h : float, optional
+        Step of the central differences (default 1e-4).
+
+    Returns
+    -------
+    gradient : numpy.ndarray
+        Shape ``(n, k)``.
+    hessian : numpy.ndarray
+        Shape ``(n, n, k)``, symmetric in its first two axes.
 
     Examples
     --------
@@ -207,7 +263,31 @@ def delta_method_bias(f: Callable[[np.ndarray], np.ndarray], J: np.ndarray, cov:
 
 
 def eigen_first_order(J: np.ndarray, cov: np.ndarray, N: int, *, known_mean: bool) -> DeltaBias:
-    """First-order bias of ``(angle_1, angle_2, |lambda_1|, |lambda_2|)`` of a 2-D map."""
+    """First-order bias of ``(angle_1, angle_2, |lambda_1|, |lambda_2|)`` of a 2-D map.
+
+    Parameters
+    ----------
+    J : array_like, shape (2, 2)
+        The true Jacobian (stable, real distinct eigenvalues).
+    cov : float or array_like
+        Noise covariance.
+    N : int
+        Stride pairs (``M - 1``).
+    known_mean : bool
+        Through the known fixed point (else mean removed).
+
+    Returns
+    -------
+    DeltaBias
+        ``bias`` of shape ``(4,)`` for (angle_1 [deg], angle_2 [deg],
+        ``|lambda_1|``, ``|lambda_2|``), and its gradient.
+
+    Examples
+    --------
+    >>> b = eigen_first_order(np.diag([0.8, 0.3]), np.eye(2), 49, known_mean=True)
+    >>> b.bias.shape
+    (4,)
+    """
     return delta_method_bias(eigen_quantities, J, cov, N, known_mean=known_mean)
 
 
