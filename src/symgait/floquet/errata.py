@@ -52,7 +52,19 @@ def _sample_adj(rng: np.random.Generator) -> dict:
 
 
 def formula_errata(ds: DerivationSet) -> list[Erratum]:
-    """Compare every printed form with its derived counterpart."""
+    """Compare every printed form with its derived counterpart.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The floquet derivation.
+
+    Returns
+    -------
+    list of Erratum
+        One per printed formula that disagrees with its derived counterpart
+        (numerically at random samples, seeded).
+    """
     out = []
     for p in ds.printed:
         target = ds.expr(p.derived_name or p.id)
@@ -85,7 +97,21 @@ def _mc_bias(lamb: float, M: int, method: str, known_mean: bool, start: str, rep
 
 
 def simulation_errata(ds: DerivationSet, reps: int = 100_000) -> list[Erratum]:
-    """Errata whose counter-examples are simulated (seeded, 1e5 replications)."""
+    """Errata whose counter-examples are simulated (seeded, 1e5 replications).
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The floquet derivation.
+    reps : int, optional
+        Monte Carlo replications per counter-example (default 100000; the
+        simulated values and their standard errors are part of each erratum).
+
+    Returns
+    -------
+    list of Erratum
+        The errata of (S11), (S16)/(3.6) and the others settled by simulation.
+    """
     out: list[Erratum] = []
     lam, M, n = B.lam, B.M, B.n
     # (S11): bias of (S1) with means removed, zero start as the appendix assumes
@@ -278,6 +304,17 @@ def claim_errata() -> list[Erratum]:
 
 
 def all_errata(ds: DerivationSet) -> list[Erratum]:
-    """Every floquet erratum, formulas first."""
+    """Every floquet erratum, formulas first.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The floquet derivation.
+
+    Returns
+    -------
+    list of Erratum
+        Formula, simulation, table, numbering and claim errata, in that order.
+    """
     return (formula_errata(ds) + simulation_errata(ds) + table_errata() + numbering_errata()
             + claim_errata())

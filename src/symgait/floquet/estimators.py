@@ -60,7 +60,28 @@ CORRECTIONS = ("thesis", "first-order", "printed-3.14")
 
 
 def as_series(x: np.ndarray) -> np.ndarray:
-    """Stride data as a float array of shape ``(..., M, d)`` (1-D input gets ``d = 1``)."""
+    """Stride data as a float array of shape ``(..., M, d)`` (1-D input gets ``d = 1``).
+
+    Parameters
+    ----------
+    x : array_like
+        Shape ``(M,)`` (one state variable) or ``(..., M, d)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape ``(..., M, d)`` (a view when possible).
+
+    Raises
+    ------
+    InputError
+        If ``x`` is 0-dimensional (argument ``x``).
+
+    Examples
+    --------
+    >>> as_series([1.0, 2.0, 3.0]).shape
+    (3, 1)
+    """
     a = np.asarray(x, dtype=float)
     if a.ndim == 1:
         a = a[:, None]
@@ -70,7 +91,23 @@ def as_series(x: np.ndarray) -> np.ndarray:
 
 
 def stride_mean(X: np.ndarray) -> np.ndarray:
-    """Mean over the stride axis of ``(..., M, d)``, keeping it (einsum: faster than ``mean``)."""
+    """Mean over the stride axis of ``(..., M, d)``, keeping it (einsum: faster than ``mean``).
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (..., M, d)
+        Stride data.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., 1, d)``.
+
+    Examples
+    --------
+    >>> stride_mean(np.arange(6.0).reshape(3, 2)).tolist()
+    [[2.0, 3.0]]
+    """
     return np.einsum("...md->...d", X)[..., None, :] / X.shape[-2]
 
 
@@ -91,7 +128,28 @@ def _right_divide(C: np.ndarray, S: np.ndarray) -> np.ndarray:
 
 
 def moments(X: np.ndarray, known_mean: bool = False) -> tuple[np.ndarray, ...]:
-    """``C1, S_f, S_b, S_all`` of (centred) stride data ``X`` of shape ``(..., M, d)``."""
+    """``C1, S_f, S_b, S_all`` of (centred) stride data ``X`` of shape ``(..., M, d)``.
+
+    Parameters
+    ----------
+    X : array_like, shape (M,) or (..., M, d)
+        Stride data.
+    known_mean : bool, optional
+        The data are deviations from the fixed point (no mean removed).
+
+    Returns
+    -------
+    C1, S_f, S_b, S_all : numpy.ndarray
+        Shape ``(..., d, d)`` each: ``sum X_{i+1} X_i^T``, ``sum X_i X_i^T``
+        over the ``M - 1`` predictors, over the ``M - 1`` successors, and over
+        all ``M`` strides.
+
+    Examples
+    --------
+    >>> C1, Sf, Sb, Sall = moments([1.0, 0.5, 0.25], known_mean=True)
+    >>> float(C1[0, 0]), float(Sf[0, 0]), float(Sb[0, 0]), float(Sall[0, 0])
+    (0.625, 1.25, 0.3125, 1.3125)
+    """
     Z = _center(as_series(X), known_mean)
     C1 = _outer_sum(Z[..., 1:, :], Z[..., :-1, :])
     Sf = _outer_sum(Z[..., :-1, :], Z[..., :-1, :])
@@ -115,6 +173,16 @@ def yule_walker(x: np.ndarray, *, known_mean: bool = False, denominator: str = "
         ``"pairs"``: (3.1), sum of ``x_i^2`` over the ``M - 1`` predictors;
         ``"all"``: textbook Yule-Walker, sum over all ``M`` strides.
 
+    Returns
+    -------
+    numpy.ndarray
+        The Jacobian estimate, shape ``(..., d, d)``.
+
+    Raises
+    ------
+    InputError
+        If ``denominator`` is neither ``"pairs"`` nor ``"all"``.
+
     Examples
     --------
     >>> import numpy as np
@@ -133,6 +201,18 @@ def least_squares(x: np.ndarray, *, known_mean: bool = False) -> np.ndarray:
     With ``known_mean`` the regression goes through the origin and equals
     :func:`yule_walker` (3.1).
 
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data (one row per stride; leading axes are independent records).
+    known_mean : bool, optional
+        The data are deviations from the fixed point (no mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        The Jacobian estimate, shape ``(..., d, d)``.
+
     Examples
     --------
     >>> import numpy as np
@@ -150,6 +230,18 @@ def least_squares(x: np.ndarray, *, known_mean: bool = False) -> np.ndarray:
 
 def burg(x: np.ndarray, *, known_mean: bool = False) -> np.ndarray:
     """Burg estimate (3.3), matrix form ``C1 ((S_f + S_b)/2)^{-1}``.
+
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data (one row per stride; leading axes are independent records).
+    known_mean : bool, optional
+        The data are deviations from the fixed point (no mean removed).
+
+    Returns
+    -------
+    numpy.ndarray
+        The Jacobian estimate, shape ``(..., d, d)``.
 
     Examples
     --------
@@ -277,6 +369,16 @@ def _adjust(lam: np.ndarray, M: int, known_mean: bool, correction: str) -> np.nd
 def eigenvalues(J: np.ndarray) -> np.ndarray:
     """Eigenvalues of stacked Jacobians, sorted by decreasing modulus (ties: by real, imag part).
 
+    Parameters
+    ----------
+    J : array_like, shape (..., d, d)
+        Jacobians.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(..., d)``.
+
     Examples
     --------
     >>> import numpy as np
@@ -288,7 +390,24 @@ def eigenvalues(J: np.ndarray) -> np.ndarray:
 
 
 def sort_multipliers(w: np.ndarray) -> np.ndarray:
-    """Sort the last axis by decreasing modulus, then decreasing real part, then imag part."""
+    """Sort the last axis by decreasing modulus, then decreasing real part, then imag part.
+
+    Parameters
+    ----------
+    w : numpy.ndarray
+        Complex multipliers, shape ``(..., d)`` (compared rounded to 12
+        decimals, so near-ties sort stably).
+
+    Returns
+    -------
+    numpy.ndarray
+        The same values, sorted along the last axis.
+
+    Examples
+    --------
+    >>> sort_multipliers(np.array([0.2, -0.9, 0.9 + 0j]))
+    array([ 0.9+0.j, -0.9+0.j,  0.2+0.j])
+    """
     key = np.lexsort((-np.round(w.imag, 12), -np.round(w.real, 12), -np.round(np.abs(w), 12)),
                      axis=-1)
     return np.take_along_axis(w, key, axis=-1)
@@ -299,6 +418,18 @@ def match_to(reference: np.ndarray, other: np.ndarray) -> np.ndarray:
 
     Minimises the total distance over all permutations for ``d <= 6``
     (vectorised), else by an optimal assignment per row.
+
+    Parameters
+    ----------
+    reference : numpy.ndarray
+        Shape ``(..., d)``.
+    other : numpy.ndarray
+        Shape ``(..., d)``, to reorder.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``other`` permuted along the last axis.
 
     Examples
     --------
@@ -336,6 +467,32 @@ def vaah_multipliers(x: np.ndarray, *, known_mean: bool = False, correction: str
     ``J_Burg`` and adjusted by the (3.7) term evaluated there.  Because the
     adjustment is a real polynomial, complex-conjugate pairs stay conjugate;
     repeated eigenvalues need no eigenvectors here (see :func:`vaah`).
+
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data (one row per stride; leading axes are independent records).
+    known_mean : bool, optional
+        The data are deviations from the fixed point (no mean removed).
+    correction : {"thesis", "first-order", "printed-3.14"}, optional
+        The adjustment: (3.7) as the thesis uses it, the derived first-order
+        bias, or (3.14) as printed (the erratum).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(..., d)``, by decreasing modulus.
+
+    Raises
+    ------
+    InputError
+        If ``correction`` is not one of :data:`CORRECTIONS`.
+
+    Examples
+    --------
+    >>> x = np.random.default_rng(2).standard_normal((30, 2))
+    >>> vaah_multipliers(x).shape
+    (2,)
     """
     X = as_series(x)
     M = X.shape[-2]
@@ -365,6 +522,25 @@ def vaah(x: np.ndarray, *, known_mean: bool = False, correction: str = "thesis")
     cluster's spectral (Riesz) projector, ``J_BR = J_YW + sum_c t_c P_c``,
     which needs no eigenvectors and equals the eigenvector form whenever
     both exist.  In 1-D this is :func:`ahn_hogan`.
+
+    Parameters
+    ----------
+    x : array_like, shape (M,) or (..., M, d)
+        Stride data (one row per stride; leading axes are independent records).
+    known_mean : bool, optional
+        The data are deviations from the fixed point (no mean removed).
+    correction : {"thesis", "first-order", "printed-3.14"}, optional
+        The adjustment (see :func:`vaah_multipliers`).
+
+    Returns
+    -------
+    numpy.ndarray
+        The bias-reduced Jacobian, real, shape ``(..., d, d)``.
+
+    Raises
+    ------
+    InputError
+        If ``correction`` is not one of :data:`CORRECTIONS`.
 
     Examples
     --------
@@ -425,6 +601,23 @@ def cluster_adjust(J: np.ndarray, w: np.ndarray, t: np.ndarray, tol: float = 1e-
     block): eigenvalues ``w`` of ``J`` within ``1e3 tol`` of each other form a
     cluster, whose adjustments ``t`` are averaged and added with the
     cluster's spectral projector (a contour integral of the resolvent).
+
+    Parameters
+    ----------
+    J : numpy.ndarray, shape (d, d)
+        The Jacobian (``J_YW``).
+    w : numpy.ndarray, shape (d,)
+        Its eigenvalues (complex).
+    t : numpy.ndarray, shape (d,)
+        The adjustment of each eigenvalue (complex).
+    tol : float, optional
+        Clustering tolerance (eigenvalues within ``1e3 * tol`` times
+        ``max(1, max |w|)`` coincide; default 1e-6).
+
+    Returns
+    -------
+    numpy.ndarray
+        The adjusted Jacobian, real, shape ``(d, d)``.
 
     Examples
     --------
@@ -542,6 +735,23 @@ def minimum_strides(method: str, dimension: int) -> int:
     ``d + 1`` pairs make the ``d x d`` sums invertible after the mean (or
     the regression intercept) is removed; the same bound is used for every
     method so that results for one file are comparable.
+
+    Parameters
+    ----------
+    method : {"yw", "ls", "burg", "ahn", "vaah"}
+        The estimator.
+    dimension : int
+        Number of state variables ``d``.
+
+    Returns
+    -------
+    int
+        ``dimension + 2``.
+
+    Raises
+    ------
+    InputError
+        If ``method`` is not one of :data:`METHODS`.
 
     Examples
     --------

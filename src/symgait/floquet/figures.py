@@ -22,6 +22,18 @@ def plot_study(plan, path: Path) -> Path:
     """Mean +- one SD of the largest modulus against M, one line per method.
 
     ``plan`` is a :class:`~symgait.floquet.planner.StudyResult`.
+
+    Parameters
+    ----------
+    plan : StudyResult
+        The study (its ``rows``, ``noise`` and ``dimension``).
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
@@ -77,7 +89,24 @@ TABLE_OF_NOISE_2D = {"normal": 4, "uniform": 5, "lognormal": 6}
 
 
 def panel_rows(rows: list, method: str, noise: str, series: object) -> list:
-    """The Tables 1-6 rows behind one curve of a thesis figure, in increasing ``M``."""
+    """The Tables 1-6 rows behind one curve of a thesis figure, in increasing ``M``.
+
+    Parameters
+    ----------
+    rows : list of TableRow
+        Rows of Tables 1-6 (:mod:`symgait.floquet.reproduction`).
+    method : str
+        Estimator key.
+    noise : {"normal", "uniform", "lognormal"}
+        Noise distribution (selects the table).
+    series : float or {"first", "second"}
+        The 1-D multiplier, or which eigenvalue of the 2-D map (3.15).
+
+    Returns
+    -------
+    list of TableRow
+        The matching rows, by increasing ``M`` (empty if none).
+    """
     if series in ("first", "second"):
         t, fm = TABLE_OF_NOISE_2D[noise], (0.1939 if series == "first" else 0.8631)
     else:
@@ -88,7 +117,29 @@ def panel_rows(rows: list, method: str, noise: str, series: object) -> list:
 
 def plot_thesis_figure(number: int, rows: list, path: Path, body_number: int | None = None
                        ) -> Path:
-    """Our counterpart of the thesis's Figure ``number``: mean estimate +- 1 SD against M."""
+    """Our counterpart of the thesis's Figure ``number``: mean estimate +- 1 SD against M.
+
+    Parameters
+    ----------
+    number : int
+        The thesis figure (a key of :data:`THESIS_FIGURES`).
+    rows : list of TableRow
+        Rows of Tables 1-6.
+    path : pathlib.Path
+        PNG file to write.
+    body_number : int, optional
+        The number the thesis's body text uses for the figure, when it differs.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    KeyError
+        If ``number`` is not one of the reproduced figures.
+    """
     from symgait.floquet.printed import LIST_OF_FIGURES
 
     plt = pyplot()
@@ -116,7 +167,21 @@ def plot_thesis_figure(number: int, rows: list, path: Path, body_number: int | N
 
 
 def plot_coloured(rows: list, path: Path) -> Path:
-    """Bias against the noise correlation rho, one line per estimator and M, with the limit."""
+    """Bias against the noise correlation rho, one line per estimator and M, with the limit.
+
+    Parameters
+    ----------
+    rows : list of ColouredRow
+        The rows of :func:`symgait.floquet.coloured.coloured_study` (only
+        multiplier 0 is drawn).
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.0, 4.0))
     rows = [r for r in rows if r.k == 0]
@@ -138,7 +203,21 @@ def plot_coloured(rows: list, path: Path) -> Path:
 
 
 def plot_eigenvectors(rows: list, path: Path) -> Path:
-    """Direction bias of each eigenvector against M (estimators as lines, first order dashed)."""
+    """Direction bias of each eigenvector against M (estimators as lines, first order dashed).
+
+    Parameters
+    ----------
+    rows : list
+        Eigenvector-direction rows (``quantity``, ``method``, ``M``, ``bias``,
+        ``se``, ``first_order``, ``true``) of :mod:`symgait.floquet.eigvec`.
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
     plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(8.4, 3.4))
     for ax, q in zip(axes, ("angle_1", "angle_2"), strict=True):

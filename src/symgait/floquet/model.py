@@ -35,21 +35,55 @@ def derive() -> DerivationSet:
 
 
 def errata(ds: DerivationSet) -> list[Erratum]:
-    """Printed-versus-derived errata plus those settled by simulation."""
+    """Printed-versus-derived errata plus those settled by simulation.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The floquet derivation.
+
+    Returns
+    -------
+    list of Erratum
+        See :func:`symgait.floquet.errata.all_errata`.
+    """
     from symgait.floquet.errata import all_errata
 
     return all_errata(ds)
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Tables 1-6 and Figures 1-23, 37-39 beside the thesis's, claims, studies, as Markdown."""
+    """Tables 1-6 and Figures 1-23, 37-39 beside the thesis's, claims, studies, as Markdown.
+
+    Parameters
+    ----------
+    outdir : path-like
+        Folder the figures and tables are written into.
+    full : bool
+        The full design (more replications) instead of the quick one.
+
+    Returns
+    -------
+    str
+        The Markdown section; see :func:`symgait.floquet.report.report_section`.
+    """
     from symgait.floquet.report import report_section as _section
 
     return _section(Path(outdir), full)
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait floquet estimate|study``."""
+    """Register ``symgait floquet estimate|study``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level parser's subcommands; ``floquet`` is added to them.
+
+    Returns
+    -------
+    None
+    """
     from symgait.floquet.cli import add_cli as _add
 
     _add(subparsers)
