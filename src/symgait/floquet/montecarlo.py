@@ -41,7 +41,32 @@ STARTS = ("zero", "stationary")
 
 
 def as_jacobian(J: float | Sequence) -> np.ndarray:
-    """A scalar multiplier or a square matrix as a ``(d, d)`` float array."""
+    """A scalar multiplier or a square matrix as a ``(d, d)`` float array.
+
+    Parameters
+    ----------
+    J : float or array_like
+        A multiplier or a ``(d, d)`` matrix.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape ``(d, d)`` (``(1, 1)`` for a scalar).
+
+    Raises
+    ------
+    InputError
+        If ``J`` is not square or not finite (argument ``jacobian``).
+
+    Examples
+    --------
+    >>> as_jacobian(0.5).tolist()
+    [[0.5]]
+    >>> as_jacobian([1.0, 2.0])
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: jacobian = [1.0, 2.0] is not allowed: must be a number or a square matrix
+    """
     a = np.atleast_2d(np.asarray(J, dtype=float))
     if a.ndim != 2 or a.shape[0] != a.shape[1]:
         raise InputError("jacobian", J, "must be a number or a square matrix")
@@ -52,6 +77,25 @@ def as_jacobian(J: float | Sequence) -> np.ndarray:
 
 def standard_noise(kind: str, shape: tuple[int, ...], rng: np.random.Generator) -> np.ndarray:
     """Independent zero-mean, unit-variance draws of the given kind.
+
+    Parameters
+    ----------
+    kind : {"normal", "uniform", "lognormal"}
+        Distribution (uniform on +-sqrt(3); a centred, scaled exp of a normal).
+    shape : tuple of int
+        Shape of the draws.
+    rng : numpy.random.Generator
+        Source of the random numbers.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64 draws of shape ``shape``.
+
+    Raises
+    ------
+    InputError
+        If ``kind`` is not one of :data:`NOISES` (argument ``noise``).
 
     Examples
     --------
@@ -143,12 +187,47 @@ def times_transpose(X: np.ndarray, A: np.ndarray) -> np.ndarray:
 
     By ``einsum``: a BLAS product of a tall, two-column matrix is up to 50x
     slower when its threads compete for busy cores.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (..., d)
+        Stacked rows.
+    A : numpy.ndarray, shape (d, d)
+        The matrix.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., d)``.
+
+    Examples
+    --------
+    >>> times_transpose(np.ones((3, 2)), np.array([[1.0, 2.0], [0.0, 1.0]])).tolist()
+    [[3.0, 1.0], [3.0, 1.0], [3.0, 1.0]]
     """
     return np.einsum("...j,ij->...i", X, A)
 
 
 def scale_noise(Z: np.ndarray, L: np.ndarray) -> np.ndarray:
-    """``Z @ L.T`` for standardised draws ``Z`` (in place and elementwise for diagonal ``L``)."""
+    """``Z @ L.T`` for standardised draws ``Z`` (in place and elementwise for diagonal ``L``).
+
+    Parameters
+    ----------
+    Z : numpy.ndarray, shape (..., d)
+        Standardised draws (modified in place when ``L`` is diagonal).
+    L : numpy.ndarray, shape (d, d)
+        A square root of the covariance (e.g. its Cholesky factor).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., d)`` (``Z`` itself for diagonal ``L``).
+
+    Examples
+    --------
+    >>> scale_noise(np.ones((2, 2)), np.diag([2.0, 3.0])).tolist()
+    [[2.0, 3.0], [2.0, 3.0]]
+    """
     if np.count_nonzero(L - np.diag(np.diag(L))) == 0:
         Z *= np.diag(L)
         return Z
@@ -156,7 +235,25 @@ def scale_noise(Z: np.ndarray, L: np.ndarray) -> np.ndarray:
 
 
 def recursion(J: np.ndarray, Z: np.ndarray) -> np.ndarray:
-    """``X_1 = Z_1``, ``X_{k+1} = J X_k + Z_{k+1}`` along axis 1 of ``(reps, T, d)``."""
+    """``X_1 = Z_1``, ``X_{k+1} = J X_k + Z_{k+1}`` along axis 1 of ``(reps, T, d)``.
+
+    Parameters
+    ----------
+    J : numpy.ndarray, shape (d, d)
+        The Jacobian.
+    Z : numpy.ndarray, shape (reps, T, d)
+        The noise of every step (``Z_1`` is the start).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(reps, T, d)``.
+
+    Examples
+    --------
+    >>> recursion(np.array([[0.5]]), np.array([[[1.0], [0.0], [0.0]]]))[0, :, 0].tolist()
+    [1.0, 0.5, 0.25]
+    """
     if J.shape[0] == 1:
         from scipy.signal import lfilter
 
@@ -179,6 +276,22 @@ def chunked_mean(stat, reps: int, chunk: int = 20_000, seed: int = 0) -> tuple[n
     """Mean and standard error of ``stat(rng, n)`` (returns ``(n, ...)``) over ``reps`` draws.
 
     Draws are made in chunks so that 1e5-1e6 replications of long series fit in memory.
+
+    Parameters
+    ----------
+    stat : callable
+        ``stat(rng, n)`` returns ``n`` replications, shape ``(n, ...)``.
+    reps : int
+        Total replications (>= 1).
+    chunk : int, optional
+        Replications per call (default 20000).
+    seed : int, optional
+        Seed; chunk ``p`` uses ``default_rng([seed, p])`` (default 0).
+
+    Returns
+    -------
+    mean, se : numpy.ndarray
+        Shape ``(...)``: the mean and its standard error.
 
     Examples
     --------
@@ -203,14 +316,56 @@ def chunked_mean(stat, reps: int, chunk: int = 20_000, seed: int = 0) -> tuple[n
 
 
 def true_multipliers(J: float | Sequence) -> np.ndarray:
-    """Eigenvalues of ``J`` sorted by decreasing modulus."""
+    """Eigenvalues of ``J`` sorted by decreasing modulus.
+
+    Parameters
+    ----------
+    J : float or array_like
+        A multiplier or a ``(d, d)`` Jacobian.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(d,)``.
+
+    Raises
+    ------
+    InputError
+        If ``J`` is not a finite square matrix (argument ``jacobian``).
+
+    Examples
+    --------
+    >>> true_multipliers([[0.2, 0.0], [0.0, -0.7]])
+    array([-0.7+0.j,  0.2+0.j])
+    """
     from symgait.floquet.estimators import eigenvalues
 
     return eigenvalues(as_jacobian(J))
 
 
 def summary_estimates(W: np.ndarray, d: int) -> np.ndarray:
-    """What the tables average: the real multiplier in 1-D, the moduli (decreasing) for d > 1."""
+    """What the tables average: the real multiplier in 1-D, the moduli (decreasing) for d > 1.
+
+    Parameters
+    ----------
+    W : numpy.ndarray, shape (..., d)
+        Complex multipliers, by decreasing modulus.
+    d : int
+        Dimension of the map.
+
+    Returns
+    -------
+    numpy.ndarray
+        float, shape ``(..., d)``: the real part of the multiplier (``d = 1``)
+        or the moduli.
+
+    Examples
+    --------
+    >>> summary_estimates(np.array([[0.5 + 0j]]), 1).tolist()
+    [[0.5]]
+    >>> summary_estimates(np.array([[-0.6 + 0.8j, -0.6 - 0.8j]]), 2).tolist()
+    [[1.0, 1.0]]
+    """
     return W[..., 0].real[..., None] if d == 1 else np.abs(W)
 
 
@@ -243,7 +398,25 @@ class Cell:
 
 
 def cell_seed(seed: int, *keys: int) -> list[int]:
-    """Entropy for one cell, independent of the order cells are computed in."""
+    """Entropy for one cell, independent of the order cells are computed in.
+
+    Parameters
+    ----------
+    seed : int
+        The study's seed.
+    *keys : int
+        What identifies the cell (table, noise, M, ...).
+
+    Returns
+    -------
+    list of int
+        Entropy for :func:`numpy.random.default_rng`.
+
+    Examples
+    --------
+    >>> cell_seed(2017, 4, 0, 50)
+    [2017, 4, 0, 50]
+    """
     return [int(seed), *[int(k) for k in keys]]
 
 
@@ -259,6 +432,46 @@ def bias_study(J: float | Sequence, Ms: Iterable[int], reps: int, methods: Seque
     the random streams of different studies with the same ``seed``.  With
     ``samples`` (a dict), the per-replication summaries ``(reps, d)`` are kept
     in it under ``(method, M)`` (for paired comparisons of methods).
+
+    Parameters
+    ----------
+    J : float or array_like
+        The true multiplier or ``(d, d)`` Jacobian.
+    Ms : iterable of int
+        Strides per series, each >= 2.
+    reps : int
+        Replications per ``M``.
+    methods : sequence of str
+        Estimators (keys of :data:`symgait.floquet.estimators.METHODS`).
+    noise : {"normal", "uniform", "lognormal"}, optional
+        Noise distribution.
+    cov : float or array_like, optional
+        Noise covariance (default identity).
+    known_mean : bool, optional
+        Estimate through the known fixed point (default True).
+    start : {"zero", "stationary"}, optional
+        Start of each series (default ``"zero"``, the thesis's).
+    correction : {"thesis", "first-order", "printed-3.14"}, optional
+        Adjustment of ``ahn``/``vaah``.
+    seed : int, optional
+        Seed (default 0).
+    key : int, optional
+        Separates studies sharing a seed (default 0).
+    progress : bool, optional
+        tqdm progress bar on stderr.
+    samples : dict, optional
+        Receives the per-replication summaries.
+
+    Returns
+    -------
+    list of Cell
+        One per ``M``, method and multiplier (decreasing modulus).
+
+    Raises
+    ------
+    InputError
+        For an invalid ``J``, ``M``, ``noise``, ``start``, method or correction
+        (named as the parameter).
 
     Examples
     --------

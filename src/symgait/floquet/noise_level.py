@@ -55,6 +55,23 @@ def scale_invariance(levels: Sequence[float] = (0.01, 2.0, 4.0, 100.0), M: int =
                      reps: int = 200, seed: int = 5) -> float:
     """Largest change of any estimate when only the noise variance changes (same draws).
 
+    Parameters
+    ----------
+    levels : sequence of float, optional
+        Noise variances compared (the draws are the same, scaled).
+    M : int, optional
+        Strides per series (default 20).
+    reps : int, optional
+        Series per system (default 200).
+    seed : int, optional
+        Seed (default 5).
+
+    Returns
+    -------
+    float
+        The largest absolute change of any multiplier estimate over the systems
+        of :data:`SYSTEMS` (0 up to rounding: the estimators are scale invariant).
+
     Examples
     --------
     >>> scale_invariance(reps=20) < 1e-10
@@ -104,6 +121,31 @@ def level_study(levels: tuple[float, float] = NOISE_VARIANCES_4_2,
 
     Known fixed point, zero start, ``reps`` replications per cell, independent
     random streams per level.
+
+    Parameters
+    ----------
+    levels : tuple of float, optional
+        The two noise variances of section 4.2.
+    Ms : sequence of int, optional
+        Strides per series (default 10, 20, ..., 100).
+    reps : int, optional
+        Replications per cell (default 1000).
+    noise : {"normal", "uniform", "lognormal"}, optional
+        Noise distribution.
+    seed : int, optional
+        Seed (default 2017).
+
+    Returns
+    -------
+    list of LevelRow
+        One per system, ``M``, method and multiplier: the bias and its
+        standard error at each level.
+
+    Examples
+    --------
+    >>> rows = level_study(Ms=(20,), reps=50)
+    >>> sorted({r.M for r in rows})
+    [20]
     """
     out: list[LevelRow] = []
     for s, (label, J, methods) in enumerate(SYSTEMS):
@@ -153,6 +195,23 @@ SHAPES: tuple[tuple[tuple[float, float], tuple[float, float]], ...] = (
 def shape_study(Ms: Sequence[int] = (50, 100, 200), reps: int = 2000, *,
                 shapes: Sequence = SHAPES, seed: int = 2017) -> list[ShapeRow]:
     """Bias of ``|lambda_k|`` of (3.15) (YW, known mean, stationary start) for noise shapes ``G``.
+
+    Parameters
+    ----------
+    Ms : sequence of int, optional
+        Strides per series (default 50, 100, 200).
+    reps : int, optional
+        Replications per cell (default 2000).
+    shapes : sequence of 2 x 2 nested tuples, optional
+        Noise covariances ``G`` (default :data:`SHAPES`).
+    seed : int, optional
+        Seed (default 2017).
+
+    Returns
+    -------
+    list of ShapeRow
+        One per shape, ``M`` and multiplier (k = 0, 1): the simulated bias with
+        its standard error beside the first-order one.
 
     Examples
     --------

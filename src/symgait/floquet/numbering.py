@@ -33,7 +33,24 @@ XREF_SUBJECT_FIGURES: dict[int, tuple[int, ...]] = {1: (9, 10, 11), 2: (12, 13),
 
 
 def normalise(caption: str) -> str:
-    """Caption text compared without apostrophe style, dash spacing or case."""
+    """Caption text compared without apostrophe style, dash spacing or case.
+
+    Parameters
+    ----------
+    caption : str
+        A figure caption.
+
+    Returns
+    -------
+    str
+        Lower case, typographic apostrophes and dashes made plain, runs of
+        spaces and hyphens as one space.
+
+    Examples
+    --------
+    >>> normalise("Burg’s  method – normal noise")
+    "burg's method normal noise"
+    """
     c = caption.replace("’", "'").replace("–", "-").lower()
     return re.sub(r"[\s\-]+", " ", c).strip()
 
@@ -51,7 +68,18 @@ def match_body() -> dict[int, int]:
 
 
 def body_number(list_number: int) -> int | None:
-    """The number the body caption of list-of-figures ``list_number`` carries (None: no match)."""
+    """The number the body caption of list-of-figures ``list_number`` carries (None: no match).
+
+    Parameters
+    ----------
+    list_number : int
+        A figure number of the thesis's list of figures.
+
+    Returns
+    -------
+    int or None
+        The body caption's number, or None when no body caption matches.
+    """
     return match_body().get(list_number)
 
 

@@ -66,6 +66,18 @@ def control_variate_1d(X: np.ndarray, lamb: float) -> np.ndarray:
     subtracting it leaves the mean unchanged and removes most of the Monte
     Carlo variance.
 
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (reps, M, 1)
+        Series started stationary (deviations from the fixed point).
+    lamb : float
+        The true multiplier, ``|lamb| < 1``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(reps,)``.
+
     Examples
     --------
     >>> control_variate_1d(np.array([[[1.0], [0.5], [0.25]]]), 0.5).tolist()
@@ -81,6 +93,20 @@ def control_variate(X: np.ndarray, J: np.ndarray, G: np.ndarray) -> np.ndarray:
 
     The d-dimensional analogue of :func:`control_variate_1d`: the leading term
     of ``J_hat - J``.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (reps, M, d)
+        Series (deviations from the fixed point).
+    J : numpy.ndarray, shape (d, d)
+        The true Jacobian (stable).
+    G : numpy.ndarray, shape (d, d)
+        The noise covariance.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(reps, d, d)``.
 
     Examples
     --------

@@ -179,7 +179,20 @@ def _sensitivity() -> list[str]:
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Markdown for the report; figures are written into ``outdir``."""
+    """Markdown for the report; figures are written into ``outdir``.
+
+    Parameters
+    ----------
+    outdir : path-like
+        Existing folder the figures are written into.
+    full : bool
+        Larger studies and the design-sensitivity table (the full report).
+
+    Returns
+    -------
+    str
+        The Markdown section.
+    """
     from symgait.floquet.reproduction import stated_design
 
     outdir = Path(outdir)

@@ -104,6 +104,37 @@ def reproduce_tables(reps: int = REPLICATIONS, Ms: tuple[int, ...] = M_GRID, *,
     ``start`` and ``vaah_correction`` (of the 2-D VAAH rows) select variants.
     ``samples`` (a dict) receives the per-replication summaries under
     ``(table, lambda or None, method, M)``.
+
+    Parameters
+    ----------
+    reps : int, optional
+        Replications per cell (default :data:`REPLICATIONS`, 1000).
+    Ms : tuple of int, optional
+        Strides (default :data:`M_GRID`, 10 to 100).
+    seed : int, optional
+        Seed (default :data:`SEED`).
+    known_mean : bool, optional
+        Estimate through the known fixed point (default True).
+    start : {"zero", "stationary"}, optional
+        Start of each series (default ``"zero"``).
+    vaah_correction : {"thesis", "first-order", "printed-3.14"}, optional
+        Adjustment of the 2-D VAAH rows.
+    progress : bool, optional
+        tqdm progress bar on stderr.
+    samples : dict, optional
+        Receives the per-replication summaries.
+
+    Returns
+    -------
+    list of TableRow
+        Every cell of Tables 1-6, with the thesis's printed value where it
+        has one.
+
+    Examples
+    --------
+    >>> rows = reproduce_tables(reps=20, Ms=(10,))
+    >>> sorted({r.table for r in rows})
+    [1, 2, 3, 4, 5, 6]
     """
     from tqdm.auto import tqdm
 
@@ -159,6 +190,26 @@ def verdict_counts(rows: list[TableRow], se_factor: float = 1.0) -> dict[str, di
 
     ``se_factor`` scales the standard error of the rule (``sqrt(2)``: the
     difference of two 1000-replication means).
+
+    Parameters
+    ----------
+    rows : list of TableRow
+        Cells (those without a printed value are skipped).
+    se_factor : float, optional
+        Multiplies the standard error of the 3-SE rule (default 1).
+
+    Returns
+    -------
+    dict of str to dict of str to int
+        Cells whose printed value lies within 3 SE of ours (``agree``) or not
+        (``differ``), for the conventional (yw, ls, burg) and bias-reduced
+        (ahn, vaah) estimators.
+
+    Examples
+    --------
+    >>> counts = verdict_counts(reproduce_tables(reps=20, Ms=(10,)))
+    >>> sorted(counts), sorted(counts["conventional"])
+    (['bias-reduced', 'conventional'], ['agree', 'differ'])
     """
     out: dict[str, dict[str, int]] = {"conventional": {"agree": 0, "differ": 0},
                                       "bias-reduced": {"agree": 0, "differ": 0}}
@@ -184,6 +235,21 @@ DESIGN_VARIANTS: tuple[tuple[str, dict, float], ...] = (
 def design_sensitivity(reps: int = REPLICATIONS, Ms: tuple[int, ...] = M_GRID,
                        progress: bool = False) -> list[dict]:
     """Verdict counts under each reading of :data:`DESIGN_VARIANTS` (same seed).
+
+    Parameters
+    ----------
+    reps : int, optional
+        Replications per cell (default 1000).
+    Ms : tuple of int, optional
+        Strides (default :data:`M_GRID`).
+    progress : bool, optional
+        tqdm progress bar on stderr.
+
+    Returns
+    -------
+    list of dict
+        Per variant: ``variant`` (its name) and ``counts`` (as from
+        :func:`verdict_counts`).
 
     Examples
     --------

@@ -27,7 +27,25 @@ import numpy as np
 
 
 def stationary_covariance(J: np.ndarray, G: np.ndarray) -> np.ndarray:
-    """``Gamma_0`` solving ``J Gamma_0 J^T - Gamma_0 + G = 0`` (python-control's ``dlyap``)."""
+    """``Gamma_0`` solving ``J Gamma_0 J^T - Gamma_0 + G = 0`` (python-control's ``dlyap``).
+
+    Parameters
+    ----------
+    J : array_like, shape (d, d)
+        The Jacobian (stable: spectral radius < 1).
+    G : array_like, shape (d, d)
+        The noise covariance.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(d, d)``, symmetric.
+
+    Examples
+    --------
+    >>> round(float(stationary_covariance([[0.5]], [[1.0]])[0, 0]), 12)  # 1 / (1 - 0.25)
+    1.333333333333
+    """
     import control
 
     return np.asarray(control.dlyap(np.asarray(J, float), np.asarray(G, float)))
@@ -38,6 +56,24 @@ def stationary_covariance_batch(J: np.ndarray, G: np.ndarray) -> np.ndarray:
 
     Above ``d = 6`` the Kronecker system (``d^2 x d^2``) costs ``O(d^6)``: SciPy's
     Bartels-Stewart solver per matrix is then used instead (same equation).
+
+    Parameters
+    ----------
+    J : array_like, shape (..., d, d)
+        Stacked Jacobians (each stable).
+    G : array_like, shape (d, d) or (..., d, d)
+        Noise covariance(s), broadcast against ``J``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., d, d)``.
+
+    Examples
+    --------
+    >>> J = np.array([[[0.5]], [[0.0]]])
+    >>> stationary_covariance_batch(J, np.eye(1))[:, 0, 0].round(6).tolist()
+    [1.333333, 1.0]
     """
     J = np.asarray(J, float)
     G = np.broadcast_to(np.asarray(G, float), J.shape)
@@ -101,13 +137,50 @@ def first_order_bias(J: np.ndarray, G: np.ndarray, N: int | np.ndarray, *, known
 
 
 def residual_covariance(X: np.ndarray, J: np.ndarray) -> np.ndarray:
-    """Residual covariance ``sum e e^T / N`` of stride data ``(..., M, d)`` under ``J``."""
+    """Residual covariance ``sum e e^T / N`` of stride data ``(..., M, d)`` under ``J``.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (..., M, d)
+        Stride data (deviations from the fixed point).
+    J : numpy.ndarray, shape (..., d, d)
+        The Jacobian.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., d, d)``, over the ``M - 1`` residuals.
+
+    Examples
+    --------
+    >>> X = np.array([[1.0], [0.5], [0.25]])
+    >>> residual_covariance(X, np.array([[0.5]])).tolist()
+    [[0.0]]
+    """
     E = X[..., 1:, :] - np.einsum("...nj,...ij->...ni", X[..., :-1, :], J)
     return np.einsum("...ni,...nj->...ij", E, E) / E.shape[-2]
 
 
 def shrink_to_stable(J: np.ndarray, rho_max: float = 0.99) -> np.ndarray:
-    """Scale each stacked ``J`` whose spectral radius exceeds ``rho_max`` down to it."""
+    """Scale each stacked ``J`` whose spectral radius exceeds ``rho_max`` down to it.
+
+    Parameters
+    ----------
+    J : numpy.ndarray, shape (..., d, d)
+        Stacked Jacobians.
+    rho_max : float, optional
+        Largest spectral radius kept (default 0.99).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(..., d, d)``; matrices within ``rho_max`` are unchanged.
+
+    Examples
+    --------
+    >>> shrink_to_stable(np.array([[2.0]])).tolist()
+    [[0.99]]
+    """
     rho = np.max(np.abs(np.linalg.eigvals(J)), axis=-1)
     f = np.where(rho > rho_max, rho_max / np.maximum(rho, 1e-300), 1.0)
     return J * f[..., None, None]
