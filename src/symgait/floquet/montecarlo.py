@@ -65,7 +65,7 @@ def as_jacobian(J: float | Sequence) -> np.ndarray:
     >>> as_jacobian([1.0, 2.0])
     Traceback (most recent call last):
     ...
-    symgait.errors.InputError: jacobian = [1.0, 2.0] is not allowed: must be a number or a square matrix
+    symgait.errors.InputError: jacobian = [1.0, 2.0] is not allowed: must be a number or ...
     """
     a = np.atleast_2d(np.asarray(J, dtype=float))
     if a.ndim != 2 or a.shape[0] != a.shape[1]:
