@@ -73,8 +73,7 @@ def function_c(f: ca.Function, description: str = "") -> dict[str, str]:
     """C source and header of any ``casadi.Function`` (e.g. an MX stride map).
 
     Same output as :func:`generate_c` (batch loop, size macros, ``-Wextra``
-    clean), for functions not built from a :class:`FunctionSpec`; the files
-    are named after ``f.name()``.
+    clean), for functions not built from a :class:`FunctionSpec`.
 
     Parameters
     ----------

@@ -453,14 +453,12 @@ def bias_study(J: float | Sequence, Ms: Iterable[int], reps: int, methods: Seque
         Start of each series (default ``"zero"``, the thesis's).
     correction : {"thesis", "first-order", "printed-3.14"}, optional
         Adjustment of ``ahn``/``vaah``.
-    seed : int, optional
-        Seed (default 0).
-    key : int, optional
-        Separates studies sharing a seed (default 0).
+    seed, key : int, optional
+        Seed, and the key separating studies sharing a seed (default 0, 0).
     progress : bool, optional
         tqdm progress bar on stderr.
     samples : dict, optional
-        Receives the per-replication summaries.
+        Receives the per-replication summaries (see above).
 
     Returns
     -------
@@ -470,8 +468,7 @@ def bias_study(J: float | Sequence, Ms: Iterable[int], reps: int, methods: Seque
     Raises
     ------
     InputError
-        For an invalid ``J``, ``M``, ``noise``, ``start``, method or correction
-        (named as the parameter).
+        For an invalid ``J``, ``M``, ``noise``, ``start``, method or correction.
 
     Examples
     --------
