@@ -85,6 +85,12 @@ def expectation(expr: sp.Expr, deltas: Sequence[sp.Symbol]) -> sp.Expr:
     ------
     ValueError
         If a noise appears to a power above 4.
+
+    Examples
+    --------
+    >>> d1, d2 = noise_symbols(2)
+    >>> expectation(d1 ** 2 * d2 ** 2 + d1 ** 3, [d1, d2])
+    mu_3 + sigma**4
     """
     moments = {0: sp.Integer(1), 1: sp.Integer(0), 2: sigma ** 2, 3: mu3, 4: mu4}
     poly = sp.Poly(sp.expand(expr), *deltas)

@@ -259,6 +259,15 @@ def interval_batch(X: np.ndarray, method: str, n_boot: int, seeds: list, *, leve
     -------
     lo, hi : numpy.ndarray
         Shape ``(B, d + 1)`` each.
+
+    Examples
+    --------
+    >>> from symgait.floquet.montecarlo import simulate
+    >>> X = simulate(0.6, 40, 3, seed=1)
+    >>> lo, hi = interval_batch(X, "yw", 50, [1, 2, 3], level=0.9, known_mean=False,
+    ...                         correction="thesis", kind="basic")
+    >>> lo.shape, bool(np.all(lo <= hi))
+    ((3, 2), True)
     """
     rngs = [np.random.default_rng(s) for s in seeds]
     B, M, d = X.shape

@@ -95,6 +95,15 @@ class Design:
         ------
         KeyError
             If the design has no such cell.
+
+        Examples
+        --------
+        >>> from symgait.floquet.reproduction import reproduce_tables
+        >>> samples = {}
+        >>> D = Design(reproduce_tables(reps=20, Ms=(10,), samples=samples), samples)
+        >>> r = D.row(1, 0.2, "yw", 10)
+        >>> r.true, r.method, r.M
+        (0.2, 'yw', 10)
         """
         return self._index[(table, fm, method, M)]
 
@@ -124,6 +133,14 @@ class Design:
         ------
         KeyError
             If the design has no such cell.
+
+        Examples
+        --------
+        >>> from symgait.floquet.reproduction import reproduce_tables
+        >>> samples = {}
+        >>> D = Design(reproduce_tables(reps=20, Ms=(10,), samples=samples), samples)
+        >>> D.sample(1, 0.2, "yw", 10).shape
+        (20,)
         """
         return self.samples[(table, lam, method, M)][:, k]
 
@@ -152,6 +169,15 @@ class Design:
             ``|bias_b| - |bias_a|`` (negative: ``b`` is less biased).
         se : float
             Its standard error from the paired replications.
+
+        Examples
+        --------
+        >>> from symgait.floquet.reproduction import reproduce_tables
+        >>> samples = {}
+        >>> D = Design(reproduce_tables(reps=20, Ms=(10,), samples=samples), samples)
+        >>> diff, se = D.paired_abs_bias(1, 0.2, 0, "yw", "ahn", 10, 0.2)
+        >>> se > 0
+        True
         """
         ea, eb = self.sample(table, lam, a, M, k), self.sample(table, lam, b, M, k)
         ba, bb = ea.mean() - true, eb.mean() - true

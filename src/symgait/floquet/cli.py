@@ -72,6 +72,20 @@ def cmd_estimate(args: argparse.Namespace) -> int:
     -------
     int
         0 (user mistakes raise :class:`~symgait.errors.InputError`).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> import numpy as np
+    >>> from symgait.cli import build_parser
+    >>> from symgait.floquet.montecarlo import simulate
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "strides.csv"
+    >>> np.savetxt(path, simulate(0.6, 60, 1, seed=3)[0], delimiter=",")
+    >>> args = build_parser().parse_args(["floquet", "estimate", str(path), "--method", "yw"])
+    >>> cmd_estimate(args)
+    method yw, 60 strides, dimension 1
+    ...
+    0
     """
     from symgait.floquet.estimation import estimate_file
     from symgait.results import dumps
@@ -175,6 +189,14 @@ def add_cli(subparsers: Any) -> None:
     Returns
     -------
     None
+
+    Examples
+    --------
+    >>> import argparse
+    >>> sub = argparse.ArgumentParser(prog="symgait").add_subparsers()
+    >>> add_cli(sub)
+    >>> sub.choices["floquet"].parse_args(["estimate", "x.csv"]).method
+    'vaah'
     """
     p = subparsers.add_parser("floquet", help="Floquet multipliers from noisy stride data")
     sub = p.add_subparsers(dest="floquet_command", metavar="COMMAND", required=True)

@@ -106,6 +106,13 @@ def panel_rows(rows: list, method: str, noise: str, series: object) -> list:
     -------
     list of TableRow
         The matching rows, by increasing ``M`` (empty if none).
+
+    Examples
+    --------
+    >>> from symgait.floquet.reproduction import reproduce_tables
+    >>> rows = reproduce_tables(reps=20, Ms=(10, 20))
+    >>> [(r.table, r.M) for r in panel_rows(rows, "yw", "uniform", 0.4)]
+    [(2, 10), (2, 20)]
     """
     if series in ("first", "second"):
         t, fm = TABLE_OF_NOISE_2D[noise], (0.1939 if series == "first" else 0.8631)

@@ -79,6 +79,11 @@ def body_number(list_number: int) -> int | None:
     -------
     int or None
         The body caption's number, or None when no body caption matches.
+
+    Examples
+    --------
+    >>> body_number(1)
+    1
     """
     return match_body().get(list_number)
 

@@ -260,6 +260,13 @@ def linprog_interval(theta: float, thetadot: float, params: StandingParams):
     tuple of (float, float, bool)
         ``(lower, upper, True)`` [N m] (``-inf`` / ``inf`` for an unbounded
         side), or ``(nan, nan, False)`` when no torque is feasible.
+
+    Examples
+    --------
+    >>> from symgait.standing.params import StandingParams
+    >>> lo, hi, ok = linprog_interval(0.05, 0.1, StandingParams.table33())
+    >>> ok, round(lo, 2), round(hi, 2)
+    (True, -157.74, 40.97)
     """
     from scipy.optimize import linprog
 

@@ -235,7 +235,7 @@ def eigen(a: sp.Matrix, norm_index: list[int]) -> tuple[list[sp.Expr], sp.Immuta
         Square matrix in cosh/sinh/exp of omega T, with distinct eigenvalues.
     norm_index : list of int
         Per eigenvalue (in sorted order), the component of its eigenvector that
-        is scaled to 1.
+        is scaled to 1 (it must be non-zero, else the column is ``zoo``).
 
     Returns
     -------
@@ -243,6 +243,12 @@ def eigen(a: sp.Matrix, norm_index: list[int]) -> tuple[list[sp.Expr], sp.Immuta
         Sorted by their value at E = 3, k = 3/4, omega = 5.
     eigenvectors : sympy.ImmutableMatrix
         The eigenvectors as columns, in the same order.
+
+    Examples
+    --------
+    >>> vals, vecs = eigen(sp.Matrix([[2, 0], [0, sp.Rational(1, 2)]]), [1, 0])
+    >>> vals, vecs.tolist()
+    ([1/2, 2], [[0, 1], [1, 0]])
     """
     ae = to_E(a).applyfunc(sp.factor)
     roots = sp.roots(sp.Poly(ae.charpoly(lam).as_expr(), lam))

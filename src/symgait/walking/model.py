@@ -81,6 +81,14 @@ def add_cli(subparsers: Any) -> None:
     Returns
     -------
     None
+
+    Examples
+    --------
+    >>> import argparse
+    >>> sub = argparse.ArgumentParser(prog="symgait").add_subparsers()
+    >>> add_cli(sub)
+    >>> sorted(sub.choices)
+    ['walking']
     """
     from symgait.walking.cli import add_cli as _add
 
