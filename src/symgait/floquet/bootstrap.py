@@ -158,7 +158,7 @@ def corrected_fit(x: np.ndarray, known_mean: bool = False) -> np.ndarray:
 
     Parameters
     ----------
-    x : array_like, shape (..., M) or (..., M, d)
+    x : array_like, shape (M,) or (..., M, d)
         Stride record(s) (1-D input means ``d = 1``).
     known_mean : bool, optional
         The strides are deviations from the fixed point (no mean removed).

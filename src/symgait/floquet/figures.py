@@ -214,9 +214,9 @@ def plot_eigenvectors(rows: list, path: Path) -> Path:
 
     Parameters
     ----------
-    rows : list
-        Eigenvector-direction rows (``quantity``, ``method``, ``M``, ``bias``,
-        ``se``, ``first_order``, ``true``) of :mod:`symgait.floquet.eigvec`.
+    rows : list of EigenRow
+        Rows of :mod:`symgait.floquet.eigvec` (only the ``angle_1`` and
+        ``angle_2`` quantities are drawn).
     path : pathlib.Path
         PNG file to write.
 

@@ -60,7 +60,8 @@ def report_section(outdir: Path, full: bool) -> str:
     outdir : path-like
         Folder the figures and tables are written into.
     full : bool
-        The full design (more replications) instead of the quick one.
+        Larger noise-level, coloured-noise and eigenvector studies and the
+        design-sensitivity table (the full report).
 
     Returns
     -------

@@ -31,8 +31,9 @@ def fig_3_1(outdir: Path) -> tuple[str, dict]:
     name : str
         File name written (``walking_fig3_1.png``).
     stats : dict
-        ``steps_to_5cm``: the first step more than 5 cm from the fixed point
-        (None if never within 15 steps).
+        ``steps_to_5cm``: the first step at which some state component is
+        more than 0.05 (m or m/s) off the fixed point (None if none within
+        15 steps).
     """
     from symgait.walking.maps import inertial_path, step_map
 
