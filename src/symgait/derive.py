@@ -32,12 +32,6 @@ def all_errata(models: list[str] | None = None) -> list[Erratum]:
     ------
     InputError
         If a name in ``models`` is not a model (argument ``model``).
-
-    Examples
-    --------
-    >>> errata = all_errata(["standing"])  # doctest: +SKIP
-    >>> all(e.equation for e in errata)  # doctest: +SKIP
-    True
     """
     from symgait.models import derivable_models, derivation, model_module
 
@@ -74,12 +68,6 @@ def derive_files(models: list[str] | None = None, *, progress: bool = True) -> d
     ValueError
         If a model's ``extra_files`` names a path outside its folder or one
         symgait already generates.
-
-    Examples
-    --------
-    >>> files = derive_files(["standing"], progress=False)  # doctest: +SKIP
-    >>> "derivations/standing/equations.md" in files  # doctest: +SKIP
-    True
     """
     from tqdm.auto import tqdm
 

@@ -109,11 +109,6 @@ def derivation(name: str) -> DerivationSet:
     ------
     InputError
         If ``name`` is not a model key (argument ``model``).
-
-    Examples
-    --------
-    >>> derivation("standing").model  # doctest: +SKIP
-    'standing'
     """
     from symgait.symbolic.cache import cached_derivation
 

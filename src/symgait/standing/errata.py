@@ -63,12 +63,6 @@ def standing_errata(ds: DerivationSet) -> list[Erratum]:
     list of Erratum
         The printed formulas that disagree with the derivation, the wrong
         cross-references and the errata of :func:`claim_errata`.
-
-    Examples
-    --------
-    >>> from symgait.models import derivation
-    >>> len(standing_errata(derivation("standing"))) > 0  # doctest: +SKIP
-    True
     """
     out: list[Erratum] = []
     for pr in ds.printed:

@@ -174,13 +174,6 @@ def cached_derivation(model: ModuleType) -> Any:
     -------
     DerivationSet
         The derivation set of the model (shared: do not mutate it).
-
-    Examples
-    --------
-    >>> from symgait.models import model_module
-    >>> ds = cached_derivation(model_module("standing"))  # doctest: +SKIP
-    >>> ds.model  # doctest: +SKIP
-    'standing'
     """
     key = source_key(tuple(model.DERIVATION_MODULES) + (model.__name__,))
     if (model.NAME, key) not in _LOADED:
