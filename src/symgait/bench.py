@@ -39,8 +39,8 @@ def median_time(fn: Callable[[], Any], repeats: int = 5) -> float:
 
     Raises
     ------
-    statistics.StatisticsError
-        If ``repeats`` < 1 (no timings).
+    InputError
+        If ``repeats`` is not an integer >= 1.
 
     Examples
     --------
@@ -48,8 +48,10 @@ def median_time(fn: Callable[[], Any], repeats: int = 5) -> float:
     >>> 0 <= t < 1
     True
     """
+    from symgait.errors import require_int
+
     times = []
-    for _ in range(repeats):
+    for _ in range(require_int("repeats", repeats, lower=1)):
         t0 = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t0)

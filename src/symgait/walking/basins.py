@@ -306,8 +306,7 @@ def recoverable_sympy(controller: str, p: WalkingParams, X: np.ndarray) -> np.nd
     Parameters
     ----------
     controller : {"offset", "positional"}
-        The controller (any value other than ``"offset"`` selects the
-        positional basin; not validated).
+        The controller.
     p : WalkingParams
         The parameters.
     X : numpy.ndarray
@@ -318,7 +317,13 @@ def recoverable_sympy(controller: str, p: WalkingParams, X: np.ndarray) -> np.nd
     -------
     numpy.ndarray
         Shape ``(n,)``, bool: inside the closed-form basin.
+
+    Raises
+    ------
+    InputError
+        If ``controller`` is not one of the two controllers.
     """
+    require_choice("controller", controller, BASIN_CONTROLLERS)
     X = np.atleast_2d(np.asarray(X, dtype=float))
     key = "corvino2024:D.basin_offset" if controller == "offset" else \
         "corvino2024:D.basin_positional"
