@@ -102,7 +102,7 @@ def undercoverage_results(design: str, strides: int, reps: int,
     lo, hi = st.interval
     miss = 1.0 - st.coverage
     stated = UNDERCOVERAGE_90[strides]
-    side = st.above / miss if miss else 0.0
+    side = min(1.0, st.above / miss) if miss else 0.0
     law = thesis_bias_size(st.truth, st.studies[0].strides)
     bias = st.mean_estimate - st.truth
     return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; the documented "
