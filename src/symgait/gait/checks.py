@@ -97,7 +97,7 @@ def record_engines() -> list[CheckResult]:
     d_state = float(np.max(np.abs(a.data[:n, :2] - b.data[:n, :2])))
     d_ev = float(np.max(np.abs(a.steps[: len(b.steps)] - b.steps[: len(a.steps)])))
     return [CheckResult("gait.record.engines.angles", MODEL, "compass recording with process "
-                        "noise: compiled RK4 + Hermite engine vs solve_ivp, max |angle diff| (rad)",
+                        "noise: compiled RK8 + Hermite engine vs solve_ivp, max |angle diff| (rad)",
                         0.0, d_state, d_state, 1e-6),
             CheckResult("gait.record.engines.heel_strikes", MODEL, "the same: max |heel-strike "
                         "time diff| (s)", 0.0, d_ev, d_ev, 1e-6)]

@@ -74,7 +74,7 @@ def _referee_check(model: str, params: dict | None) -> list[CheckResult]:
     g = find_gait(model, params)
     xs, ev, _ = referee_gait(model, g.params, g.fixed_point + 1e-4)
     out = [CheckResult(f"walkers.{model}.scipy_fixed_point", MODEL,
-                       f"{model}: fixed point, compiled RK4 + AD vs SciPy DOP853 on hand-typed "
+                       f"{model}: fixed point, compiled RK8 + AD vs SciPy DOP853 on hand-typed "
                        "equations (max abs difference)", str(np.round(g.fixed_point, 8)),
                        str(np.round(xs, 8)), float(np.max(np.abs(g.fixed_point - xs))), 1e-8)]
     out.append(CheckResult(f"walkers.{model}.scipy_multipliers", MODEL,

@@ -98,7 +98,7 @@ def fivelink_impact() -> CheckResult:
 
 @check(MODEL)
 def fivelink_scipy_referee() -> list[CheckResult]:
-    """Gait of the five-link biped: compiled RK4 + AD vs SciPy DOP853 + differences."""
+    """Gait of the five-link biped: compiled RK8 + AD vs SciPy DOP853 + differences."""
     from symgait.walkers.poincare import find_gait
     from symgait.walkers.referees import referee_gait
 
@@ -106,11 +106,11 @@ def fivelink_scipy_referee() -> list[CheckResult]:
     xs, ev, T = referee_gait("fivelink", g.params, g.fixed_point + 1e-4, tol=1e-12)
     return [
         CheckResult("walkers.fivelink.scipy_fixed_point", MODEL,
-                    "fivelink: fixed point, compiled RK4 + AD Newton vs SciPy DOP853 + fsolve "
+                    "fivelink: fixed point, compiled RK8 + AD Newton vs SciPy DOP853 + fsolve "
                     "(max abs difference)", str(np.round(g.fixed_point[5:], 8)),
                     str(np.round(xs[5:], 8)), float(np.max(np.abs(g.fixed_point - xs))), 1e-7),
         CheckResult("walkers.fivelink.scipy_period", MODEL,
-                    "fivelink: stride time, RK4 + Newton event vs DOP853 event location",
+                    "fivelink: stride time, RK8 + Newton event vs DOP853 event location",
                     g.period, T, abs(g.period - T), 1e-8),
         CheckResult("walkers.fivelink.scipy_multipliers", MODEL,
                     "fivelink: multipliers, AD vs SciPy DOP853 + central differences (max abs "
@@ -287,7 +287,7 @@ def fivelink_downhill_grazing() -> list[CheckResult]:
     fe = P.rhs(0.0, ye)
     rate = (P.guard(0.0, ye + h * fe) - P.guard(0.0, ye - h * fe)) / (2 * h)
     out.append(CheckResult("walkers.fivelink.downhill_strike_rate", MODEL,
-                           "fivelink at the downhill end: strike rate dg/dt, RK4 event (AD) vs "
+                           "fivelink at the downhill end: strike rate dg/dt, RK8 event (AD) vs "
                            "SciPy DOP853 event + central difference along the flow (abs "
                            "difference)", end.strike_rate, rate, abs(end.strike_rate - rate),
                            1e-4))

@@ -144,108 +144,135 @@ def _simplest_guess(gamma: float) -> list[float]:
     return fam.fixed_points[-1].tolist()
 
 
-#: Report: replications of the estimator study and basin grid side (quick, full).
-REPORT_REPS = (200, 500)
-REPORT_GRID = (160, 500)
-#: The passive walkers (a basin figure each in the report) and the report's grid spans
-#: (the simplest walker's basin is a thin strip: its part around the gait, as Schwab and
-#: Wisse show it; the whole strip is in the default span of ``symgait walker basin``).
-PASSIVE = ("simplest", "compass")
-REPORT_SPAN = {"simplest": (0.15, 0.35, -0.35, -0.15), "compass": None}
+# ------------------------------------------------------- seed 000: Figures 24-36, 40-41
+def fivelink_joints(q: np.ndarray) -> dict[str, np.ndarray]:
+    """Points of the five-link biped for posture ``q`` (stance foot at the origin).
+
+    Joints (``foot``, ``knee``, ``hip``, ``knee2``, ``foot2``, ``head``: the
+    torso drawn to twice its centre-of-mass distance) and the segments'
+    centres of mass (``com_1`` .. ``com_5``), from the segment angles of
+    :mod:`symgait.walkers.fivelink`.
+
+    Examples
+    --------
+    >>> p = fivelink_joints(np.zeros(5))
+    >>> p["hip"].round(3).tolist(), p["foot2"].round(3).tolist()
+    ([0.0, 0.69], [0.0, 0.0])
+    """
+    from symgait.walkers.fivelink import PHYSICAL as P
+
+    t1, t2, t3, t4, t5 = np.asarray(q, float)
+
+    def up(a: float) -> np.ndarray:
+        return np.array([-np.sin(a), np.cos(a)])
+
+    foot = np.zeros(2)
+    knee = foot + P["l_s"] * up(t1)
+    hip = knee + P["l_t"] * up(t2)
+    knee2 = hip - P["l_t"] * up(t4)
+    return {"foot": foot, "knee": knee, "hip": hip, "knee2": knee2,
+            "foot2": knee2 - P["l_s"] * up(t5), "head": hip + 2 * P["p_T"] * up(t3),
+            "com_1": foot + (P["l_s"] - P["c_t"]) * up(t1),
+            "com_2": knee + (P["l_t"] - P["c_f"]) * up(t2), "com_3": hip + P["p_T"] * up(t3),
+            "com_4": hip - P["c_f"] * up(t4), "com_5": knee2 - P["c_t"] * up(t5)}
 
 
-def report_markdown(outdir: Path, full: bool) -> str:
-    """The walkers' section of the reproduction report (writes its PNGs into ``outdir``)."""
+def fivelink_sketch(path: Path) -> Path:
+    """Seed 000 Figure 24 on our model: the five-link biped at the heel strike of its gait.
+
+    The posture of the gait's fixed point (just after heel strike, both feet
+    on the ground), segment angles marked, centres of mass with their masses.
+    """
+    from symgait.walkers.fivelink import PHYSICAL as P
     from symgait.walkers.poincare import find_gait
 
-    gait_figure(Path(outdir) / "walkers_gait.png")
-    multipliers_figure(Path(outdir) / "walkers_multipliers.png", n=24 if full else 12)
-    lines = ["## Walkers: exact Floquet multipliers", "",
-             "| model | slope | fixed point (after heel strike) | period | multipliers |",
-             "|---|---|---|---|---|"]
-    for model in WALKERS:
-        g = find_gait(model)
-        fp = ", ".join(f"{v:.8f}" for v in g.fixed_point)
-        mu = ", ".join(f"{z.real:.6f}{z.imag:+.6f}i" for z in g.multipliers)
-        lines.append(f"| {model} | {g.params['gamma']:.6g} | {fp} | {g.period:.6f} | {mu} |")
-    lines += ["", "![gait](walkers_gait.png)", "", "![multipliers](walkers_multipliers.png)", ""]
-    lines += basin_section(Path(outdir), REPORT_GRID[full])
-    lines += design_table()
-    lines += estimator_tables(reps=REPORT_REPS[full])
-    return "\n".join(lines)
+    g = find_gait("fivelink")
+    pts = fivelink_joints(g.fixed_point[:5])
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 5.6))
+    chain = [("foot", "knee", "th1 stance shank"), ("knee", "hip", "th2 stance thigh"),
+             ("hip", "head", "th3 torso"), ("hip", "knee2", "th4 swing thigh"),
+             ("knee2", "foot2", "th5 swing shank")]
+    for k, (a, b, label) in enumerate(chain):
+        xy = np.array([pts[a], pts[b]])
+        ax.plot(xy[:, 0], xy[:, 1], "-", lw=4, color=f"C{k}", label=label, solid_capstyle="round")
+    for name in ("knee", "hip", "knee2"):
+        ax.plot(*pts[name], "ko", ms=6)
+    masses = (P["m_t"], P["m_f"], P["m_T"], P["m_f"], P["m_t"])
+    for k, m in enumerate(masses, start=1):
+        c = pts[f"com_{k}"]
+        ax.plot(*c, "o", ms=9, mfc="w", mec="k")
+        right = c[0] >= pts["hip"][0]
+        ax.annotate(f"{m:g} kg", c, xytext=(8 if right else -8, -3), textcoords="offset points",
+                    fontsize=7, ha="left" if right else "right")
+    ax.axhline(0, color="0.4", lw=1)
+    ax.annotate("", xy=(0.25, 0.05), xytext=(0.1, 0.05),
+                arrowprops={"arrowstyle": "->", "color": "0.3"})
+    ax.text(0.1, 0.08, "walking", fontsize=7, color="0.3")
+    ax.set_xlim(-0.6, 0.45)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.legend(fontsize=7, loc="upper right", title="absolute angles from the vertical",
+              title_fontsize=7)
+    ax.set_title("Figure 24 (ours): five-link biped at heel strike of its gait\n"
+                 f"(fixed point, just after impact; l = {P['l_s']:g} m as seed 000, masses of "
+                 f"RABBIT; swing-foot height {abs(pts['foot2'][1]):.0e} m)", fontsize=8)
+    return save_figure(fig, path)
 
 
-def basin_section(outdir: Path, grid: int) -> list[str]:
-    """Basins of the passive walkers on ``grid x grid`` states (figures ``walkers_basin_*.png``)."""
-    from symgait.walkers.basins import basin
+def estimator_figure(study: Any, stat: str, dist: str, numbers: tuple[int, ...],
+                     path: Path) -> Path:
+    """Seed 000 Figures 25-36 on our walkers: one statistic and noise distribution.
 
-    lines = ["### Basins of attraction (`symgait walker basin`)", "",
-             f"States just after heel strike on a {grid} x {grid} grid of the section plane "
-             "(the simplest walker: (theta, thetadot) with phi = 2 theta, phidot = thetadot "
-             "(1 - cos 2 theta), as Schwab and Wisse 2001; the compass gait: the two leg "
-             "rates, the angles from the gait); recoverable = reaches the period-one gait "
-             "within 100 strides to 1e-6 (max norm).  Checked against a SciPy referee "
-             "(`walkers.simplest.basin_scipy_*`).", "",
-             "| model | slope | grid span | states | recoverable | area fraction | falls | "
-             "no strike |", "|---|---|---|---|---|---|---|---|"]
-    figs = []
-    for model in PASSIVE:
-        r = basin(model, grid=grid, span=REPORT_SPAN[model])
-        c = r.as_dict()["counts"]
-        span = ", ".join(f"{v:g}" for v in r.span)
-        lines.append(f"| {model} | {r.params['gamma']:.6g} | {span} | {len(r.recoverable)} | "
-                     f"{int(r.recoverable.sum())} | {r.area_fraction:.5f} | {c['fall']} | "
-                     f"{c['no strike']} |")
-        basin_figure(r, outdir / f"walkers_basin_{model}.png")
-        figs.append(f"![{model} basin](walkers_basin_{model}.png)")
-    return lines + [""] + [f + "\n" for f in figs]
-
-
-def design_table() -> list[str]:
-    """The five-link biped's hand design beside the IPOPT designs (same and free speed)."""
-    from symgait.walkers.gaitopt import full_order_gait, optimise
-
-    lines = ["### Five-link gait design by IPOPT (`symgait walker design`)", "",
-             "| design | mid-stride column | IPOPT | cost (N m)^2 s/m | max abs u (N m) | "
-             "stride (s) | multiplier (zero dynamics / full order) |",
-             "|---|---|---|---|---|---|---|"]
-    same = optimise()
-    rows = [("hand", same["mid_hand"], "-", same["hand"]), ("same speed", same["mid"],
-                                                             same["status"], same["optimal"])]
-    free = optimise(period=0.0)
-    rows.append(("free speed", free["mid"], free["status"], free["optimal"]))
-    for name, mid, status, val in rows:
-        _, cmp = full_order_gait(mid)
-        col = ", ".join(f"{v:.4f}" for v in mid)
-        lines.append(f"| {name} | {col} | {status} | {val['cost']:.1f} | {val['u_max']:.1f} | "
-                     f"{val['period']:.4f} | {val['multiplier']:.7f} / "
-                     f"{cmp['full']['multiplier']:.7f} |")
-    return lines + [""]
+    Mean over replications of the mean (or maximum) estimated modulus against
+    ``M`` for Yule-Walker, Burg and VAAH (band: +- 1 SD of one estimate),
+    beside the exact value; for the walkers, the thesis's "actual" procedure
+    (Yule-Walker from 300 strides, its mean) as a dashed line.
+    """
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 3, figsize=(14, 3.8))
+    for ax, model in zip(axes, WALKERS, strict=True):
+        for k, method in enumerate(("yw", "burg", "vaah")):
+            cells = study.series(model, dist, method, stat)
+            M = np.array([c.M for c in cells])
+            m, s = np.array([c.mean for c in cells]), np.array([c.sd for c in cells])
+            ax.plot(M, m, "o-", ms=3, color=f"C{k}", label=method)
+            ax.fill_between(M, m - s, m + s, color=f"C{k}", alpha=0.08)
+        ax.axhline(cells[0].exact, color="k", lw=1.2, label=f"exact {cells[0].exact:.4f}")
+        if dist == "normal":
+            a = study.cell(model, "normal", "yw", 300, stat)
+            ax.axhline(a.mean, color="0.5", ls="--", lw=1,
+                       label=f"300-stride yw {a.mean:.4f} (SD {a.sd:.3f})")
+        ax.set_xlabel("strides M")
+        ax.set_title(f"{model}: {stat} |lambda|, {dist} noise, noise SD "
+                     f"{study.noise[model]:g}", fontsize=9)
+        ax.legend(fontsize=7)
+    figs = " and ".join(str(n) for n in numbers)
+    fig.suptitle(f"Figures {figs} (ours): {stat} of the estimated multiplier moduli, {dist} "
+                 "noise (band: +- 1 SD of one estimate)", fontsize=10)
+    return save_figure(fig, path)
 
 
-#: Numbers of strides of the estimator tables.  The five-link state is 10-D: a VAR(1)
-#: fit needs more than 11 strides, so its columns start at 20 (seed 000 stops at 100; its
-#: "actual" multipliers came from 300 strides).
-STRIDES = {"simplest": (10, 20, 30, 50, 70, 100), "compass": (10, 20, 30, 50, 70, 100),
-           "fivelink": (20, 30, 50, 70, 100)}
+def noise_level_figure(study: Any, path: Path) -> Path:
+    """Seed 000 Figures 40-41 on the five-link biped: VAAH (and Yule-Walker) at two noise levels."""
+    from symgait.walkers.estimator_study import HIGH_NOISE_MODEL as model
 
-
-def estimator_tables(reps: int = 40, strides: dict[str, tuple[int, ...]] | None = None
-                     ) -> list[str]:
-    """Seed 000 Tables 7-9 on the walkers: estimator bias against the exact multipliers."""
-    from symgait.walkers.truth import DEFAULT_NOISE, bias_table, estimator_bias
-
-    strides = STRIDES if strides is None else strides
-    noise = ", ".join(f"{DEFAULT_NOISE[m]:g} {m}" for m in WALKERS)
-    lines = ["### Estimators against the exact multipliers (seed 000, Tables 7-9)", "",
-             f"{reps} replications of {max(STRIDES['compass'])} "
-             f"noisy strides per walker and distribution (noise SD {noise}, injected after "
-             "every heel strike); bias of the mean and of the maximum multiplier modulus.  "
-             "The mean modulus includes the exactly-zero multipliers (and the five-link "
-             "biped's eight near-zero ones), whose estimated moduli are biased by "
-             "O(1/sqrt(M)) (see `symgait.walkers.truth`).", ""]
-    for model in WALKERS:
-        for dist in ("normal", "uniform", "lognormal"):
-            rows = estimator_bias(model, strides[model], dist=dist, reps=reps, seed=100)
-            lines += [bias_table(rows, dist, f"**{model}**"), ""]
-    return lines
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    for ax, stat, n in zip(axes, ("mean", "max"), (40, 41), strict=True):
+        for k, method in enumerate(("vaah", "yw")):
+            for high, ls in ((False, ":"), (True, "-")):
+                cells = study.series(model, "normal", method, stat, high=high)
+                M = np.array([c.M for c in cells])
+                m = np.array([c.mean for c in cells])
+                ax.plot(M, m, ls, marker="o", ms=3, color=f"C{2 * (k == 0)}",
+                        label=f"{method}, noise SD {cells[0].noise:.3g} ({cells[0].reps})")
+                if high and method == "vaah":
+                    s = np.array([c.sd for c in cells])
+                    ax.fill_between(M, m - s, m + s, color="C2", alpha=0.12)
+        ax.axhline(cells[0].exact, color="k", lw=1.2, label=f"exact {cells[0].exact:.4f}")
+        ax.set_xlabel("strides M")
+        ax.set_title(f"Figure {n} (ours): {model}, {stat} |lambda|, normal noise", fontsize=9)
+        ax.legend(fontsize=7)
+    return save_figure(fig, path)

@@ -203,8 +203,6 @@ def open_loop() -> dict[str, Any]:
 POSTURE = {"alpha": 0.2, "beta": 0.05, "torso": -0.1, "swing_bend": 0.7}
 #: Time constant of the output dynamics (s): PD gains 1/eps^2, 2/eps.
 EPS = 0.05
-#: RK4 steps per stride of the exact stride map.
-N_STEPS = 400
 H0 = [[0, 1, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 1, 0], [0, 0, 0, 0, 1]]
 #: Phase: angle of the stance foot-to-hip line (``l_s = l_t``).
 C_PHASE = [0.5, 0.5, 0.0, 0.0, 0.0]

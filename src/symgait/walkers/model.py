@@ -15,7 +15,9 @@ from typing import Any
 from symgait.walkers.derive import DERIVATION_MODULES, NAME  # noqa: F401 - the plug-in's names
 
 CHECK_MODULES = ("symgait.walkers.checks", "symgait.walkers.checks_fivelink",
-                 "symgait.walkers.checks_basin")
+                 "symgait.walkers.checks_basin", "symgait.walkers.checks_estimators")
+#: Seed 000's walking-model tables, figures and claims (``symgait coverage``).
+COVERAGE_MODULE = "symgait.walkers.coverage"
 
 
 def derive() -> Any:
@@ -55,7 +57,7 @@ def extra_files(ds: Any) -> dict[str, str]:
 
 def report_section(outdir: Path, full: bool) -> str:
     """Markdown for the reproduction report, with the gait and multiplier figures."""
-    from symgait.walkers.figures import report_markdown
+    from symgait.walkers.report import report_markdown
 
     return report_markdown(Path(outdir), full)
 

@@ -1,0 +1,258 @@
+"""Checks of seed 000's walking-model study: the 300-stride "actual" multipliers and the claims.
+
+Everything is measured against the exact multipliers (eigenvalues of the AD
+Jacobian) on the five-link biped (10-D, like the thesis's model) at noise
+SD 1e-3 per component and stride, 60 seeded replications.  Referees,
+computed in the check:
+
+* the linear map ``X_{k+1} = J X_k + e_k`` with the exact Jacobian ``J``,
+  simulated independently (:func:`symgait.floquet.montecarlo.simulate`, 1000
+  replications, the same start and noise law): every statistic of a claim is
+  computed on it too, so a walker number that is an artefact of our strides
+  (or of the nonlinearity) would show as a disagreement;
+* the first-order (delta-method) bias law of the largest modulus under least
+  squares (:func:`symgait.floquet.eigvec.delta_method_bias`: Nicholls-Pope
+  bias of ``J_hat`` plus the curvature term), against that linear map.
+
+The claim statistics are stored in the results (``closed_form``: the
+walker's ``{"effect", "se"}``, ``numeric``: the referee's), from which
+:mod:`symgait.walkers.coverage` decides each claim's verdict.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from symgait.verify.checks import CheckResult, check
+
+MODEL = "walkers"
+#: Walker, noise SD, replications and seed of the checks.
+WALKER, NOISE, REPS, SEED = "fivelink", 1e-3, 60, 7100
+REF_REPS = 1000
+#: Strides at which the claims are tested (averaged over these).
+CLAIM_MS = (20, 50, 100)
+#: Agreement of walker and referee, in standard errors of their difference.
+Z_TOL = 4.0
+
+
+@dataclass(frozen=True)
+class Effect:
+    """A Monte Carlo statistic and its standard error."""
+
+    value: float
+    se: float
+
+    def as_json(self) -> dict[str, float]:
+        """``{"effect": value, "se": se}``."""
+        return {"effect": float(self.value), "se": float(self.se)}
+
+    @property
+    def z(self) -> float:
+        """``value / se`` (0 for an exact zero, +-inf for an exact nonzero value)."""
+        if self.se > 0:
+            return self.value / self.se
+        return 0.0 if self.value == 0 else math.copysign(math.inf, self.value)
+
+
+def mean_effect(per_rep: np.ndarray) -> Effect:
+    """Mean of per-replication values and its standard error."""
+    v = np.asarray(per_rep, float)
+    return Effect(float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v))))
+
+
+def statistic(spec: str, X: np.ndarray, M: int, stat: str) -> np.ndarray:
+    """Per-replication mean or maximum estimated modulus from the first ``M`` strides."""
+    mods = moduli(spec, X, M)
+    return mods.mean(axis=-1) if stat == "mean" else mods.max(axis=-1)
+
+
+_MODULI: dict[tuple[str, int, int], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def moduli(spec: str, X: np.ndarray, M: int) -> np.ndarray:
+    """Estimated moduli ``(reps, d)``, computed once per estimator, series and ``M``."""
+    from symgait.walkers.truth import estimates
+
+    key = (spec, id(X), int(M))
+    if key not in _MODULI or _MODULI[key][0] is not X:
+        _MODULI[key] = (X, np.abs(estimates(spec, X[:, :M, :])))
+    return _MODULI[key][1]
+
+
+def bias_effect(spec: str, X: np.ndarray, exact: float, stat: str,
+                Ms: Sequence[int] = CLAIM_MS) -> Effect:
+    """Bias of the statistic against the exact value, averaged over ``Ms``."""
+    return mean_effect(np.mean([statistic(spec, X, M, stat) for M in Ms], axis=0) - exact)
+
+
+def abs_bias_gap(a: str, b: str, X: np.ndarray, exact: float, stat: str,
+                 Ms: Sequence[int] = CLAIM_MS) -> Effect:
+    """``|bias_a| - |bias_b|`` averaged over ``Ms`` (paired: the same series; delta method)."""
+    gaps, infl = [], []
+    for M in Ms:
+        va, vb = statistic(a, X, M, stat), statistic(b, X, M, stat)
+        sa, sb = np.sign(va.mean() - exact), np.sign(vb.mean() - exact)
+        gaps.append(abs(va.mean() - exact) - abs(vb.mean() - exact))
+        infl.append(sa * (va - va.mean()) - sb * (vb - vb.mean()))
+    psi = np.mean(infl, axis=0)
+    return Effect(float(np.mean(gaps)), float(psi.std(ddof=1) / math.sqrt(len(psi))))
+
+
+def independent_gap(x: Effect, y: Effect) -> Effect:
+    """``x - y`` of two independent estimates."""
+    return Effect(x.value - y.value, math.hypot(x.se, y.se))
+
+
+@functools.lru_cache(maxsize=3)
+def check_series(kind: str) -> tuple[np.ndarray, Any]:
+    """The checks' stride data and gait: ``"normal"`` (300 strides), ``"lognormal"`` (100,
+    independent draws) or ``"high"`` (100, the normal draws at sqrt(2) x the noise)."""
+    from symgait.walkers.estimator_study import HIGH_NOISE_FACTOR, SEED_STEP
+    from symgait.walkers.truth import walker_data
+
+    if kind == "normal":
+        return walker_data(WALKER, 300, noise=NOISE, reps=REPS, seed=SEED)
+    if kind == "lognormal":
+        return walker_data(WALKER, max(CLAIM_MS), noise=NOISE, dist="lognormal", reps=REPS,
+                           seed=SEED + SEED_STEP)
+    return walker_data(WALKER, max(CLAIM_MS), noise=NOISE * HIGH_NOISE_FACTOR, reps=REPS,
+                       seed=SEED)
+
+
+def walker_series() -> dict[str, Any]:
+    """All three series of :func:`check_series` and the gait."""
+    out: dict[str, Any] = {k: check_series(k)[0] for k in ("normal", "lognormal", "high")}
+    out["gait"] = check_series("normal")[1]
+    return out
+
+
+@functools.lru_cache(maxsize=1)
+def linear_series() -> dict[str, np.ndarray]:
+    """The referee: the linear map with the exact Jacobian, normal (300) and lognormal (100)."""
+    from symgait.floquet.montecarlo import simulate
+
+    J = check_series("normal")[1].jacobian
+    normal = simulate(J, 300, REF_REPS, cov=NOISE ** 2, seed=SEED + 1)
+    return {"normal": normal, "high": normal[:, :max(CLAIM_MS)] * math.sqrt(2),
+            "lognormal": simulate(J, max(CLAIM_MS), REF_REPS, noise="lognormal",
+                                  cov=NOISE ** 2, seed=SEED + 2)}
+
+
+def _result(name: str, text: str, ours: Effect, ref: Effect, tol: float = Z_TOL
+            ) -> CheckResult:
+    gap = independent_gap(ours, ref)
+    return CheckResult(f"walkers.{WALKER}.{name}", MODEL, text, ours.as_json(), ref.as_json(),
+                       abs(gap.value) / gap.se, tol)
+
+
+def actual_results() -> list[CheckResult]:
+    """The thesis's "actual" procedure: Yule-Walker estimates from 300 noisy strides."""
+    from symgait.floquet.eigvec import delta_method_bias
+    from symgait.floquet.var_bias import stationary_covariance
+
+    w, lin = walker_series(), linear_series()
+    gait = w["gait"]
+    ex = np.abs(gait.multipliers)
+    out = []
+    for stat, e in (("mean", ex.mean()), ("max", ex.max())):
+        ours = mean_effect(statistic("yw", w["normal"], 300, stat) - e)
+        ref = mean_effect(statistic("yw", lin["normal"], 300, stat) - e)
+        out.append(_result(f"actual300_{stat}", f"{WALKER}: Yule-Walker estimate of the {stat} "
+                           f"multiplier modulus from 300 noisy strides (the thesis's 'actual' "
+                           f"procedure) minus the exact {e:.4f}: walker ({REPS} series) vs the "
+                           f"linear map with the exact Jacobian ({REF_REPS}); error in SE",
+                           ours, ref))
+    G = NOISE ** 2 * np.eye(len(ex))
+    law = delta_method_bias(lambda A: np.array([np.abs(np.linalg.eigvals(A)).max()]),
+                            gait.jacobian, G, 299, known_mean=False)
+    ref = mean_effect(statistic("yw", lin["normal"], 300, "max") - ex.max())
+    out.append(CheckResult(f"walkers.{WALKER}.actual300_max_law", MODEL,
+                           f"{WALKER}: bias of the 300-stride Yule-Walker largest modulus, "
+                           f"linear map ({REF_REPS} series) vs the first-order bias law (delta "
+                           "method, N = 299, mean removed); error in SE beyond a 30 % allowance "
+                           "for the O(1/N^2) remainder", ref.as_json(), float(law.bias[0]),
+                           max(abs(ref.value - law.bias[0]) - 0.3 * abs(law.bias[0]), 0.0)
+                           / ref.se, 3.0))
+    sw = statistic("yw", w["normal"], 300, "max").std(ddof=1)
+    sr = statistic("yw", lin["normal"], 300, "max").std(ddof=1)
+    Sigma = np.kron(G, np.linalg.inv(stationary_covariance(gait.jacobian, G)))
+    asym = float(np.sqrt(law.gradient[:, 0] @ Sigma @ law.gradient[:, 0] / 299))
+    v = statistic("yw", lin["normal"], 300, "max")
+    kurt = float(np.mean((v - v.mean()) ** 4) / np.var(v) ** 2)
+    # SE of log(SD) of a sample with kurtosis k: sqrt((k - 1) / (4 (n - 1)))
+    se_log = math.sqrt((kurt - 1) / 4 * (1 / (REPS - 1) + 1 / (REF_REPS - 1)))
+    out.append(CheckResult(f"walkers.{WALKER}.actual300_spread", MODEL,
+                           f"{WALKER}: SD of one 300-stride Yule-Walker estimate of the largest "
+                           f"modulus, walker vs the linear map (asymptotic law {asym:.4f}); "
+                           f"error: |log ratio| in SE (kurtosis {kurt:.2f})", float(sw), float(sr),
+                           abs(math.log(sw / sr)) / se_log, Z_TOL))
+    return out
+
+
+def claim_results() -> list[CheckResult]:
+    """The text's claims about the walking model, on the walker and on the linear referee."""
+    w, lin = walker_series(), linear_series()
+    ex = np.abs(w["gait"].multipliers)
+    exact = {"mean": float(ex.mean()), "max": float(ex.max())}
+    ms = ", ".join(map(str, CLAIM_MS))
+    out = []
+    for stat in ("mean", "max"):
+        e = exact[stat]
+        for other in ("yw", "burg"):
+            out.append(_result(f"claim_vaah_vs_{other}_{stat}", f"{WALKER}, normal noise: "
+                               f"|bias| of VAAH minus |bias| of {other} ({stat} modulus, "
+                               f"M = {ms}, paired; < 0: VAAH reduces it): walker vs linear map; "
+                               "error in SE", abs_bias_gap("vaah", other, w["normal"], e, stat),
+                               abs_bias_gap("vaah", other, lin["normal"], e, stat)))
+        gap = {k: independent_gap(bias_effect("vaah", d["lognormal"], e, stat),
+                                  bias_effect("vaah", d["normal"], e, stat))
+               for k, d in (("w", w), ("l", lin))}
+        out.append(_result(f"claim_distribution_{stat}", f"{WALKER}: VAAH bias ({stat} "
+                           f"modulus, M = {ms}) under lognormal minus under normal noise "
+                           "(independent series): walker vs linear map; error in SE",
+                           gap["w"], gap["l"]))
+        paired = mean_effect(np.mean([statistic("vaah", w["high"], M, stat)
+                                      - statistic("vaah", w["normal"], M, stat)
+                                      for M in CLAIM_MS], axis=0))
+        scaled = mean_effect(np.mean([statistic("vaah", lin["high"], M, stat)
+                                      - statistic("vaah", lin["normal"], M, stat)
+                                      for M in CLAIM_MS], axis=0))
+        out.append(_result(f"claim_noise_level_{stat}", f"{WALKER}: VAAH {stat} modulus at "
+                           "noise SD x sqrt 2 minus at the base level (variance doubled, same "
+                           f"draws, M = {ms}): walker vs the linear map, where every estimator "
+                           "is scale invariant; error in SE", paired, scaled))
+        for spec in ("vaah", "yw"):
+            out.append(_result(f"claim_high_noise_{spec}_{stat}", f"{WALKER}: {spec} bias of "
+                               f"the {stat} modulus at the higher noise (M = {ms}) against the "
+                               f"exact {e:.4f}: walker vs linear map; error in SE",
+                               bias_effect(spec, w["high"], e, stat),
+                               bias_effect(spec, lin["normal"], e, stat)))
+    return out
+
+
+def rank_result() -> CheckResult:
+    """Tables 7-9 at M = 10: the 10-D least-squares fit is not determined by 10 strides."""
+    from symgait.floquet.estimators import moments
+
+    X = check_series("normal")[0][:, :10, :]
+    S_f = moments(X, known_mean=False)[1]
+    rank = int(np.max(np.linalg.matrix_rank(S_f)))
+    return CheckResult(f"walkers.{WALKER}.rank_M10", MODEL,
+                       f"{WALKER}: rank of the regressor moment S_f of 10 strides (mean "
+                       f"removed, {REPS} series, largest) vs the count of regressors M - 1 = 9 "
+                       "< d = 10 (Tables 7-9 print biases at M = 10)", rank, 9,
+                       float(abs(rank - 9)), 0.0)
+
+
+@check(MODEL)
+def thesis_walker_study() -> list[CheckResult]:
+    """Seed 000 ch. 3.2.3 and 4.2 on the five-link biped: the 300-stride 'actual' multipliers
+    against the exact ones, the claims about VAAH (bias reduction, noise distribution, noise
+    level) against a linear-map referee with the exact Jacobian, and the M = 10 column."""
+    return actual_results() + claim_results() + [rank_result()]
