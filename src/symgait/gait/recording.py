@@ -43,6 +43,19 @@ MAX_GAP = 10
 UNIFORM_TOL = 0.01
 
 
+def name_list(names: Sequence[str], most: int = 12) -> str:
+    """``"a, b, c"``, shortened to the first ``most`` names and a count of the rest.
+
+    Examples
+    --------
+    >>> name_list(["a", "b", "c"], most=2)
+    'a, b, ... (1 more)'
+    """
+    names = list(names)
+    head = ", ".join(names[:most])
+    return head if len(names) <= most else f"{head}, ... ({len(names) - most} more)"
+
+
 @dataclass(frozen=True)
 class Recording:
     """Samples of named channels at strictly increasing times.
@@ -61,6 +74,16 @@ class Recording:
         Gaps filled (``channel``, ``start_time``, ``samples``).
     trimmed : dict
         Rows dropped at the start and end for missing samples.
+    text_columns : dict
+        Columns with a non-numeric cell (name -> where), refused when used.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rec = Recording(np.array([0.0, 0.01, 0.02]), np.array([[1.0, 5], [2, 6], [3, 7]]),
+    ...                 ("knee", "hip"))
+    >>> rec.select(["hip"]).data[:, 0].tolist(), round(rec.rate)
+    ([5.0, 6.0, 7.0], 100)
     """
 
     time: np.ndarray
@@ -75,7 +98,7 @@ class Recording:
         """One channel by name (``InputError`` naming ``argument`` if it is absent)."""
         if name not in self.names:
             raise InputError(argument, name, "must name a column of the recording "
-                             f"({', '.join(self.names)})")
+                             f"({name_list(self.names)})")
         return self.data[:, self.names.index(name)]
 
     def select(self, names: Sequence[str], argument: str = "channels") -> Recording:
@@ -86,7 +109,7 @@ class Recording:
         missing = [n for n in names if n not in self.names]
         if missing:
             raise InputError(argument, ",".join(names), f"names columns {missing} that the "
-                             f"recording does not have ({', '.join(self.names)})")
+                             f"recording does not have ({name_list(self.names)})")
         idx = [self.names.index(n) for n in names]
         return replace(self, data=self.data[:, idx], names=tuple(names))
 
@@ -124,7 +147,7 @@ def read_csv_recording(path: str | Path, time: str, *, argument: str = "file") -
         raise InputError(argument, str(path), "must have a header row and data rows")
     header = [h.strip() for h in rows[0]]
     if time not in header:
-        raise InputError("time", time, f"must name a column of {path} ({', '.join(header)})")
+        raise InputError("time", time, f"must name a column of {path} ({name_list(header)})")
     if len(set(header)) != len(header):
         raise InputError(argument, str(path), "has repeated column names in its header")
     data = np.empty((len(rows) - 1, len(header)))
@@ -174,11 +197,38 @@ def check_time(t: np.ndarray, *, argument: str = "file", path: str = "") -> None
 def fill_gaps(rec: Recording, max_gap: int = MAX_GAP) -> Recording:
     """Trim missing samples at both ends, fill inner gaps of <= ``max_gap`` samples linearly.
 
+    Parameters
+    ----------
+    rec : Recording
+        Channels with NaN marking missing samples.
+    max_gap : int
+        Longest run of missing samples (per channel) filled by linear
+        interpolation between its neighbours, 0 to 10**6.
+
+    Returns
+    -------
+    Recording
+        Gap-free, with ``gaps`` (what was filled) and ``trimmed`` (rows dropped
+        at the start and end) recorded.
+
     Raises
     ------
     InputError
         Naming ``max_gap`` when a longer gap is found (channel, start time,
         length), or ``file`` when a channel has no values at all.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rec = Recording(np.arange(5) * 0.1, np.array([[np.nan], [1.0], [np.nan], [3.0], [4.0]]),
+    ...                 ("a",))
+    >>> out = fill_gaps(rec)
+    >>> out.data[:, 0].tolist(), out.trimmed
+    ([1.0, 2.0, 3.0, 4.0], {'start': 1, 'end': 0})
+    >>> fill_gaps(rec, max_gap=0)
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: max_gap = 0 is not allowed: channel 'a' has a gap of 1 samples ...
     """
     from symgait.errors import require_int
 
@@ -186,7 +236,7 @@ def fill_gaps(rec: Recording, max_gap: int = MAX_GAP) -> Recording:
     ok_rows = np.all(np.isfinite(rec.data), axis=1)
     if not ok_rows.any():
         raise InputError(rec.argument, "recording", "has no row where every channel used "
-                         f"({', '.join(rec.names)}) has a value")
+                         f"({name_list(rec.names)}) has a value")
     first = int(np.argmax(ok_rows))
     last = int(len(ok_rows) - np.argmax(ok_rows[::-1]))
     t = rec.time[first:last]
