@@ -58,6 +58,9 @@ def test_linear_spectrum_has_the_printed_mean_and_max():
     assert lam.shape == (10,) and len(set(np.round(lam, 12))) == 10
     assert lam.mean() == pytest.approx(ACTUAL["mean"], abs=1e-12)
     assert lam.max() == ACTUAL["max"] and lam.min() > 0
+    alt = es.linear_spectrum("equal")
+    assert alt.mean() == pytest.approx(ACTUAL["mean"], abs=1e-12) and alt.max() == ACTUAL["max"]
+    assert np.ptp(alt[1:]) == 0 and not np.allclose(np.sort(alt), np.sort(lam))
 
 
 def test_long_normal_series_start_like_the_short_batch():
@@ -100,17 +103,19 @@ def test_mean_effect_and_z():
     assert Effect(-0.5, 0.1).z == pytest.approx(-5.0) and Effect(1.0, 0.0).z == np.inf
 
 
-def _fake_study(bias: float = 0.001) -> es.WalkerStudy:
-    """A study with every cell the walker figures and tables ask for (constant bias)."""
+def _fake_study(bias: float = 0.001, alt_shift: float = 0.0) -> es.WalkerStudy:
+    """A study with every cell the walker figures and tables ask for (constant bias; the
+    second linear map's estimates shifted by ``alt_shift``)."""
     cells = []
-    for system in (*es.WALKERS, "linear"):
-        ms = es.M_LINEAR if system == "linear" else es.M_WALKER[system]
+    for system in (*es.WALKERS, *es.LINEAR_SYSTEMS):
+        ms = es.M_LINEAR if system in es.LINEAR_SYSTEMS else es.M_WALKER[system]
+        shift = alt_shift if system == "linear_alt" else 0.0
         for dist in es.DISTRIBUTIONS:
             for spec in es.METHODS:
                 for M in (*ms, 300):
                     for stat, exact in (("mean", 0.3), ("max", 0.8)):
                         cells.append(es.Cell(system, dist, 1e-3, spec, M, stat, exact,
-                                             exact + bias, 0.01, 100))
+                                             exact + bias + shift, 0.01, 100))
                         if system == es.HIGH_NOISE_MODEL:
                             cells.append(es.Cell(system, dist, 2e-3, spec, M, stat, exact,
                                                  exact + bias, 0.01, 100))
@@ -165,3 +170,20 @@ def test_claim_decisions(effect, expect, verdict):
     from symgait.walkers.coverage import decide
 
     assert decide(effect, expect) == verdict
+
+
+@pytest.mark.parametrize("shift,n_dep", [(0.0, 0), (0.002, 0), (0.005, 54)])
+def test_spectrum_sensitivity_counts_cells_beyond_3_se(shift, n_dep):
+    """SE of each bias 0.001, of a difference 0.001 sqrt 2: a shift of 0.005 is 3.5 SE."""
+    n, total, worst = es.spectrum_sensitivity(_fake_study(alt_shift=shift), "normal")
+    assert (n, total) == (n_dep, 54)
+    assert worst == pytest.approx(shift / (0.001 * np.sqrt(2)))
+
+
+def test_table_verdict_from_the_two_spectra_and_the_printed_cells():
+    """Dependent on the unprinted moduli -> not reproducible; else compared cell by cell."""
+    from symgait.walkers.coverage import table_verdict
+
+    assert table_verdict(_fake_study(alt_shift=0.01), 7)[0] == "not reproducible"
+    verdict, why = table_verdict(_fake_study(bias=0.0), 7)
+    assert verdict == "differs" and "of 54 printed cells" in why

@@ -1,13 +1,14 @@
 """Coverage of Khazenifard (2017), walking-model part: Tables 7-9, Figures 24-36 and 40-41.
 
-Tables 7-9 cannot be reproduced number for number (the thesis does not
-state its model, gait, noise level or all of its "actual" multipliers;
-:data:`symgait.walkers.printed.UNSTATED`): their verdict says so and gives
-the closest comparisons, computed here from
-:func:`symgait.walkers.estimator_study.study` (our five-link biped and the
-linear map with the printed multipliers), cell by cell in our standard
-errors.  The figures are redrawn on our walkers.  The text's claims are
-decided from the registered check
+Tables 7-9 are decided from :func:`symgait.walkers.estimator_study.study`:
+the thesis prints only the mean and maximum of its "actual" multipliers, and
+the verdict is ``not reproducible`` when two linear maps that share them
+give biases that differ beyond 3 SE (the table then depends on what is not
+printed; :func:`table_verdict`); the detail adds the closest comparisons, our
+five-link biped and the linear map cell by cell in our standard errors, and
+what else is unstated (:data:`symgait.walkers.printed.UNSTATED`).  The
+figures are redrawn on our walkers.  The text's claims are decided from the
+registered check
 :func:`symgait.walkers.checks_estimators.thesis_walker_study`, which measures
 each claim's statistic against the exact multipliers on the walker and on a
 linear-map referee.  No verdict is typed in.
@@ -66,8 +67,40 @@ def _ratio(values: list[float], others: list[float]) -> float:
     return sum(abs(v) for v in values) / sum(abs(o) for o in others)
 
 
+def table_verdict(study: Any, table: int) -> tuple[str, str]:
+    """Verdict of Table 7, 8 or 9 and its reason.
+
+    ``not reproducible`` when the printed biases depend on what the thesis does
+    not print: the two linear maps with the printed mean and maximum modulus
+    (:func:`symgait.walkers.estimator_study.spectrum_sensitivity`) give biases
+    that differ beyond 3 SE in some cells.  Otherwise the printed cells are
+    compared with the linear map's: ``agrees`` when every one is within 3 SE.
+
+    Examples
+    --------
+    >>> from symgait.walkers.estimator_study import study
+    >>> table_verdict(study(), 7)[0]                 # doctest: +SKIP
+    'not reproducible'
+    """
+    from symgait.walkers.estimator_study import spectrum_sensitivity
+    from symgait.walkers.printed import ACTUAL, TABLE_NOISE
+
+    n_dep, n, worst = spectrum_sensitivity(study, TABLE_NOISE[table])
+    if n_dep:
+        return "not reproducible", (
+            f"the printed biases depend on the moduli the thesis does not print: two linear "
+            f"maps with its mean {ACTUAL['mean']} and maximum {ACTUAL['max']} (nine other "
+            f"moduli evenly spaced from 0.05, or all equal) differ beyond 3 SE in {n_dep} of "
+            f"{n} cells (largest {worst:.0f} SE)")
+    n_ok, n, zs = compare_cells(study, table, "linear")
+    return ("agrees" if n_ok == n else "differs"), (
+        f"the biases do not depend on the unprinted moduli (two spectra within 3 SE in every "
+        f"cell, largest {worst:.1f} SE); {n_ok} of {n} printed cells within 3 SE of the "
+        f"linear map's")
+
+
 def table_items() -> list[CoverageItem]:
-    """Tables 7-9: not reproducible (what is unstated), with the closest comparisons."""
+    """Tables 7-9: the verdict of :func:`table_verdict`, with the closest comparisons."""
     from symgait.walkers.estimator_study import study
     from symgait.walkers.printed import ACTUAL, ACTUAL_STRIDES, TABLE_NOISE, UNSTATED
     from symgait.walkers.printed import walker_tables as tables
@@ -76,6 +109,7 @@ def table_items() -> list[CoverageItem]:
     missing = "; ".join(what for what, _ in UNSTATED[:4])
     out = []
     for t, dist in TABLE_NOISE.items():
+        verdict, why = table_verdict(s, t)
         parts = []
         for system, label in (("fivelink", "our five-link biped"),
                               ("linear", "the linear map with the printed multipliers")):
@@ -93,15 +127,15 @@ def table_items() -> list[CoverageItem]:
         ref = {k: s.cell("fivelink", "normal", "yw", ACTUAL_STRIDES, k).mean for k in ACTUAL}
         gap = {k: abs(s.cell("fivelink", dist, "vaah", 100, k).mean - ref[k]) for k in ACTUAL}
         like = ", ".join(f"{k} {1e4 * v:.0f}" for k, v in gap.items())
-        detail = (f"not stated: {missing} (so our walker is not the thesis's).  Closest "
-                  f"comparisons, {dist} noise: " + "; ".join(parts) + ".  VAAH |bias| over "
+        detail = (f"{why}; also not stated: {missing} (so our walker is not the thesis's).  "
+                  f"Closest comparisons, {dist} noise: " + "; ".join(parts) + ".  VAAH |bias| over "
                   "YW |bias| summed over M = 20..100: " + "; ".join(ratios) + ".  Measured like "
                   f"the thesis, against our own {ACTUAL_STRIDES}-stride Yule-Walker estimate, "
                   f"our VAAH bias at M = 100 is (x 10^4) {like} (printed "
                   f"{1e4 * rows[(ACTUAL['mean'], 'vaah')][-1]:.1f}, "
                   f"{1e4 * rows[(ACTUAL['max'], 'vaah')][-1]:.1f}).  The M = 10 column cannot "
                   "be computed for a 10-D state (erratum khazenifard2017:walker.tables_M10)")
-        out.append(_item(f"Table {t}", "not reproducible" if UNSTATED else "differs", detail,
+        out.append(_item(f"Table {t}", verdict, detail,
                          f"{SECTION}, Table {t}; walkers.estimator_study"))
     return out
 

@@ -19,7 +19,11 @@ the AD Jacobian), and one simulation serves every table and figure:
 * the linear map with the thesis's printed "actual" multipliers: a diagonal
   10 x 10 map with ``|lambda|`` 0.8436 and nine values evenly spaced from
   0.05 so that the mean is 0.3061 (the thesis prints only mean and maximum,
-  so this spectrum is one consistent choice), isotropic noise.
+  so this spectrum is one consistent choice), isotropic noise;
+* the same with another spectrum of the same mean and maximum (the nine
+  other moduli equal, ``system="linear_alt"``, independent draws): how far
+  Tables 7-9 depend on the moduli the thesis does not print
+  (:func:`spectrum_sensitivity`).
 
 Each cell is the mean and standard deviation over replications of the mean
 or maximum estimated modulus.  The study is cached on disk, keyed by the
@@ -32,8 +36,12 @@ Examples
 >>> spectrum = linear_spectrum()
 >>> round(float(spectrum.mean()), 4), float(spectrum.max())
 (0.3061, 0.8436)
->>> cells = summarise("compass", "normal", 1e-3, np.zeros((3, 12, 4)) + np.arange(12)[:, None],
-...                   np.array([0.5, 0.5, 0.1, 0.0]), (12,), ("yw",))
+>>> alt = linear_spectrum("equal")
+>>> round(float(alt.mean()), 4), float(alt.max()), round(float(alt[1]), 4)
+(0.3061, 0.8436, 0.2464)
+>>> D = np.random.default_rng(0).standard_normal((3, 12, 4))
+>>> cells = summarise("compass", "normal", 1e-3, D, np.array([0.5, 0.5, 0.1, 0.0]), (12,),
+...                   ("yw",))
 >>> [c.stat for c in cells], cells[0].reps
 (['mean', 'max'], 3)
 """
@@ -60,6 +68,8 @@ METHODS = ("yw", "burg", "vaah", "vaah/first-order")
 M_WALKER: dict[str, tuple[int, ...]] = {"simplest": WALKER_M_GRID, "compass": WALKER_M_GRID,
                                         "fivelink": WALKER_M_GRID[1:]}
 M_LINEAR: tuple[int, ...] = WALKER_M_GRID[1:]
+#: The linear maps with the printed mean and maximum modulus: system name -> spectrum kind.
+LINEAR_SYSTEMS = {"linear": "spread", "linear_alt": "equal"}
 #: Noise SD per component and stride.  Lower than :data:`symgait.walkers.truth.DEFAULT_NOISE`
 #: for the compass gait: at 1e-3 it falls in 37 of 2000 lognormal series of 300 strides (the
 #: skewed draws reach 30 SD), at 2e-4 in none of 5000; the simplest walker falls at 1e-4.  In
@@ -202,18 +212,21 @@ class WalkerStudy(Result):
     def series(self, system: str, dist: str, method: str, stat: str, *,
                high: bool = False) -> list[Cell]:
         """The cells of one estimator against ``M`` (up to 100 strides), in order of ``M``."""
-        ms = M_LINEAR if system == "linear" else M_WALKER[system]
+        ms = M_LINEAR if system in LINEAR_SYSTEMS else M_WALKER[system]
         return [self.cell(system, dist, method, M, stat, high=high) for M in ms]
 
 
-def linear_spectrum() -> np.ndarray:
-    """``|lambda|`` of the linear map at the printed "actual" multipliers (mean 0.3061, max 0.8436).
+def linear_spectrum(kind: str = "spread") -> np.ndarray:
+    """``|lambda|`` of a linear map at the printed "actual" multipliers (mean 0.3061, max 0.8436).
 
-    The maximum and nine values evenly spaced from 0.05 whose mean makes the
-    overall mean 0.3061 (the thesis prints no other moduli).
+    The thesis prints no other moduli.  ``kind="spread"``: the maximum and nine
+    values evenly spaced from 0.05 whose mean makes the overall mean 0.3061;
+    ``kind="equal"``: the nine others all equal (0.2464).
     """
     d = 10
     rest = (d * ACTUAL["mean"] - ACTUAL["max"]) / (d - 1)
+    if kind == "equal":
+        return np.concatenate([[ACTUAL["max"]], np.full(d - 1, rest)])
     return np.concatenate([[ACTUAL["max"]], np.linspace(0.05, 2 * rest - 0.05, d - 1)])
 
 
@@ -277,16 +290,55 @@ def walker_cells(model: str, size: Sizes, progress: bool = False) -> list[Cell]:
     return cells
 
 
-def linear_cells(reps: int, seed: int = SEED) -> list[Cell]:
-    """The linear map at the printed multipliers, three distributions, ``M = 20, ..., 100``."""
+def linear_cells(reps: int, seed: int = SEED, system: str = "linear") -> list[Cell]:
+    """A linear map of :data:`LINEAR_SYSTEMS`, three distributions, ``M = 20, ..., 100``."""
     from symgait.floquet.montecarlo import simulate
 
-    lam = linear_spectrum()
+    lam = linear_spectrum(LINEAR_SYSTEMS[system])
+    offset = list(LINEAR_SYSTEMS).index(system) * len(DISTRIBUTIONS) * SEED_STEP
     cells: list[Cell] = []
     for k, dist in enumerate(DISTRIBUTIONS):
-        X = simulate(np.diag(lam), max(M_LINEAR), reps, noise=dist, seed=seed + k * SEED_STEP)
-        cells += summarise("linear", dist, 1.0, X, lam, M_LINEAR, methods=METHODS[:3])
+        X = simulate(np.diag(lam), max(M_LINEAR), reps, noise=dist,
+                     seed=seed + offset + k * SEED_STEP)
+        cells += summarise(system, dist, 1.0, X, lam, M_LINEAR, methods=METHODS[:3])
     return cells
+
+
+def spectrum_sensitivity(study: WalkerStudy, dist: str, z: float = 3.0
+                         ) -> tuple[int, int, float]:
+    """Cells of Tables 7-9 that depend on the moduli the thesis does not print.
+
+    The bias of each printed cell (mean and max modulus; Yule-Walker, Burg,
+    VAAH; ``M = 20, ..., 100``) on the two linear maps of
+    :data:`LINEAR_SYSTEMS`, which share the printed mean and maximum modulus:
+    the cells whose biases differ by more than ``z`` standard errors of the
+    difference (independent series).
+
+    Returns
+    -------
+    tuple
+        ``(cells that differ, cells, largest difference in SE)``.
+
+    Examples
+    --------
+    >>> cells = [Cell(sys, "normal", 1.0, m, M, st, 0.5, 0.6 if (sys, st) == ("linear_alt",
+    ...                "max") else 0.5, 0.1, 100) for sys in LINEAR_SYSTEMS for m in METHODS[:3]
+    ...          for M in M_LINEAR for st in ("mean", "max")]
+    >>> n, total, worst = spectrum_sensitivity(WalkerStudy(tuple(cells), SIZES[False], {}),
+    ...                                        "normal")
+    >>> n, total, round(worst, 2)
+    (27, 54, 7.07)
+    """
+    n, worst, total = 0, 0.0, 0
+    for stat in ("mean", "max"):
+        for method in METHODS[:3]:
+            for a, b in zip(study.series("linear", dist, method, stat),
+                            study.series("linear_alt", dist, method, stat), strict=True):
+                gap = abs(a.bias - b.bias) / math.hypot(a.se, b.se)
+                n += gap > z
+                total += 1
+                worst = max(worst, gap)
+    return n, total, worst
 
 
 def compute(full: bool = False, *, progress: bool = False) -> WalkerStudy:
@@ -295,7 +347,8 @@ def compute(full: bool = False, *, progress: bool = False) -> WalkerStudy:
     cells: list[Cell] = []
     for model in WALKERS:
         cells += walker_cells(model, size, progress)
-    cells += linear_cells(size.reps_linear)
+    for system in LINEAR_SYSTEMS:
+        cells += linear_cells(size.reps_linear, system=system)
     return WalkerStudy(tuple(cells), size, dict(STUDY_NOISE))
 
 

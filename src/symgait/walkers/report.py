@@ -125,7 +125,12 @@ def _fmt(cell: Any) -> str:
 
 def thesis_table(study: Any, table: int) -> list[str]:
     """Table 7, 8 or 9: the printed biases beside ours (five-link biped, linear map)."""
-    from symgait.walkers.estimator_study import M_LINEAR, M_WALKER
+    from symgait.walkers.estimator_study import (
+        M_LINEAR,
+        M_WALKER,
+        linear_spectrum,
+        spectrum_sensitivity,
+    )
     from symgait.walkers.printed import ACTUAL, TABLE_NOISE, WALKER_M_GRID, walker_tables
 
     dist = TABLE_NOISE[table]
@@ -148,7 +153,14 @@ def thesis_table(study: Any, table: int) -> list[str]:
                 vals = " | ".join(_fmt(cells[m]) if m in ms else "n/a" for m in WALKER_M_GRID)
                 src = "five-link (ours)" if system == "fivelink" else "linear map"
                 lines.append(f"| {exact:.4f} | {method} | {src} | {vals} |")
-    return lines + [""]
+    n_dep, n, worst = spectrum_sensitivity(study, dist)
+    alt = linear_spectrum("equal")[1]
+    lines += ["", f"The same printed mean and maximum with the nine other moduli all {alt:.4f} "
+              f"(linear map, independent series): the biases differ beyond 3 SE in {n_dep} of "
+              f"{n} cells (largest {worst:.0f} SE)"
+              + (", so the table depends on moduli the thesis does not print." if n_dep
+                 else "."), ""]
+    return lines
 
 
 def bias_rows(study: Any, system: str, dist: str) -> list[dict[str, Any]]:
