@@ -34,7 +34,8 @@ def compass_fns(ds):
 
 def test_published_simplest_equations_agree(ds):
     # Garcia et al.'s printed equations and impact map: no formula erratum
-    errs = [e for e in model_module("walkers").errata(ds) if "multipliers" not in e.equation]
+    errs = [e for e in model_module("walkers").errata(ds) if e.equation.startswith("garcia1998")
+            and "multipliers" not in e.equation]
     assert errs == []
 
 
