@@ -224,7 +224,9 @@ CLAIM_MEANING = {
     "walking model, higher noise: YW biased": "YW bias at the doubled noise variance",
     "walking model, higher noise: VAAH without bias": "VAAH bias at the doubled noise variance",
     "walking model, higher noise: VAAH independent of the noise level":
-        "VAAH estimate at the doubled noise variance minus at the base level (same draws)",
+        "VAAH estimate at the doubled noise variance minus at the base level (same draws; "
+        "no property of VAAH: in the linear regime every estimator, Yule-Walker too, is "
+        "invariant to the noise scale)",
 }
 
 
