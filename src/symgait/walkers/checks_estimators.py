@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from symgait.verify.checks import CheckResult, check
+from symgait.walkers.printed import ACTUAL_STRIDES
 
 MODEL = "walkers"
 #: Walker, noise SD, replications and seed of the checks.
@@ -236,6 +237,55 @@ def claim_results() -> list[CheckResult]:
     return out
 
 
+#: Strides, replications and perturbation SD of the "initial perturbation only" reading.
+INITIAL_REPS = 5
+#: log10 of the condition number above which a moment matrix counts as numerically singular
+#: (a least-squares solve then keeps fewer than 4 of the 16 significant digits).
+SINGULAR_LOG10_COND = 12.0
+
+
+def initial_only_cond() -> tuple[float, float]:
+    """log10 condition numbers of ``S_f`` when 300 strides follow one initial perturbation.
+
+    The other reading of section 3.2.3 ("we run the model for 300 strides with an
+    initial perturbation ... comparable to the noise level"): no noise after the
+    first stride.  Smallest over :data:`INITIAL_REPS` perturbations of SD
+    :data:`NOISE`, on the walker (noise-free compiled strides) and on its
+    linear map ``d_{k+1} = J d_k`` with the exact Jacobian (the same ``d_0``).
+    """
+    from symgait.floquet.estimators import moments
+    from symgait.walkers.poincare import parameter_vector, stride_map
+
+    gait = check_series("normal")[1]
+    sm = stride_map(WALKER)
+    p = parameter_vector(sm.info, gait.params)
+    d0 = NOISE * np.random.default_rng(SEED).standard_normal((INITIAL_REPS, len(gait.jacobian)))
+    X, L = np.empty((2, INITIAL_REPS, ACTUAL_STRIDES, len(d0[0])))
+    X[:, 0], L[:, 0] = gait.fixed_point + d0, d0
+    for k in range(1, ACTUAL_STRIDES):
+        b = sm.strides(X[:, k - 1], p)
+        X[:, k] = np.where(b.ok[:, None], b.x_next, np.nan)  # a fall fails the check
+        L[:, k] = L[:, k - 1] @ gait.jacobian.T
+
+    def worst(D: np.ndarray) -> float:
+        S_f = moments(D, known_mean=False)[1]
+        return float(min(np.log10(np.linalg.cond(s)) for s in S_f))
+
+    return worst(X), worst(L)
+
+
+def initial_only_result() -> CheckResult:
+    """The 'actual' procedure read as one initial perturbation: the fit is not determined."""
+    walker, linear = initial_only_cond()
+    return CheckResult(f"walkers.{WALKER}.actual300_initial_only", MODEL,
+                       f"{WALKER}: 300 noise-free strides after one perturbation of SD {NOISE:g} "
+                       f"(the other reading of the 'actual' procedure): log10 condition number "
+                       f"of S_f, walker vs the linear map with the exact Jacobian (smallest of "
+                       f"{INITIAL_REPS}); error: how far the smaller is below "
+                       f"{SINGULAR_LOG10_COND:g} (numerically singular)", walker, linear,
+                       max(SINGULAR_LOG10_COND - min(walker, linear), 0.0), 0.0)
+
+
 def rank_result() -> CheckResult:
     """Tables 7-9 at M = 10: the 10-D least-squares fit is not determined by 10 strides."""
     from symgait.floquet.estimators import moments
@@ -255,4 +305,4 @@ def thesis_walker_study() -> list[CheckResult]:
     """Seed 000 ch. 3.2.3 and 4.2 on the five-link biped: the 300-stride 'actual' multipliers
     against the exact ones, the claims about VAAH (bias reduction, noise distribution, noise
     level) against a linear-map referee with the exact Jacobian, and the M = 10 column."""
-    return actual_results() + claim_results() + [rank_result()]
+    return actual_results() + [initial_only_result()] + claim_results() + [rank_result()]

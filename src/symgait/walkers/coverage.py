@@ -245,7 +245,19 @@ def actual_spread(results: dict[str, Any]) -> str:
             f"{ACTUAL['max']} alone: sqrt((1 - l^2)/{ACTUAL_STRIDES - 1}) = {ar1:.4f}), "
             f"{r.closed_form / smallest:.0f} times the smallest printed VAAH bias "
             f"{smallest:.1e}: erratum "
-            "khazenifard2017:walker.actual_multipliers")
+            "khazenifard2017:walker.actual_multipliers" + initial_only(results))
+
+
+def initial_only(results: dict[str, Any]) -> str:
+    """The other reading of the procedure (one perturbation, noise-free strides), for a detail."""
+    r = results["actual300_initial_only"]
+    if r.status != "pass":
+        return (f".  Read as one initial perturbation and noise-free strides: check "
+                f"{r.id} failed (log10 cond {r.closed_form:.1f} / {r.numeric:.1f})")
+    return (".  Read as one initial perturbation and noise-free strides, the fit is not "
+            f"determined: the moment matrix S_f has condition number 1e{r.closed_form:.0f} "
+            f"(linear map with the exact Jacobian 1e{r.numeric:.0f}), the perturbation having "
+            "decayed onto the dominant mode")
 
 
 def claim_items() -> list[CoverageItem]:

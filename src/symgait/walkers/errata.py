@@ -109,9 +109,16 @@ def walking_model_errata() -> list:
 
     import numpy as np
 
-    from symgait.floquet.estimators import moments
     from symgait.symbolic import Erratum
-    from symgait.walkers.checks_estimators import NOISE, REPS, WALKER, check_series, statistic
+    from symgait.walkers.checks_estimators import (
+        NOISE,
+        REPS,
+        SINGULAR_LOG10_COND,
+        WALKER,
+        check_series,
+        initial_only_cond,
+        statistic,
+    )
     from symgait.walkers.printed import ACTUAL, ACTUAL_STRIDES, SEED_000, walker_tables
 
     X, gait = check_series("normal")
@@ -122,8 +129,12 @@ def walking_model_errata() -> list:
     sd_1d = math.sqrt((1 - ACTUAL["max"] ** 2) / (ACTUAL_STRIDES - 1))
     vaah100 = min(t["rows"][(fm, "vaah")][-1] for t in walker_tables().values()
                   for fm in ACTUAL.values())
-    rank = int(np.max(np.linalg.matrix_rank(moments(X[:, :10, :], known_mean=False)[1])))
     extra = {"seed": SEED_000}
+    other = (f"  Read instead as one initial perturbation followed by {ACTUAL_STRIDES} noise-free "
+             "strides, the fit is not determined at all: S_f is numerically singular (condition "
+             f"number above 1e{SINGULAR_LOG10_COND:g} on the walker and on its linear map; the "
+             "perturbation decays onto the dominant mode)."
+             if min(initial_only_cond()) > SINGULAR_LOG10_COND else "")
     return [
         Erratum(
             equation="khazenifard2017:walker.actual_multipliers",
@@ -150,22 +161,39 @@ def walking_model_errata() -> list:
                  "moduli of order sqrt(d/M)), and one estimate of the largest modulus scatters "
                  f"by {sd['max']:.3f}; even for a lone AR(1) coefficient {ACTUAL['max']} the "
                  f"sampling SD over 299 pairs is {sd_1d:.4f}.  Biases below about 1e-2 against "
-                 "such a reference cannot be resolved.",
+                 "such a reference cannot be resolved." + other,
             extra=extra,
         ),
-        Erratum(
-            equation="khazenifard2017:walker.tables_M10",
-            printed="Tables 7-9: biases at M = 10 strides for the state S_K in R^10",
-            derived=f"10 strides of a 10-D state give M - 1 = 9 regressors: the moment matrix "
-                    f"S_f has rank {rank} < 10 and the Yule-Walker (least-squares) Jacobian is "
-                    "not determined",
-            counterexample={"model": WALKER, "strides": 10, "dimension": int(X.shape[-1]),
-                            "rank_S_f": rank},
-            note="Every estimator of the thesis starts from J = C1 S_f^-1 with S_f = sum of "
-                 "X_i X_i^T over the first M - 1 strides; for M = 10 and a 10-D state S_f is "
-                 f"singular (rank {rank} on our five-link data, by construction), so the M = 10 "
-                 "column of Tables 7-9 cannot come from the stated estimators; at least 11 "
-                 "strides are needed (symgait asks for d + 2 = 12).",
-            extra=extra,
-        ),
-    ]
+        tables_m10_erratum()]
+
+
+def tables_m10_erratum() -> Any:
+    """Tables 7-9 print biases at M = 10 for a 10-D state: the fit is not determined.
+
+    Counter-example: the rank of the regressor moment matrix of 10 strides of
+    our five-link data (the check ``walkers.fivelink.rank_M10``).
+    """
+    import numpy as np
+
+    from symgait.floquet.estimators import moments
+    from symgait.symbolic import Erratum
+    from symgait.walkers.checks_estimators import WALKER, check_series
+    from symgait.walkers.printed import SEED_000
+
+    X = check_series("normal")[0]
+    rank = int(np.max(np.linalg.matrix_rank(moments(X[:, :10, :], known_mean=False)[1])))
+    return Erratum(
+        equation="khazenifard2017:walker.tables_M10",
+        printed="Tables 7-9: biases at M = 10 strides for the state S_K in R^10",
+        derived=f"10 strides of a 10-D state give M - 1 = 9 regressors: the moment matrix "
+                f"S_f has rank {rank} < 10 and the Yule-Walker (least-squares) Jacobian is "
+                "not determined",
+        counterexample={"model": WALKER, "strides": 10, "dimension": int(X.shape[-1]),
+                        "rank_S_f": rank},
+        note="Every estimator of the thesis starts from J = C1 S_f^-1 with S_f = sum of "
+             "X_i X_i^T over the first M - 1 strides; for M = 10 and a 10-D state S_f is "
+             f"singular (rank {rank} on our five-link data, by construction), so the M = 10 "
+             "column of Tables 7-9 cannot come from the stated estimators; at least 11 "
+             "strides are needed (symgait asks for d + 2 = 12).",
+        extra={"seed": SEED_000},
+    )
