@@ -11,7 +11,9 @@ figures are redrawn on our walkers.  The text's claims are decided from the
 registered check
 :func:`symgait.walkers.checks_estimators.thesis_walker_study`, which measures
 each claim's statistic against the exact multipliers on the walker and on a
-linear-map referee.  No verdict is typed in.
+linear-map referee.  No verdict is typed in.  The verdicts come from the quick
+study in either mode of ``symgait reproduce`` (the full report's tables and
+figures use the full study), so the coverage table does not depend on the mode.
 
 Examples
 --------
