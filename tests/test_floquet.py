@@ -121,6 +121,10 @@ def test_cli_from_the_command_line(tmp_path):
     ("a,b\n1,2\n1,3\n1,4\n1,5\n1,6\n", "column 'a' is constant"),
     ("a\n1\n2\n", "needs at least"),
     ("a,b\n1,2\n2,4\n3,6\n4,8\n5,10\n6,12\n", "collinear"),
+    ("a,b,c\n" + "".join(f"{u},{v},{u - v}\n" for u, v in                # c = a - b, noisy a, b
+                        zip([0.3, -1.2, 0.8, 2.1, -0.4, 1.7, -0.9, 0.2],
+                            [1.1, 0.4, -0.7, 0.9, -1.5, 0.3, 0.6, -0.2], strict=True)),
+     "collinear"),
     ("", "is empty"),
     ("a,b\n1,2\n3,inf\n4,5\n", "row 3, column 'b'"),
 ])

@@ -197,6 +197,12 @@ def check_noise(X: np.ndarray, method: str, *, known_mean: bool, correction: str
     """
     from symgait.floquet.estimators import burg, moments, yule_walker
 
+    centred = X if known_mean else X - X.mean(axis=0)
+    sv = np.linalg.svd(centred, compute_uv=False)
+    if sv[-1] <= 1e-10 * sv[0]:
+        raise InputError("strides", X, "has collinear state variables (one column is a linear "
+                         f"combination of the others: singular values {sv[0]:.3g} to "
+                         f"{sv[-1]:.3g}); drop the dependent column")
     try:
         Jy = yule_walker(X, known_mean=known_mean)
     except np.linalg.LinAlgError:
