@@ -21,6 +21,27 @@ from symgait.io import output_directory, write_text
 __all__ = ["coverage_table", "reproduce"]
 
 
+def md_cell(text: object) -> str:
+    r"""``text`` as one cell of a Markdown table: ``|`` escaped, newlines joined.
+
+    Parameters
+    ----------
+    text : object
+        The cell's content (``str()`` is taken).
+
+    Returns
+    -------
+    str
+        The escaped text.
+
+    Examples
+    --------
+    >>> print(md_cell("max |multiplier|"))
+    max \|multiplier\|
+    """
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
 def coverage_table(items: Sequence[Any]) -> list[str]:
     """Markdown lines of the coverage table: counts per verdict, then one row per item.
 
@@ -44,8 +65,8 @@ def coverage_table(items: Sequence[Any]) -> list[str]:
     lines = ["Verdicts: " + ", ".join(f"{v} {n}" for v, n in sorted(counts.items())) + ".", "",
              "| seed | item | verdict | detail | where |", "|---|---|---|---|---|"]
     for i in items:
-        detail = str(i.detail).replace("|", "/").replace("\n", " ")
-        lines.append(f"| {i.seed} | {i.item} | {i.verdict} | {detail} | {i.where} |")
+        lines.append(f"| {i.seed} | {md_cell(i.item)} | {i.verdict} | {md_cell(i.detail)} | "
+                     f"{md_cell(i.where)} |")
     return lines
 
 
@@ -182,7 +203,7 @@ def _report_lines(header: str, results: list[Any], errata: list[Any], items: lis
         "|---|---|---|---|---|",
     ]
     for r in results:
-        lines.append(f"| `{r.id}` | {r.description} | {r.error:.3g} | {r.tolerance:.3g} | "
+        lines.append(f"| `{r.id}` | {md_cell(r.description)} | {r.error:.3g} | {r.tolerance:.3g} | "
                      f"{r.status} |")
     lines += ["", "## Errata", ""]
     lines += [f"- `{e.equation}`: {e.note}" for e in errata]
