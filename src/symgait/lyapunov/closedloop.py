@@ -92,7 +92,22 @@ class ClosedLoop:
 
     def with_params(self, standing: Any = None, kp: float = KP_DEFAULT,
                     kd: float = KD_DEFAULT, mode: int = 0) -> np.ndarray:
-        """Parameter vector for ``standing`` (a StandingParams) and gains."""
+        """Parameter vector for ``standing`` (a StandingParams) and gains.
+
+        Parameters
+        ----------
+        standing : StandingParams, optional
+            Body parameters (default ``StandingParams.table33()``).
+        kp, kd : float, optional
+            PD gains (default Table 4.1).
+        mode : int, optional
+            Initial controller mode stored in the last entry (default 0).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``standing.vector()`` followed by ``kp, kd, mode`` (float).
+        """
         if standing is None:
             from symgait.standing.params import StandingParams
 
@@ -100,7 +115,21 @@ class ClosedLoop:
         return np.concatenate([standing.vector(), [kp, kd, float(mode)]])
 
     def evaluate_events(self, x: Any, p: np.ndarray | None = None) -> dict[str, Any]:
-        """The event quantities at one state, as floats."""
+        """The event quantities at one state, as floats.
+
+        Parameters
+        ----------
+        x : array_like
+            The state the ``events`` function takes.
+        p : numpy.ndarray, optional
+            Parameter vector (default :attr:`params`).
+
+        Returns
+        -------
+        dict
+            ``"taus"`` (1-D array) and the floats ``"mode"``, ``"fall"``, ``"leave"``,
+            ``"tau_lower"``, ``"tau_upper"``, ``"tau_pd"`` (see :attr:`events`).
+        """
         p = self.params if p is None else p
         out = self.events(np.asarray(x, dtype=float), p)
         names = ("taus", "mode", "fall", "leave", "tau_lower", "tau_upper", "tau_pd")

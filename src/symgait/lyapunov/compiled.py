@@ -20,7 +20,19 @@ from typing import Any
 
 
 def compiled(fun: Any) -> Any:
-    """``fun`` as a compiled ``casadi.Function`` (or ``fun`` itself without a compiler)."""
+    """``fun`` as a compiled ``casadi.Function`` (or ``fun`` itself without a compiler).
+
+    Parameters
+    ----------
+    fun : casadi.Function
+        The function to generate as C and load.
+
+    Returns
+    -------
+    casadi.Function
+        The loaded ``casadi.external`` (same inputs and outputs), or ``fun``
+        when no C compiler is available.
+    """
     from symgait.codegen.build import load_external
 
     return load_external(fun)

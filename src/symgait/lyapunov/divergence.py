@@ -125,6 +125,19 @@ class DivergenceResult(Result):
 def fit_range(curve: np.ndarray, k0: int = 1) -> tuple[int, int]:
     """Fit range ``(a, b)`` (indices) between 20 % and 70 % of the rise to the plateau.
 
+    Parameters
+    ----------
+    curve : array_like
+        1-D divergence curve ``<ln d>(k)``; NaN/inf entries are ignored.
+    k0 : int, optional
+        First index considered (default 1); the rise is measured from ``curve[k0]``.
+
+    Returns
+    -------
+    a, b : int
+        First index reaching 20 % and 70 % of the rise to the maximum
+        (``b >= a + 2``); ``(0, 0)`` when fewer than 4 finite values or no rise.
+
     Examples
     --------
     >>> c = np.minimum(np.arange(50.0), 30.0)

@@ -78,8 +78,22 @@ def mutual_information(x: np.ndarray, max_lag: int, bins: int | None = None
     """Average mutual information ``I(x_t; x_{t+T})`` (nats) for ``T = 0..max_lag``.
 
     Equiprobable (rank) bins, ``B = clip(sqrt(n / 20), 4, 32)`` unless given.
-    Returns the curve and the estimator's bias at independence,
-    ``(B - 1)^2 / (2 n)``.
+
+    Parameters
+    ----------
+    x : array_like
+        1-D series of ``n`` samples (finite; not validated here).
+    max_lag : int
+        Largest lag, in samples (``0 <= max_lag < n``).
+    bins : int, optional
+        Number of bins ``B`` per axis (default from ``n`` as above).
+
+    Returns
+    -------
+    ami : numpy.ndarray
+        Shape ``(max_lag + 1,)``: the mutual information [nats] at each lag.
+    bias : float
+        The estimator's bias at independence, ``(B - 1)^2 / (2 n)``.
 
     Examples
     --------
@@ -111,6 +125,19 @@ def autocorrelation(x: np.ndarray, max_lag: int) -> np.ndarray:
     --------
     >>> np.round(autocorrelation(np.cos(np.arange(400) * np.pi / 2), 2), 2).tolist()
     [1.0, 0.0, -1.0]
+
+    Parameters
+    ----------
+    x : array_like
+        1-D series (the mean is removed; a constant series gives NaN).
+    max_lag : int
+        Largest lag, in samples.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(min(max_lag, 2 n - 1) + 1,)``: the biased autocorrelation,
+        1 at lag 0.
     """
     x = np.asarray(x, dtype=float) - float(np.mean(x))
     n = x.size
@@ -122,8 +149,20 @@ def autocorrelation(x: np.ndarray, max_lag: int) -> np.ndarray:
 def turning_point_spacing(x: np.ndarray, hysteresis: float = 0.2) -> float:
     """Mean samples between alternating extrema that differ by ``hysteresis`` std or more.
 
-    Half the mean pseudo-period of an oscillating series; ``inf`` if it
-    turns fewer than three times.
+    Half the mean pseudo-period of an oscillating series.
+
+    Parameters
+    ----------
+    x : array_like
+        1-D series.
+    hysteresis : float, optional
+        Minimum swing between a maximum and the next minimum, in standard
+        deviations of ``x`` (default 0.2).
+
+    Returns
+    -------
+    float
+        Mean spacing in samples; ``inf`` if the series turns fewer than three times.
 
     Examples
     --------
@@ -163,9 +202,30 @@ def false_nearest_neighbours(x: np.ndarray, lag: int, max_dim: int = 10, theiler
     A neighbour (temporal neighbours within ``theiler`` excluded) of a
     ``d``-dimensional delay vector is false if the ``(d+1)``-th coordinate
     separates them by more than ``R_tol = 10`` times their distance, or by
-    more than ``A_tol = 2`` standard deviations of the series.  ``n_refs``
-    reference vectors; with ``stop``, the scan ends at the first dimension
-    at or below it (the rest is NaN).
+    more than ``A_tol = 2`` standard deviations of the series.
+
+    Parameters
+    ----------
+    x : array_like
+        1-D series.
+    lag : int
+        Embedding delay, in samples (>= 1).
+    max_dim : int, optional
+        Largest dimension scanned (default 10).
+    theiler : int, optional
+        Theiler window: neighbours closer than this in time are skipped (default 0).
+    n_refs : int, optional
+        Number of random reference vectors (default 1000).
+    seed : int, optional
+        Seed of the reference choice (default 0).
+    stop : float, optional
+        End the scan at the first dimension whose fraction is at or below it.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(max_dim,)``: the fraction at ``d = 1, 2, ...``; NaN where not
+        scanned (after ``stop``, or fewer than 10 delay vectors).
 
     Examples
     --------
@@ -207,6 +267,18 @@ def fnn_stop(n_refs: int, threshold: float = FNN_THRESHOLD) -> float:
     --------
     >>> round(fnn_stop(1000), 4)
     0.0054
+
+    Parameters
+    ----------
+    n_refs : int
+        Number of reference vectors (>= 1).
+    threshold : float, optional
+        Upper bound sought (default ``FNN_THRESHOLD``), in (0, 1).
+
+    Returns
+    -------
+    float
+        The fraction ``p`` (bisection, 60 halvings).
     """
     lo, hi = 0.0, threshold
     for _ in range(60):
@@ -221,7 +293,36 @@ def nearest_outside(tree, y: np.ndarray, refs: np.ndarray, theiler: int, limit: 
 
     Queries 8 candidates first and re-queries the few references whose
     candidates were all temporal neighbours with enough candidates.
-    Returns indices and distances (``inf`` where none exists).
+
+    Parameters
+    ----------
+    tree : scipy.spatial.cKDTree
+        Tree built on ``y`` (or on a prefix of it holding ``y[:limit]``).
+    y : numpy.ndarray
+        Points, shape ``(m, d)``.
+    refs : numpy.ndarray
+        Integer indices of the reference points into ``y``.
+    theiler : int
+        Temporal exclusion window, in samples (>= 0).
+    limit : int
+        Only ``j < limit`` are candidates.
+    k : int, optional
+        Extra candidates asked for per query (default 1).
+
+    Returns
+    -------
+    j : numpy.ndarray
+        Shape ``(len(refs),)``, int: index of the nearest allowed neighbour
+        (0 where none).
+    dist : numpy.ndarray
+        Shape ``(len(refs),)``: its distance; ``inf`` where none exists.
+
+    Examples
+    --------
+    >>> from scipy.spatial import cKDTree
+    >>> y = np.arange(6.0).reshape(-1, 1)
+    >>> nearest_outside(cKDTree(y), y, np.array([0, 5]), 1, 6)
+    (array([2, 3]), array([2., 2.]))
     """
     kq = min(limit, 8 + k)
     best_j = np.zeros(refs.size, dtype=np.int64)
@@ -291,7 +392,37 @@ class Embedding(Result):
 
 def choose_lag(x: np.ndarray, max_lag: int | None = None) -> tuple[int, str, int | None, int,
                                                                   float]:
-    """The lag rule of :func:`choose_embedding`: ``(lag, reason, ami_lag, acf_time, quarter)``."""
+    """The lag rule of :func:`choose_embedding`: ``(lag, reason, ami_lag, acf_time, quarter)``.
+
+    Parameters
+    ----------
+    x : array_like
+        1-D series of ``n`` samples.
+    max_lag : int, optional
+        Largest lag tried for the mutual-information minimum (default
+        ``max(2, min(n // 10, 1000))``).
+
+    Returns
+    -------
+    lag : int
+        The chosen delay in samples (>= 1).
+    reason : str
+        Which rule chose it.
+    ami_lag : int or None
+        First minimum of the mutual information above its noise floor.
+    acf_time : int
+        First lag where ``|autocorrelation| < 1/e``.
+    quarter : float
+        A quarter of the mean pseudo-period (``inf`` if it does not oscillate).
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> x = np.sin(np.arange(2000) * 2 * np.pi / 40) + 0.05 * rng.standard_normal(2000)
+    >>> lag, reason, ami_lag, acf_time, quarter = choose_lag(x)
+    >>> lag, reason
+    (6, 'first minimum of the mutual information (0.909 nats)')
+    """
     x = np.asarray(x, dtype=float)
     n = x.size
     max_lag = max_lag or int(max(2, min(n // 10, 1000)))

@@ -25,7 +25,27 @@ LORENZ_SPECTRUM = (0.9056, 0.0, -14.5723)
 
 
 def henon_orbit(n: int, a: float = 1.4, b: float = 0.3, transient: int = 1000) -> np.ndarray:
-    """``n`` points ``(x, y)`` of the Henon map after a transient."""
+    """``n`` points ``(x, y)`` of the Henon map after a transient.
+
+    Parameters
+    ----------
+    n : int
+        Number of points kept (>= 0; not validated).
+    a, b : float, optional
+        The map's parameters (default 1.4, 0.3: the chaotic attractor).
+    transient : int, optional
+        Iterations discarded first, from ``(0.1, 0.1)`` (default 1000).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n, 2)``: the points ``(x, y)`` in order.
+
+    Examples
+    --------
+    >>> henon_orbit(3, transient=0).round(4).tolist()
+    [[1.086, 0.03], [-0.6212, 0.3258], [0.7856, -0.1863]]
+    """
     x, y = 0.1, 0.1
     out = np.empty((n, 2))
     for i in range(n + transient):
@@ -36,12 +56,50 @@ def henon_orbit(n: int, a: float = 1.4, b: float = 0.3, transient: int = 1000) -
 
 
 def henon_series(n: int, **kw: float) -> np.ndarray:
-    """The ``x`` coordinate of :func:`henon_orbit`."""
+    """The ``x`` coordinate of :func:`henon_orbit`.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    **kw : float
+        ``a``, ``b``, ``transient`` of :func:`henon_orbit`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n,)``.
+
+    Examples
+    --------
+    >>> henon_series(2, transient=0).round(4).tolist()
+    [1.086, -0.6212]
+    """
     return henon_orbit(n, **kw)[:, 0]
 
 
 def ikeda_orbit(n: int, mu: float = 0.9, transient: int = 1000) -> np.ndarray:
-    """``n`` points of the Ikeda map ``z -> 1 + mu z exp(i (0.4 - 6 / (1 + |z|^2)))``."""
+    """``n`` points of the Ikeda map ``z -> 1 + mu z exp(i (0.4 - 6 / (1 + |z|^2)))``.
+
+    Parameters
+    ----------
+    n : int
+        Number of points kept.
+    mu : float, optional
+        The contraction (default 0.9: the chaotic attractor).
+    transient : int, optional
+        Iterations discarded first, from ``(0.1, 0.1)`` (default 1000).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n, 2)``: the points ``(Re z, Im z)`` in order.
+
+    Examples
+    --------
+    >>> ikeda_orbit(4).shape
+    (4, 2)
+    """
     x, y = 0.1, 0.1
     out = np.empty((n, 2))
     for i in range(n + transient):
@@ -53,7 +111,26 @@ def ikeda_orbit(n: int, mu: float = 0.9, transient: int = 1000) -> np.ndarray:
 
 
 def lorenz_rhs(sigma: float = 10.0, rho: float = 28.0, beta: float = 8.0 / 3.0):
-    """Lorenz vector field as SymPy: ``(state symbols, expressions)``."""
+    """Lorenz vector field as SymPy: ``(state symbols, expressions)``.
+
+    Parameters
+    ----------
+    sigma, rho, beta : float, optional
+        The flow's parameters (default 10, 28, 8/3), made exact with
+        ``sympy.nsimplify``.
+
+    Returns
+    -------
+    state : tuple of sympy.Symbol
+        ``(x, y, z)``.
+    rhs : tuple of sympy.Expr
+        ``(xdot, ydot, zdot)``.
+
+    Examples
+    --------
+    >>> lorenz_rhs()[1]
+    (-10*x + 10*y, x*(28 - z) - y, x*y - 8*z/3)
+    """
     import sympy as sp
 
     x, y, z = sp.symbols("x y z")
@@ -63,7 +140,26 @@ def lorenz_rhs(sigma: float = 10.0, rho: float = 28.0, beta: float = 8.0 / 3.0):
 
 def lorenz_orbit(n: int, dt: float = 0.01, transient: float = 50.0,
                  x0: tuple[float, float, float] = (1.0, 1.0, 20.0)) -> np.ndarray:
-    """``n`` samples, ``dt`` apart, of the Lorenz flow (DOP853, rtol 1e-11)."""
+    """``n`` samples, ``dt`` apart, of the Lorenz flow (DOP853, rtol 1e-11).
+
+    Always the classical parameters sigma = 10, rho = 28, beta = 8/3.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples (>= 1).
+    dt : float, optional
+        Sampling interval (default 0.01, time units of the flow).
+    transient : float, optional
+        Time integrated before the first sample (default 50).
+    x0 : tuple of float, optional
+        Initial state ``(x, y, z)`` at time 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n, 3)``: the states at ``transient + dt * k``.
+    """
     from scipy.integrate import solve_ivp
 
     def f(_t: float, u: np.ndarray) -> list[float]:

@@ -44,7 +44,26 @@ class Autoregression:
     coefficients: np.ndarray
 
     def predict(self, x: np.ndarray, t: np.ndarray) -> np.ndarray:
-        """Predictions of ``x[t + horizon]`` from ``x[t], x[t-1], ...`` (``t >= order - 1``)."""
+        """Predictions of ``x[t + horizon]`` from ``x[t], x[t-1], ...`` (``t >= order - 1``).
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            The 1-D series.
+        t : array_like
+            Integer indices, ``order - 1 <= t``; ``t + horizon`` need not exist.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(len(t),)``: the predictions.
+
+        Examples
+        --------
+        >>> ar = Autoregression(order=1, horizon=1, coefficients=np.array([0.0, 0.5]))
+        >>> ar.predict(np.array([2.0, 4.0]), [0, 1]).tolist()
+        [1.0, 2.0]
+        """
         t = np.asarray(t, dtype=np.int64)
         past = x[t[:, None] - np.arange(self.order)[None, :]]
         return self.coefficients[0] + past @ self.coefficients[1:]

@@ -22,7 +22,26 @@ import numpy as np
 
 
 def qr_positive(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """QR factorisation with a non-negative diagonal of ``R`` (unique for full rank)."""
+    """QR factorisation with a non-negative diagonal of ``R`` (unique for full rank).
+
+    Parameters
+    ----------
+    a : numpy.ndarray
+        Matrix, shape ``(m, d)``.
+
+    Returns
+    -------
+    q : numpy.ndarray
+        Shape ``(m, k)``, orthonormal columns (``k = min(m, d)``).
+    r : numpy.ndarray
+        Shape ``(k, d)``, upper triangular with ``r[i, i] >= 0``.
+
+    Examples
+    --------
+    >>> q, r = qr_positive(np.array([[-2.0, 1.0], [0.0, 3.0]]))
+    >>> r.tolist()
+    [[2.0, -1.0], [0.0, 3.0]]
+    """
     q, r = np.linalg.qr(a)
     s = np.sign(np.diag(r))
     s[s == 0] = 1.0
@@ -38,6 +57,17 @@ def qr_log_diagonals(jacobians: np.ndarray, q0: np.ndarray | None = None) -> np.
         ``J_1 ... J_K`` in the order they act.
     q0 : ndarray, optional
         Initial orthonormal frame (default: identity).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(K, d)``: ``ln |R_ii|`` of each factor (a zero diagonal gives
+        ``ln`` of the smallest positive double, not ``-inf``).
+
+    Examples
+    --------
+    >>> qr_log_diagonals(np.repeat(np.diag([np.e, 1.0])[None], 2, axis=0)).tolist()
+    [[1.0, 0.0], [1.0, 0.0]]
     """
     jac = np.asarray(jacobians, dtype=float)
     k, d, _ = jac.shape
@@ -53,7 +83,22 @@ def qr_log_diagonals(jacobians: np.ndarray, q0: np.ndarray | None = None) -> np.
 def qr_spectrum(jacobians: np.ndarray, step: float = 1.0) -> np.ndarray:
     """Lyapunov exponents (5.5) from a Jacobian sequence, per unit of ``step``.
 
-    Largest first; ``step`` is the time each Jacobian spans.
+    Parameters
+    ----------
+    jacobians : ndarray, shape (K, d, d)
+        ``J_1 ... J_K`` in the order they act (K >= 1).
+    step : float, optional
+        The time each Jacobian spans (default 1: exponents per iteration).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(d,)``: the exponents, largest first.
+
+    Examples
+    --------
+    >>> qr_spectrum(np.repeat(np.diag([np.e, 1.0])[None], 5, axis=0), step=0.5).tolist()
+    [2.0, 0.0]
     """
     logs = qr_log_diagonals(jacobians)
     lam = logs.mean(axis=0) / step
@@ -71,6 +116,20 @@ def block_size(jacobians: np.ndarray, budget: float = 25.0, cap: int = 64) -> in
     --------
     >>> block_size(np.repeat(np.diag([2.0, 0.5])[None], 10, axis=0))
     18
+
+    Parameters
+    ----------
+    jacobians : numpy.ndarray
+        Shape ``(..., d, d)``: sample of the Jacobians.
+    budget : float, optional
+        Allowed natural log of the condition number of one block (default 25).
+    cap : int, optional
+        Largest block (default 64; also returned for ``d = 1``).
+
+    Returns
+    -------
+    int
+        The block length, in ``[1, cap]``.
     """
     jac = np.asarray(jacobians, dtype=float)
     d = jac.shape[-1]

@@ -30,6 +30,28 @@ def map_spectrum(system: Any, n: int = 200_000, ensemble: int = 200, seed: int =
 
     Each orbit starts from a point of one long orbit (so on the attractor)
     and discards 50 steps while its frame converges.
+
+    Parameters
+    ----------
+    system : System
+        A map (``kind == "map"``) with vectorised ``step``, ``jacobian``, ``orbit``.
+    n : int, optional
+        Total Jacobians averaged (default 2e5), split over the ensemble.
+    ensemble : int, optional
+        Number of orbits (default 200).
+    seed : int, optional
+        Seed of the random initial frames (default 1).
+
+    Returns
+    -------
+    list of float
+        The ``dim`` exponents per iteration, largest first.
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.systems import SYSTEMS
+    >>> [round(v, 1) for v in map_spectrum(SYSTEMS["henon"], n=20000)]
+    [0.4, -1.6]
     """
     step, jac = system.step, system.jacobian
     d = system.dim
@@ -128,13 +150,48 @@ def nolds_lyap_e(x: np.ndarray, **kwargs: Any) -> np.ndarray:
     nolds 0.6.3 fails to import on Python 3.11 (its ``datasets`` module
     clashes with its data directory); its ``measures`` module is loaded
     directly when that happens.
+
+    Parameters
+    ----------
+    x : array_like
+        1-D series.
+    **kwargs
+        Passed to ``nolds.lyap_e`` (``emb_dim``, ``matrix_dim``, ``tau``, ...).
+
+    Returns
+    -------
+    numpy.ndarray
+        Its exponents (per sample), largest first.
+
+    Raises
+    ------
+    ImportError
+        If nolds is not installed (the ``bench`` extra).
     """
     lam = np.asarray(_nolds_measures().lyap_e(np.asarray(x, dtype=float), **kwargs))
     return np.sort(lam)[::-1]
 
 
 def nolds_lyap_r(x: np.ndarray, **kwargs: Any) -> float:
-    """``nolds.lyap_r`` (Rosenstein et al.), least-squares line fit (no scikit-learn needed)."""
+    """``nolds.lyap_r`` (Rosenstein et al.), least-squares line fit (no scikit-learn needed).
+
+    Parameters
+    ----------
+    x : array_like
+        1-D series.
+    **kwargs
+        Passed to ``nolds.lyap_r`` (``fit`` defaults to ``"poly"``).
+
+    Returns
+    -------
+    float
+        Its largest exponent (per sample).
+
+    Raises
+    ------
+    ImportError
+        If nolds is not installed (the ``bench`` extra).
+    """
     import warnings
 
     kwargs.setdefault("fit", "poly")
@@ -144,7 +201,26 @@ def nolds_lyap_r(x: np.ndarray, **kwargs: Any) -> float:
 
 
 def relative_error(est: float, truth: float, scale: float | None = None) -> float:
-    """``|est - truth| / |truth|``, or ``/ scale`` when given (lambda_1 for a zero exponent)."""
+    """``|est - truth| / |truth|``, or ``/ scale`` when given (lambda_1 for a zero exponent).
+
+    Parameters
+    ----------
+    est, truth : float
+        Estimate and true value.
+    scale : float, optional
+        Denominator instead of ``|truth|``.
+
+    Returns
+    -------
+    float
+        The relative error; ``inf`` when ``est`` is not finite (a zero
+        denominator is replaced by 1e-300).
+
+    Examples
+    --------
+    >>> relative_error(0.45, 0.5), relative_error(0.1, 0.0, scale=0.9)
+    (0.09999999999999998, 0.1111111111111111)
+    """
     den = abs(truth) if scale is None else abs(scale)
     return abs(est - truth) / max(den, 1e-300) if math.isfinite(est) else math.inf
 
@@ -180,6 +256,27 @@ def tangent_maps(system: Any, orbit: np.ndarray, steps: int = 1) -> np.ndarray:
     Maps: products of the closed-form Jacobians.  Flows: the variational
     equations ``Phi' = Df(x) Phi`` integrated by RK4 (the system's step)
     from each sample, vectorised over the samples.
+
+    Parameters
+    ----------
+    system : System
+        The map or flow the orbit belongs to.
+    orbit : numpy.ndarray
+        Shape ``(n, d)``: consecutive samples of ``system`` (``n > steps``).
+    steps : int, optional
+        Samples spanned by one tangent map (default 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n - steps, d, d)``.
+
+    Examples
+    --------
+    >>> from symgait.lyapunov.systems import SYSTEMS
+    >>> s = SYSTEMS["henon"]
+    >>> tangent_maps(s, s.orbit(5), steps=2).shape
+    (3, 2, 2)
     """
     orbit = np.asarray(orbit, dtype=float)
     n, d = orbit.shape
@@ -214,6 +311,18 @@ def along_series_spectrum(system: Any, n: int) -> list[float]:
     method's error on that series (the ensemble value, :func:`truth_spectrum`,
     differs from it by the finite-time fluctuation, a few percent for the
     slowly mixing flows).
+
+    Parameters
+    ----------
+    system : System
+        A map or flow of :data:`symgait.lyapunov.systems.SYSTEMS`.
+    n : int
+        Number of samples (>= 2).
+
+    Returns
+    -------
+    list of float
+        The exponents per unit time (per iteration for maps), largest first.
 
     Examples
     --------

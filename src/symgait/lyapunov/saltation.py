@@ -27,7 +27,33 @@ import numpy as np
 
 def saltation_matrix(f_old: np.ndarray, f_new: np.ndarray, H: np.ndarray,
                      G: np.ndarray | None = None) -> np.ndarray:
-    """The saltation matrix (2.16) ``G - (G f_old - f_new) H / (H f_old)``."""
+    """The saltation matrix (2.16) ``G - (G f_old - f_new) H / (H f_old)``.
+
+    Parameters
+    ----------
+    f_old, f_new : array_like
+        Shape ``(n,)``: the field just before and just after the switch.
+    H : array_like
+        The indicator's gradient ``dh/dx`` (``n`` entries, any shape).
+    G : array_like, optional
+        Shape ``(n, n)``: Jacobian of the jump ``x+ = g(x-)`` (default identity).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n, n)``.
+
+    Raises
+    ------
+    ZeroDivisionError
+        If ``H f_old = 0`` (the trajectory is tangent to the switching surface).
+
+    Examples
+    --------
+    >>> saltation_matrix(np.array([1.0, 1.0]), np.array([1.0, 0.0]), np.array([1.0, 0.0]))
+    array([[ 1.,  0.],
+           [-1.,  1.]])
+    """
     f_old = np.asarray(f_old, dtype=float)
     f_new = np.asarray(f_new, dtype=float)
     H = np.asarray(H, dtype=float).ravel()
@@ -41,8 +67,24 @@ def saltation_matrix(f_old: np.ndarray, f_new: np.ndarray, H: np.ndarray,
 def derive_saltation(n: int = 2):
     """Derive (2.16) symbolically for an ``n``-dimensional state.
 
-    Returns ``(S, symbols)``: the saltation matrix in terms of the symbols
-    ``f1_i``, ``f2_i``, ``H_i``, ``G_ij``.
+    Parameters
+    ----------
+    n : int, optional
+        State dimension (default 2).
+
+    Returns
+    -------
+    S : sympy.Matrix
+        The ``n x n`` saltation matrix in terms of the symbols ``f1_i``,
+        ``f2_i``, ``H_i``, ``G_ij``.
+    symbols : dict
+        ``{"f1": column, "f2": column, "H": row, "G": matrix}`` of those symbols.
+
+    Examples
+    --------
+    >>> S, sym = derive_saltation(1)
+    >>> S
+    Matrix([[f2_1/f1_1]])
     """
     import sympy as sp
 

@@ -30,7 +30,24 @@ import numpy as np
 def gram_schmidt_sx(phi: Any) -> tuple[Any, Any]:
     """Modified Gram-Schmidt (2.6) of the columns of an SX matrix.
 
-    Returns the orthonormal frame and the column norms before normalisation.
+    Parameters
+    ----------
+    phi : casadi.SX
+        Matrix ``(n, k)`` with independent columns.
+
+    Returns
+    -------
+    frame : casadi.SX
+        ``(n, k)``, orthonormal columns.
+    norms : casadi.SX
+        ``(k, 1)``: the column norms before normalisation.
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> q, r = gram_schmidt_sx(ca.SX(np.array([[3.0, 1.0], [4.0, 0.0]])))
+    >>> np.array(ca.DM(r)).ravel().tolist()
+    [5.0, 0.8]
     """
     import casadi as ca
 
@@ -51,7 +68,29 @@ def rk4_variational(field: Callable[[Any, Any], tuple[Any, Any]], x: Any, q: Any
                     h: Any) -> tuple[Any, Any]:
     """One RK4 step of ``x' = f(x, p)``, ``Phi' = F(x, p) Phi`` (2.4).
 
-    ``field(x, p)`` returns ``(f, F)``.
+    Parameters
+    ----------
+    field : callable
+        ``field(x, p) -> (f, F)``: the field and its Jacobian ``df/dx``.
+    x : casadi.SX or numpy.ndarray
+        State, shape ``(n,)`` / ``(n, 1)``.
+    q : casadi.SX or numpy.ndarray
+        Tangent frame, shape ``(n, k)``.
+    p : casadi.SX or numpy.ndarray
+        Parameters passed to ``field``.
+    h : float
+        Step size (time units of the flow).
+
+    Returns
+    -------
+    x_next, q_next
+        State and frame after the step (same types as the inputs).
+
+    Examples
+    --------
+    >>> xn, qn = rk4_variational(lambda x, p: (-x, -np.eye(1)), np.ones(1), np.eye(1), None, 0.1)
+    >>> round(float(xn[0]), 6), round(float(qn[0, 0]), 6)
+    (0.904837, 0.904837)
     """
 
     def aug(xx: Any, qq: Any) -> tuple[Any, Any]:
@@ -68,19 +107,87 @@ def rk4_variational(field: Callable[[Any, Any], tuple[Any, Any]], x: Any, q: Any
 
 
 def pack(x: np.ndarray, q: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """The stepping state ``w = [x; vec(Q) (column-major); sum ln R_ii]``."""
+    """The stepping state ``w = [x; vec(Q) (column-major); sum ln R_ii]``.
+
+    Parameters
+    ----------
+    x : array_like
+        State, ``n`` entries.
+    q : array_like
+        Frame ``(n, n)``.
+    s : array_like
+        Accumulated log norms, ``n`` entries.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n + n * n + n,)``.
+
+    Examples
+    --------
+    >>> pack([1.0], [[2.0]], [3.0]).tolist()
+    [1.0, 2.0, 3.0]
+    """
     return np.concatenate([np.ravel(x), np.ravel(q, order="F"), np.ravel(s)])
 
 
 def unpack(w: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Inverse of :func:`pack`."""
+    """Inverse of :func:`pack`.
+
+    Parameters
+    ----------
+    w : array_like
+        A packed state (:func:`pack`).
+    n : int
+        State dimension.
+
+    Returns
+    -------
+    x : numpy.ndarray
+        Shape ``(n,)``.
+    q : numpy.ndarray
+        Shape ``(n, n)``.
+    s : numpy.ndarray
+        The remaining entries (``n`` for a packed state).
+
+    Examples
+    --------
+    >>> [a.tolist() for a in unpack(pack([1.0], [[2.0]], [3.0]), 1)]
+    [[1.0], [[2.0]], [3.0]]
+    """
     w = np.ravel(np.asarray(w, dtype=float))
     return w[:n], w[n:n + n * n].reshape(n, n, order="F"), w[n + n * n:]
 
 
 def variational_step_function(name: str, field: Callable[[Any, Any], tuple[Any, Any]], n: int,
                               n_p: int, h: float) -> Any:
-    """``step(w, p) -> w`` (RK4 + Gram-Schmidt + log accumulation) as a casadi.Function."""
+    """``step(w, p) -> w`` (RK4 + Gram-Schmidt + log accumulation) as a casadi.Function.
+
+    Parameters
+    ----------
+    name : str
+        Name of the casadi.Function.
+    field : callable
+        ``field(x, p) -> (f, F)`` on CasADi SX (see :func:`rk4_variational`).
+    n : int
+        State dimension.
+    n_p : int
+        Number of parameters.
+    h : float
+        Step size (time units of the flow).
+
+    Returns
+    -------
+    casadi.Function
+        ``(w[n + n*n + n], p[n_p]) -> w_next`` (packed as :func:`pack`).
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> step = variational_step_function("decay", lambda x, p: (-x, -ca.SX.eye(1)), 1, 1, 0.1)
+    >>> np.round(np.array(step(pack([1.0], [[1.0]], [0.0]), 0.0)).ravel(), 4).tolist()
+    [0.9048, 1.0, -0.1]
+    """
     import casadi as ca
 
     w = ca.SX.sym("w", n + n * n + n)
