@@ -65,7 +65,22 @@ def _prepare(args: argparse.Namespace) -> Any:
 
 
 def cmd_strides(args: argparse.Namespace) -> int:
-    """``symgait gait strides``."""
+    """``symgait gait strides``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``file``, ``time``, ``events`` or ``detect``,
+        ``min_stride``, ``channels``, ``derivatives``, ``window``, ``polyorder``,
+        ``phases``, ``max_gap``, ``out``, ``json``).
+
+    Returns
+    -------
+    int
+        0; with ``out``, the stride CSVs and ``summary.json`` are in that
+        directory (written only when complete).  User mistakes raise
+        :class:`~symgait.errors.InputError`.
+    """
     from symgait.io import output_directory
     from symgait.results import dumps
 
@@ -94,7 +109,21 @@ def cmd_strides(args: argparse.Namespace) -> int:
 
 
 def cmd_floquet(args: argparse.Namespace) -> int:
-    """``symgait gait floquet``."""
+    """``symgait gait floquet``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (the inputs of ``gait strides`` and ``method``,
+        ``n_boot``, ``kind``, ``level``, ``seed``, ``plot``).
+
+    Returns
+    -------
+    int
+        0; warnings of the estimate go to stderr.  User mistakes raise
+        :class:`~symgait.errors.InputError` (an error about the strides names
+        ``detect`` or ``events``).
+    """
     from symgait.gait.phasewise import phase_multipliers
     from symgait.results import dumps
 
@@ -132,7 +161,20 @@ def cmd_floquet(args: argparse.Namespace) -> int:
 
 
 def cmd_placement(args: argparse.Namespace) -> int:
-    """``symgait gait placement``."""
+    """``symgait gait placement``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``file``, ``time``, ``com``, ``foot``,
+        ``leg_length``, ``events``, ``w_max``, ``g``, ``window``, ``max_gap``,
+        ``plot``, ``json``).
+
+    Returns
+    -------
+    int
+        0 (user mistakes raise :class:`~symgait.errors.InputError`).
+    """
     from symgait.gait.events import read_events
     from symgait.gait.placement import fit_recording
     from symgait.gait.recording import read_recording
@@ -174,7 +216,25 @@ def cmd_placement(args: argparse.Namespace) -> int:
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait gait strides|floquet|placement``."""
+    """Register ``symgait gait strides|floquet|placement``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level parser's subcommands; ``gait`` is added to them.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import argparse
+    >>> sub = argparse.ArgumentParser(prog="symgait").add_subparsers()
+    >>> add_cli(sub)
+    >>> sub.choices["gait"].parse_args(["floquet", "x.csv", "--detect", "knee"]).method
+    'vaah'
+    """
     g = subparsers.add_parser("gait", help="from a gait recording to stability numbers: "
                               "strides, Floquet multipliers per phase, foot placement")
     gs = g.add_subparsers(dest="gait_command", metavar="SUBCOMMAND")

@@ -81,7 +81,37 @@ strictly increasing: row 3 (t = 0.2) is decreasing (unsorted) after row 2 (t = 0
 
 
 def check_events(events: np.ndarray, time: np.ndarray, *, argument: str = "events") -> np.ndarray:
-    """Events must lie inside ``[time[0], time[-1]]`` and be strictly increasing."""
+    """Events must lie inside ``[time[0], time[-1]]`` and be strictly increasing.
+
+    Parameters
+    ----------
+    events : array_like
+        Heel-strike times [s] (flattened).
+    time : numpy.ndarray
+        The recording's increasing time column [s].
+    argument : str, optional
+        Parameter named in errors (default ``"events"``).
+
+    Returns
+    -------
+    numpy.ndarray
+        The events, 1-D float.
+
+    Raises
+    ------
+    InputError
+        Naming ``argument``, if an event is not finite, not increasing or
+        outside the recording.
+
+    Examples
+    --------
+    >>> check_events([0.5, 1.5], np.arange(0.0, 2.0, 0.01)).tolist()
+    [0.5, 1.5]
+    >>> check_events([2.5], np.arange(0.0, 2.0, 0.01))
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: events = '2.5 s' is not allowed: 1 heel strike(s) lie outside ...
+    """
     ev = np.asarray(events, dtype=float).ravel()
     if not np.all(np.isfinite(ev)):
         raise InputError(argument, "events", "heel-strike times must be finite")
@@ -96,7 +126,32 @@ def check_events(events: np.ndarray, time: np.ndarray, *, argument: str = "event
 
 
 def stride_period(t: np.ndarray, x: np.ndarray) -> float:
-    """The lag of the highest autocorrelation maximum (3 samples to a third of the record)."""
+    """The lag of the highest autocorrelation maximum (3 samples to a third of the record).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Sample times [s], about uniform (the median step is used).
+    x : numpy.ndarray
+        The signal, same length.
+
+    Returns
+    -------
+    float
+        The period [s].
+
+    Raises
+    ------
+    InputError
+        Naming ``detect``, if the signal is constant, too short or shows no
+        autocorrelation peak.
+
+    Examples
+    --------
+    >>> t = np.arange(0.0, 20.0, 0.01)
+    >>> round(stride_period(t, np.sin(2 * np.pi * t / 1.1)), 2)
+    1.1
+    """
     from scipy.signal import find_peaks
 
     h = float(np.median(np.diff(t)))

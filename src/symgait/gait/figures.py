@@ -22,7 +22,26 @@ from symgait.io import save_figure
 
 def plot_max_modulus(res: Any, path: str | Path, *, truth: float | None = None,
                      title: str | None = None, argument: str = "plot") -> Path:
-    """Largest multiplier modulus against phase with its bootstrap band (PNG)."""
+    """Largest multiplier modulus against phase with its bootstrap band (PNG).
+
+    Parameters
+    ----------
+    res : PhaseMultipliers
+        From :func:`symgait.gait.phasewise.phase_multipliers`.
+    path : str or pathlib.Path
+        The PNG to write (its directory must exist).
+    truth : float, optional
+        An exact value to draw as a dashed line.
+    title : str, optional
+        Figure title (default: strides and dimension).
+    argument : str, optional
+        Parameter named in errors about ``path`` (default ``"plot"``).
+
+    Returns
+    -------
+    pathlib.Path
+        The written file.
+    """
     from symgait.io import pyplot
 
     plt = pyplot()
@@ -44,7 +63,22 @@ def plot_max_modulus(res: Any, path: str | Path, *, truth: float | None = None,
 
 
 def plot_placement(fit: Any, path: str | Path, *, argument: str = "plot") -> Path:
-    """Lateral margin of stability per step against the XCoM deviation, with both fits."""
+    """Lateral margin of stability per step against the XCoM deviation, with both fits.
+
+    Parameters
+    ----------
+    fit : PlacementFit
+        From :func:`symgait.gait.placement.fit_recording`.
+    path : str or pathlib.Path
+        The PNG to write (its directory must exist).
+    argument : str, optional
+        Parameter named in errors about ``path`` (default ``"plot"``).
+
+    Returns
+    -------
+    pathlib.Path
+        The written file.
+    """
     from symgait.io import pyplot
 
     plt = pyplot()

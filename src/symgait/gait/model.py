@@ -23,14 +23,45 @@ CHECK_MODULES = ("symgait.gait.checks",)
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """The gait section of the reproduction report (Markdown; writes PNG figures)."""
+    """The gait section of the reproduction report (Markdown; writes PNG figures).
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        The report folder; figures are written into it.
+    full : bool
+        Whether the full (slower) report was asked for.
+
+    Returns
+    -------
+    str
+        The section, Markdown.
+    """
     from symgait.gait.report import report_section as _section
 
     return _section(Path(outdir), full)
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait gait strides|floquet|placement``."""
+    """Register ``symgait gait strides|floquet|placement``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level parser's subcommands.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> import argparse
+    >>> sub = argparse.ArgumentParser(prog="symgait").add_subparsers()
+    >>> add_cli(sub)
+    >>> sorted(sub.choices["gait"]._subparsers._group_actions[0].choices)
+    ['floquet', 'placement', 'strides']
+    """
     from symgait.gait.cli import add_cli as _add
 
     _add(subparsers)

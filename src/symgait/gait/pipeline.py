@@ -98,12 +98,51 @@ class StrideData(Result):
 
 
 def phase_file(p: float) -> str:
-    """``phase_050.csv`` (``phase_012.5.csv`` for fractional phases)."""
+    """``phase_050.csv`` (``phase_012.5.csv`` for fractional phases).
+
+    Parameters
+    ----------
+    p : float
+        Phase in percent of the stride.
+
+    Returns
+    -------
+    str
+        The stride-CSV file name of that phase.
+
+    Examples
+    --------
+    >>> phase_file(50), phase_file(12.5)
+    ('phase_050.csv', 'phase_012.5.csv')
+    """
     return f"phase_{p:03.0f}.csv" if float(p).is_integer() else f"phase_{p:05.1f}.csv"
 
 
 def split_columns(text: str | Sequence[str] | None, argument: str) -> list[str] | None:
-    """``"a,b"`` -> ``["a", "b"]`` (``None`` stays ``None``)."""
+    """``"a,b"`` -> ``["a", "b"]`` (``None`` stays ``None``).
+
+    Parameters
+    ----------
+    text : str or sequence of str or None
+        Comma-separated column names, or the names.
+    argument : str
+        Parameter named in errors.
+
+    Returns
+    -------
+    list of str or None
+        The names, stripped, empty ones dropped.
+
+    Raises
+    ------
+    InputError
+        Naming ``argument``, if no name is left or a name repeats.
+
+    Examples
+    --------
+    >>> split_columns(" knee, hip ,", "channels")
+    ['knee', 'hip']
+    """
     if text is None:
         return None
     names = [c.strip() for c in (text.split(",") if isinstance(text, str) else text)]
@@ -116,7 +155,32 @@ def split_columns(text: str | Sequence[str] | None, argument: str) -> list[str] 
 
 
 def detection_column(rec, detect: str) -> str:
-    """The column ``detect`` names (``"-name"``: detect minima on ``name``), checked."""
+    """The column ``detect`` names (``"-name"``: detect minima on ``name``), checked.
+
+    Parameters
+    ----------
+    rec : Recording
+        The recording.
+    detect : str
+        A column name, with a leading ``-`` to detect minima.
+
+    Returns
+    -------
+    str
+        The column name (without the ``-``).
+
+    Raises
+    ------
+    InputError
+        Naming ``detect``, if the column is absent or not numeric.
+
+    Examples
+    --------
+    >>> from symgait.gait.recording import Recording
+    >>> rec = Recording(np.arange(3.0), np.zeros((3, 1)), ("knee",))
+    >>> detection_column(rec, "-knee")
+    'knee'
+    """
     from symgait.gait.recording import name_list
 
     name = detect[1:] if detect.startswith("-") else detect
@@ -130,7 +194,31 @@ def detection_column(rec, detect: str) -> str:
 
 def heel_strike_strides(rec, events: np.ndarray | None, detect: str | None,
                         min_stride: float | None) -> Strides:
-    """Strides between the given heel strikes, or between those detected on ``detect``."""
+    """Strides between the given heel strikes, or between those detected on ``detect``.
+
+    Parameters
+    ----------
+    rec : Recording
+        The recording (gap-free).
+    events : numpy.ndarray or None
+        Heel-strike times [s] inside the recording; used when given.
+    detect : str or None
+        Column to detect heel strikes on (``"-name"``: minima), used when
+        ``events`` is None (see :func:`symgait.gait.events.detect_heel_strikes`).
+    min_stride : float or None
+        Shortest stride for detection [s] (default from the autocorrelation period).
+
+    Returns
+    -------
+    Strides
+        The longest regular run of strides (:func:`symgait.gait.strides.cut_strides`).
+
+    Raises
+    ------
+    InputError
+        Naming ``events`` (given events) or ``detect`` (detected ones) when the
+        heel strikes are invalid or give too few regular strides.
+    """
     from symgait.gait.events import check_events, detect_heel_strikes
     from symgait.gait.recording import uniform
     from symgait.gait.strides import cut_strides

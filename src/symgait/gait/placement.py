@@ -282,6 +282,29 @@ def left_fit(t: np.ndarray, X: np.ndarray, at: np.ndarray, window: float,
              polyorder: int = 3) -> tuple[np.ndarray, np.ndarray]:
     """Position and velocity at times ``at`` of the polynomial fit to the preceding ``window``.
 
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Sample times [s], shape ``(n,)``, increasing.
+    X : numpy.ndarray
+        Samples, shape ``(n, c)``.
+    at : numpy.ndarray
+        Times to evaluate at [s] (heel strikes).
+    window : float
+        Length of the one-sided fit window before each time [s] (> 0).
+    polyorder : int, optional
+        Degree of the least-squares polynomial (default 3).
+
+    Returns
+    -------
+    pos, vel : numpy.ndarray
+        Shape ``(len(at), c)``: the fit and its time derivative at each time.
+
+    Raises
+    ------
+    InputError
+        Naming ``window``, when it holds fewer than ``polyorder + 2`` samples.
+
     Examples
     --------
     >>> import numpy as np

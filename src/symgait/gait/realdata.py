@@ -21,7 +21,23 @@ DATA = Path(__file__).with_name("data")
 
 
 def example_path(name: str = "gaitpy_lumbar.csv") -> Path:
-    """Path of a bundled file (``gaitpy_lumbar.csv``, ``..._events.csv``, ``..._steps.csv``)."""
+    """Path of a bundled file (``gaitpy_lumbar.csv``, ``..._events.csv``, ``..._steps.csv``).
+
+    Parameters
+    ----------
+    name : str, optional
+        File name in the package's ``data`` folder (default the recording).
+
+    Returns
+    -------
+    pathlib.Path
+        Its path (not checked to exist).
+
+    Examples
+    --------
+    >>> example_path().name
+    'gaitpy_lumbar.csv'
+    """
     return DATA / name
 
 
@@ -33,7 +49,23 @@ def example_recording():
 
 
 def example_events(steps: bool = False) -> np.ndarray:
-    """Heel strikes of one leg (every other initial contact), or of both (``steps=True``)."""
+    """Heel strikes of one leg (every other initial contact), or of both (``steps=True``).
+
+    Parameters
+    ----------
+    steps : bool, optional
+        Both legs' initial contacts instead of one leg's (default False).
+
+    Returns
+    -------
+    numpy.ndarray
+        Increasing times [s].
+
+    Examples
+    --------
+    >>> len(example_events(steps=True)) > len(example_events())
+    True
+    """
     from symgait.gait.events import read_events
 
     return read_events(example_path("gaitpy_lumbar_steps.csv" if steps else

@@ -50,6 +50,18 @@ def name_list(names: Sequence[str], most: int = 12) -> str:
     --------
     >>> name_list(["a", "b", "c"], most=2)
     'a, b, ... (1 more)'
+
+    Parameters
+    ----------
+    names : sequence of str
+        The names.
+    most : int, optional
+        How many to show (default 12).
+
+    Returns
+    -------
+    str
+        The names joined by ``", "``.
     """
     names = list(names)
     head = ", ".join(names[:most])
@@ -95,14 +107,51 @@ class Recording:
     text_columns: dict = field(default_factory=dict)
 
     def column(self, name: str, argument: str = "channels") -> np.ndarray:
-        """One channel by name (``InputError`` naming ``argument`` if it is absent)."""
+        """One channel by name (``InputError`` naming ``argument`` if it is absent).
+
+        Parameters
+        ----------
+        name : str
+            The channel.
+        argument : str, optional
+            Parameter named in errors (default ``"channels"``).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(n,)``: a view of its samples.
+
+        Examples
+        --------
+        >>> rec = Recording(np.array([0.0, 0.01]), np.array([[1.0, 5], [2, 6]]), ("knee", "hip"))
+        >>> rec.column("hip").tolist()
+        [5.0, 6.0]
+        """
         if name not in self.names:
             raise InputError(argument, name, "must name a column of the recording "
                              f"({name_list(self.names)})")
         return self.data[:, self.names.index(name)]
 
     def select(self, names: Sequence[str], argument: str = "channels") -> Recording:
-        """The recording restricted to ``names`` (in that order)."""
+        """The recording restricted to ``names`` (in that order).
+
+        Parameters
+        ----------
+        names : sequence of str
+            Channels, in the order wanted.
+        argument : str, optional
+            Parameter named in errors (default ``"channels"``).
+
+        Returns
+        -------
+        Recording
+            A copy with those columns only.
+
+        Raises
+        ------
+        InputError
+            Naming ``argument``, if a name is absent or a non-numeric column.
+        """
         for n in names:
             if n in self.text_columns:
                 raise InputError(argument, n, f"is not a numeric column: {self.text_columns[n]}")
@@ -127,13 +176,41 @@ def _cell(text: str) -> float:
 
 
 def read_csv_recording(path: str | Path, time: str, *, argument: str = "file") -> Recording:
-    """Read a CSV recording with a header row; ``time`` names the time column.
+    r"""Read a CSV recording with a header row; ``time`` names the time column.
 
     Empty cells and ``nan`` are missing samples (gaps) in signal columns; the
     time column must be complete and strictly increasing.  A column with a
     non-numeric cell (a label column, or a typo) is kept aside and refused,
     naming its first such row, only when it is used (:meth:`Recording.select`),
     so a typo is never read as a gap.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The CSV file (UTF-8, optional BOM).
+    time : str
+        Name of the time column [s].
+    argument : str, optional
+        Parameter named in errors about the file (default ``"file"``).
+
+    Returns
+    -------
+    Recording
+        Gaps still NaN (see :func:`fill_gaps`).
+
+    Raises
+    ------
+    InputError
+        Naming ``argument`` (missing, unreadable, ragged file; infinite cell;
+        bad time stamps) or ``time`` (absent or non-numeric time column).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "rec.csv"
+    >>> _ = p.write_text("time,knee\n0,1\n0.01,\n0.02,3\n")
+    >>> read_csv_recording(p, "time").data[:, 0].tolist()
+    [1.0, nan, 3.0]
     """
     p = Path(path)
     if not p.is_file():
@@ -177,7 +254,34 @@ def read_csv_recording(path: str | Path, time: str, *, argument: str = "file") -
 
 
 def check_time(t: np.ndarray, *, argument: str = "file", path: str = "") -> None:
-    """Time stamps must be finite and strictly increasing (the first offending row named)."""
+    """Time stamps must be finite and strictly increasing (the first offending row named).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        The time column [s].
+    argument : str, optional
+        Parameter named in errors (default ``"file"``).
+    path : str, optional
+        What to call the recording in errors (default ``"the recording"``).
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    InputError
+        Naming ``argument``, for fewer than two samples, a non-finite stamp or
+        one not after its predecessor (rows counted with the header as row 1).
+
+    Examples
+    --------
+    >>> check_time(np.array([0.0, 0.1, 0.1]))
+    Traceback (most recent call last):
+    ...
+    symgait.errors.InputError: file = 'the recording' is not allowed: time stamps must be ...
+    """
     where = path or "the recording"
     if t.size < 2:
         raise InputError(argument, where, "must have at least two samples")
@@ -264,8 +368,27 @@ def fill_gaps(rec: Recording, max_gap: int = MAX_GAP) -> Recording:
 def uniform(rec: Recording) -> tuple[Recording, bool]:
     """The recording on a uniform grid (linear interpolation) if its sampling is not uniform.
 
-    Returns the recording and whether it was resampled.  Uniform means every
-    interval within :data:`UNIFORM_TOL` of the median interval.
+    Uniform means every interval within :data:`UNIFORM_TOL` of the median
+    interval.
+
+    Parameters
+    ----------
+    rec : Recording
+        A gap-free recording.
+
+    Returns
+    -------
+    rec : Recording
+        ``rec`` itself, or resampled at the median interval from its first time.
+    resampled : bool
+        Whether it was resampled.
+
+    Examples
+    --------
+    >>> rec = Recording(np.array([0.0, 0.5, 1.5, 2.0]), np.arange(4.0)[:, None], ("a",))
+    >>> u, resampled = uniform(rec)
+    >>> resampled, u.time.tolist(), u.data[:, 0].tolist()
+    (True, [0.0, 0.5, 1.0, 1.5, 2.0], [0.0, 1.0, 1.5, 2.0, 3.0])
     """
     d = np.diff(rec.time)
     h = float(np.median(d))

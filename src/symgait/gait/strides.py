@@ -72,6 +72,25 @@ MAX_PHASES = 1001
 def parse_phases(text: str | Sequence[float], argument: str = "phases") -> np.ndarray:
     """Phases in percent from ``"start:stop:step"`` (stop included) or ``"10,25,50"``.
 
+    Parameters
+    ----------
+    text : str or sequence of float
+        The specification, or the phases themselves.
+    argument : str, optional
+        Parameter named in errors (default ``"phases"``).
+
+    Returns
+    -------
+    numpy.ndarray
+        1 to :data:`MAX_PHASES` strictly increasing phases in [0, 100],
+        rounded to 10 decimals.
+
+    Raises
+    ------
+    InputError
+        Naming ``argument``, for a malformed text, too many phases, a phase
+        outside [0, 100] or phases not increasing.
+
     Examples
     --------
     >>> parse_phases("0:100:25").tolist()
