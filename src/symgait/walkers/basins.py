@@ -160,6 +160,18 @@ class BasinResult(Result):
 def grid_points(span: Sequence[float], grid: int) -> np.ndarray:
     """``grid x grid`` points covering ``span = (lo1, hi1, lo2, hi2)``, the first axis fastest.
 
+    Parameters
+    ----------
+    span : sequence of float
+        ``(lo1, hi1, lo2, hi2)``: the ranges of the two section coordinates.
+    grid : int
+        Points per axis (>= 1; 1 gives the lower corner).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(grid**2, 2)``.
+
     Examples
     --------
     >>> grid_points((0, 1, 0, 2), 2).tolist()
@@ -261,6 +273,24 @@ def complete_states(model: str, columns: Sequence[str], points: np.ndarray,
     ...                     np.zeros(4), ("theta", "phi", "thetadot", "phidot"))
     >>> np.round(x, 5).tolist()
     [[0.2, 0.4, -0.2, -0.01579]]
+
+    Parameters
+    ----------
+    model : str
+        The walker (``"simplest"`` completes ``phi``, ``phidot`` as above).
+    columns : sequence of str
+        State names of the columns of ``points``.
+    points : numpy.ndarray
+        Shape ``(n, len(columns))``.
+    fixed_point : numpy.ndarray
+        The gait's full state, supplying the other components.
+    state : sequence of str
+        The model's state names, in order.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n, len(state))``.
     """
     X = np.tile(np.asarray(fixed_point, dtype=float), (len(points), 1))
     idx = {c: state.index(c) for c in columns}
@@ -284,6 +314,33 @@ def iterate(model: str, params: dict[str, float] | None, states: np.ndarray,
     compiled call per stride); a state finishes when it is within ``tol`` of
     ``fixed_point`` (max norm, checked before the first stride too) or a
     stride fails.
+
+    Parameters
+    ----------
+    model : str
+        The walker (``"simplest"``, ``"compass"``, ...).
+    params : dict of str to float or None
+        Parameter overrides (None: the defaults).
+    states : numpy.ndarray
+        Shape ``(n, dim)``: full states just after heel strike.
+    fixed_point : numpy.ndarray
+        Shape ``(dim,)``: the gait's state.
+    strides : int
+        Largest number of strides per state.
+    tol : float
+        Convergence distance to ``fixed_point`` (max norm, state units).
+    threads : int, optional
+        Threads of the compiled batch call (default: its own choice).
+    progress : bool, optional
+        Show a tqdm bar on stderr (default False).
+
+    Returns
+    -------
+    outcome : numpy.ndarray
+        Shape ``(n,)``, int8: index into :data:`OUTCOMES`.
+    count : numpy.ndarray
+        Shape ``(n,)``, int64: strides taken until the outcome (``strides``
+        when not converged, 0 when it started within ``tol``).
     """
     from tqdm.auto import tqdm
 
@@ -319,6 +376,28 @@ def basin_chunk(model: str, params: dict[str, float], states: list[list[float]],
     ``code`` identifies the compiled stride (it only keys stored results).  In the main
     thread of the main process the batch runs on all CPUs (threads of the compiled
     call); in a pool's or a cluster's worker on one.
+
+    Parameters
+    ----------
+    model : str
+        The walker.
+    params : dict of str to float
+        Parameter overrides.
+    states : list of list of float
+        Full states just after heel strike.
+    fixed_point : list of float
+        The gait's state.
+    strides : int
+        Largest number of strides per state.
+    tol : float
+        Convergence distance (max norm).
+    code : str
+        Key of the compiled stride (unused here).
+
+    Returns
+    -------
+    dict
+        ``{"outcome": list of int, "strides": list of int}`` as :func:`iterate`.
     """
     import multiprocessing
     import threading

@@ -66,11 +66,34 @@ def basin_agreement(model: str, points: Any, *, columns: tuple[str, ...] | None 
                     boundary: float = 1e-6, ode_tol: float = 1e-12) -> dict[str, Any]:
     """Our basin against the SciPy referee at ``points``, with boundary excuses.
 
-    Returns ``n``, ``disagree`` (points whose outcome differs),
-    ``unexcused`` (of those, not within ``boundary`` of a boundary),
-    ``recoverable`` (by us), ``referee_recoverable``, ``same_strides`` (share of
-    agreeing converged points with the same stride count), ``outcomes`` (our
-    counts per outcome) and the first few unexcused points.
+    Parameters
+    ----------
+    model : str
+        The walker (a key of :data:`symgait.walkers.basins.SECTION`).
+    points : array_like
+        Section points, shape ``(n, len(columns))``.
+    columns : tuple of str, optional
+        Their state names (default the model's section).
+    params : dict, optional
+        Parameter overrides.
+    strides : int, optional
+        Largest number of strides (default 100).
+    tol : float, optional
+        Convergence distance to the fixed point (default 1e-6).
+    boundary : float, optional
+        A disagreement is excused when a point with the referee's outcome lies
+        within this distance (bisection; default 1e-6).
+    ode_tol : float, optional
+        Tolerance of the referee's integrator (default 1e-12).
+
+    Returns
+    -------
+    dict
+        ``n``, ``disagree`` (points whose outcome differs), ``unexcused`` (of
+        those, not within ``boundary`` of a boundary), ``recoverable`` (by us),
+        ``referee_recoverable``, ``same_strides`` (share of agreeing converged
+        points with the same stride count), ``outcomes`` (our counts per
+        outcome) and ``unexcused_points`` (the first five).
     """
     from symgait.walkers.basins import OUTCOMES, SECTION, basin
     from symgait.walkers.referees import basin_referee
@@ -101,7 +124,26 @@ def random_states(model: str, n: int, seed: int, near: float = 0.5,
                   params: dict | None = None) -> np.ndarray:
     """``n`` random section points: a share ``near`` near the basin (uniform within three
     cells of the recoverable cells of a 100 x 100 grid, where its boundaries are), the rest
-    uniform over the default span."""
+    uniform over the default span.
+
+    Parameters
+    ----------
+    model : str
+        The walker (a key of :data:`symgait.walkers.basins.SPAN`).
+    n : int
+        Number of points.
+    seed : int
+        Seed of the generator.
+    near : float, optional
+        Share of points near the basin, in [0, 1] (default 0.5).
+    params : dict, optional
+        Parameter overrides for the 100 x 100 basin.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n, 2)``: the uniform points first, then the near ones.
+    """
     from symgait.walkers.basins import SPAN, basin
 
     rng = np.random.default_rng(seed)

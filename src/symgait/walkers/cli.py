@@ -46,6 +46,18 @@ def _print_json(obj: Any) -> None:
 
 
 def cmd_floquet(args: argparse.Namespace) -> int:
+    """``symgait walker floquet``: the period-one gait, its period and multipliers.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``model``, ``gamma``, ``guess``, ``json``).
+
+    Returns
+    -------
+    int
+        0 (user mistakes raise :class:`~symgait.errors.InputError`).
+    """
     from symgait.walkers.poincare import find_gait
 
     gait = find_gait(args.model, _params(args), _numbers(args.guess, "guess", "numbers"))
@@ -66,6 +78,20 @@ def cmd_floquet(args: argparse.Namespace) -> int:
 
 
 def cmd_strides(args: argparse.Namespace) -> int:
+    """``symgait walker strides``: noisy stride-to-stride data as CSV.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``model``, ``gamma``, ``guess``, ``n``, ``noise``,
+        ``dist``, ``seed``, ``out``, ``quiet``).
+
+    Returns
+    -------
+    int
+        0; the CSV is written to ``out`` (atomically).  User mistakes raise
+        :class:`~symgait.errors.InputError`.
+    """
     from symgait.io import write_text
     from symgait.walkers.strides import stride_data, strides_csv
 
@@ -81,6 +107,20 @@ def cmd_strides(args: argparse.Namespace) -> int:
 
 
 def cmd_continue(args: argparse.Namespace) -> int:
+    """``symgait walker continue``: follow the gait in the slope.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``model``, ``gamma_min``, ``gamma_max``, ``steps`` (2 to 1e5),
+        ``reverse``, ``guess``, ``json``, ``quiet``).
+
+    Returns
+    -------
+    int
+        0.  :class:`~symgait.errors.InputError` names ``gamma_max`` when it is
+        not above ``gamma_min``, and the starting slope when it has no gait.
+    """
     import numpy as np
 
     from symgait.errors import require_finite, require_int
@@ -118,6 +158,18 @@ def cmd_continue(args: argparse.Namespace) -> int:
 
 
 def cmd_design(args: argparse.Namespace) -> int:
+    """``symgait walker design``: optimise the five-link biped's virtual constraints.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``free_speed``, ``max_iter``, ``json``).
+
+    Returns
+    -------
+    int
+        0 (the hand, optimal and full-order figures are printed).
+    """
     import numpy as np
 
     from symgait.walkers.gaitopt import full_order_gait, optimise
@@ -141,6 +193,20 @@ def cmd_design(args: argparse.Namespace) -> int:
 
 
 def cmd_basin(args: argparse.Namespace) -> int:
+    """``symgait walker basin``: basin of attraction of the period-one gait.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``model``, ``gamma``, ``grid``, ``span``, ``points``, ``strides``,
+        ``tol``, ``out``, ``scheduler``, ``json``).
+
+    Returns
+    -------
+    int
+        0; with ``out``, the figure is written there (its directory must
+        exist).  User mistakes raise :class:`~symgait.errors.InputError`.
+    """
     from symgait.walkers.basins import basin, read_points
     from symgait.walkers.figures import basin_figure
 
@@ -173,6 +239,19 @@ def cmd_basin(args: argparse.Namespace) -> int:
 
 
 def cmd_codegen(args: argparse.Namespace) -> int:
+    """``symgait walker codegen``: the C source of the stride map and its Jacobian.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``model``, ``out``).
+
+    Returns
+    -------
+    int
+        0; the sources are in the directory ``out`` (written only when
+        complete).
+    """
     from symgait.io import check_output_directory, output_directory
     from symgait.walkers.compiled import stride_sources
 
@@ -186,7 +265,23 @@ def cmd_codegen(args: argparse.Namespace) -> int:
 
 
 def cmd_record(args: argparse.Namespace) -> int:
-    """``symgait walker record``: a continuous synthetic recording with known truth."""
+    """``symgait walker record``: a continuous synthetic recording with known truth.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (``model``, ``duration``, ``rate``, ``noise``, ``process_noise``,
+        ``gamma``, ``controller``, ``b_z``, ``k``, ``engine``, ``seed``, ``out``,
+        ``quiet``).
+
+    Returns
+    -------
+    int
+        0; ``recording.csv``, ``events.csv`` and ``truth.json`` are in ``out``
+        (written only when complete).  More than 2e6 samples
+        (``duration * rate``) is an :class:`~symgait.errors.InputError` naming
+        ``duration``.
+    """
     import numpy as np
 
     from symgait.errors import require_work
@@ -252,7 +347,15 @@ def _record_parser(ws: Any) -> None:
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait walker {floquet,strides,continue,design,basin,codegen,record}``."""
+    """Register ``symgait walker {floquet,strides,continue,design,basin,codegen,record}``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+
+    Returns
+    -------
+    None"""
     w = subparsers.add_parser("walker", help="walking models with exact Floquet multipliers")
     ws = w.add_subparsers(dest="walker_command", metavar="SUBCOMMAND")
     w.set_defaults(func=lambda a: (w.print_help(), 0)[1])

@@ -74,6 +74,20 @@ def model_functions(model: str, ds: Any = None,
     the hand design).  ``functions = (f, impact, guard)`` replaces them (e.g.
     the five-link biped under another design): ``f(x, p) -> (xdot, ...)``,
     ``impact(x, p) -> (x_plus, jac_x_plus_x)``, ``guard(x, p) -> g[3]``.
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    ds : DerivationSet, optional
+        The walkers' derivation (default: loaded, cached).
+    functions : tuple of casadi.Function, optional
+        ``(f, impact, guard)`` replacing the model's (see above).
+
+    Returns
+    -------
+    dict of str to casadi.Function
+        ``rhs``, ``dynamics``, ``guard``, ``guard_dx``, ``delta``, ``impact``.
     """
     import casadi as ca
 
@@ -150,7 +164,23 @@ def _wrapper(c_name: str, fn: Any, fname: str, outs: dict[int, str], args: str) 
 
 
 def glue_c(model: str, fns: dict[str, Any], info: Any) -> dict[str, str]:
-    """``walkers_<model>_stride.c/.h``: the driver instantiated for ``model``."""
+    """``walkers_<model>_stride.c/.h``: the driver instantiated for ``model``.
+
+    Parameters
+    ----------
+    model : str
+        The walker (used in the C names).
+    fns : dict of str to casadi.Function
+        Its pieces (:func:`model_functions`).
+    info : ModelInfo
+        Its state and parameter names and stride options
+        (:func:`symgait.walkers.settings.model_info`).
+
+    Returns
+    -------
+    dict of str to str
+        File name -> C source.
+    """
     from symgait.walkers import rk8
 
     n, n_p = fns["rhs"].nnz_in(0), fns["rhs"].nnz_in(1)
@@ -198,7 +228,21 @@ def glue_c(model: str, fns: dict[str, Any], info: Any) -> dict[str, str]:
 
 
 def build_sources(model: str, ds: Any = None) -> dict[str, str]:
-    """Every C file of ``model``'s compiled stride (generated now, not cached)."""
+    """Every C file of ``model``'s compiled stride (generated now, not cached).
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    ds : DerivationSet, optional
+        The walkers' derivation (default: loaded, cached; unused for the
+        five-link biped).
+
+    Returns
+    -------
+    dict of str to str
+        File name -> text (``.c``, ``.h`` and the driver), sorted by name.
+    """
     from symgait.codegen.cgen import function_c
     from symgait.walkers.settings import model_info
 
@@ -234,7 +278,18 @@ def _generating_modules(model: str) -> list[str]:
 
 @functools.lru_cache(maxsize=8)
 def stride_sources(model: str) -> dict[str, str]:
-    """:func:`build_sources`, cached on disk by the source of what generates it."""
+    """:func:`build_sources`, cached on disk by the source of what generates it.
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+
+    Returns
+    -------
+    dict of str to str
+        File name -> text (also memoised in the process: do not modify it).
+    """
     import hashlib
 
     import casadi as ca
@@ -277,8 +332,26 @@ class CompiledStride:
 
     def flow(self, X0: np.ndarray, P: np.ndarray, h: np.ndarray, K: int
              ) -> tuple[np.ndarray, np.ndarray]:
-        """``K`` steps of length ``h[r]`` from each row: states ``(R, K, n)``, guards
-        ``(R, K, 3)`` after each step."""
+        """``K`` steps of length ``h[r]`` from each row, without events.
+
+        Parameters
+        ----------
+        X0 : numpy.ndarray
+            Shape ``(R, n)``: initial states.
+        P : numpy.ndarray
+            Parameters, ``(n_p,)`` for every row or ``(R, n_p)``.
+        h : float or numpy.ndarray
+            Step length per row (broadcast to ``(R,)``), model time units.
+        K : int
+            Number of steps (>= 0).
+
+        Returns
+        -------
+        xs : numpy.ndarray
+            Shape ``(R, K, n)``: the states after each step.
+        gs : numpy.ndarray
+            Shape ``(R, K, 3)``: the guard after each step.
+        """
         X0 = np.ascontiguousarray(X0, dtype=np.float64)
         R, n = X0.shape
         P = np.ascontiguousarray(P, dtype=np.float64)
@@ -330,7 +403,18 @@ class CompiledStride:
 
 @functools.lru_cache(maxsize=4)
 def compiled_stride(model: str) -> CompiledStride:
-    """The (cached) :class:`CompiledStride` of ``model``."""
+    """The (cached) :class:`CompiledStride` of ``model``.
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+
+    Returns
+    -------
+    CompiledStride
+        Loaded once per process (compiled once, cached on disk).
+    """
     return CompiledStride(model)
 
 

@@ -184,7 +184,21 @@ class FamilyEnd(Result):
 
 
 def strike_rate(model: str, gait: Any) -> float:
-    """``dg/dt`` of the heel-strike function at the gait's strike (> 0: a transversal strike)."""
+    """``dg/dt`` of the heel-strike function at the gait's strike (> 0: a transversal strike).
+
+    Parameters
+    ----------
+    model : str
+        The walker.
+    gait : Gait
+        A period-one gait of ``model`` (:func:`symgait.walkers.poincare.find_gait`).
+
+    Returns
+    -------
+    float
+        The rate at the strike (guard units per model time unit); a rate near 0
+        means a grazing strike.
+    """
     from symgait.walkers.stridemap import parameter_vector, stride_map
 
     sm = stride_map(model)
@@ -386,6 +400,23 @@ def fold_partner(model: str, gait: Any, params: dict[str, float] | None = None,
     started from ``gait.fixed_point + t v`` for each ``t`` in ``steps``
     (``v`` scaled to unit max-norm) and the first fixed point different from
     ``gait``'s is returned.
+
+    Parameters
+    ----------
+    model : str
+        The walker.
+    gait : Gait
+        A gait near a fold.
+    params : dict of str to float, optional
+        Parameter overrides (``gait.params`` take precedence).
+    steps : sequence of float, optional
+        Offsets ``t`` along the eigenvector tried in order (state units).
+
+    Returns
+    -------
+    Gait or None
+        The first distinct fixed point found (differing by more than 1e-6 in
+        max norm).
     """
     from symgait.walkers.fixedpoint import gait_at
     from symgait.walkers.stridemap import GaitFailure

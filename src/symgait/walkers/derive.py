@@ -36,7 +36,29 @@ map, its Jacobian and multipliers are computed in `symgait.walkers.poincare`."""
 
 
 def model_equations(ds_key: str, src: str, d: dict[str, Any], title: str) -> tuple[list, list]:
-    """Equations and function specifications of one passive walker from its ``derive()`` dict."""
+    """Equations and function specifications of one passive walker from its ``derive()`` dict.
+
+    Parameters
+    ----------
+    ds_key : str
+        Model key in names (``"simplest"``, ``"compass"``).
+    src : str
+        Equation-id prefix.
+    d : dict
+        The model's ``derive()`` dict (``q``, ``qd``, ``params``, ``M``, ``C``,
+        ``G``, ``xdot``, ``foot_height``, ``guard``, ``accept``, ``fall``,
+        ``qplus``, ``qdplus``).
+    title : str
+        Human-readable model name for the descriptions.
+
+    Returns
+    -------
+    equations : list of Equation
+        ``M``, ``C``, ``G``, ``eom``, ``xdot``, ``foot_height``, ``heelstrike``,
+        ``impact_q``, ``impact_qdot`` (ids ``<src>:<name>``).
+    functions : list of FunctionSpec
+        ``walkers_<ds_key>_dynamics``, ``_impact``, ``_guard``.
+    """
     import sympy as sp
 
     from symgait.symbolic import Equation, FunctionSpec

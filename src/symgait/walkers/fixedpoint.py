@@ -143,6 +143,23 @@ def full_guess(info: ModelInfo, guess: Any) -> np.ndarray:
     The simplest walker accepts the section state ``(theta, thetadot)`` too
     (:func:`symgait.walkers.simplest.guess_from`).
 
+    Parameters
+    ----------
+    info : ModelInfo
+        The model (:func:`symgait.walkers.settings.model_info`).
+    guess : array_like or None
+        A full state just after heel strike, or None.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(len(info.state),)``, finite.
+
+    Raises
+    ------
+    InputError
+        Naming ``guess``, if it has the wrong size or a non-finite entry.
+
     Examples
     --------
     >>> from symgait.walkers.stridemap import model_info

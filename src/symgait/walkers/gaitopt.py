@@ -98,12 +98,15 @@ def _alpha(mid: Any) -> Any:
 def orbit(mid: Any) -> dict[str, Any]:
     """Zero-dynamics orbit quantities as CasADi expressions of the mid-stride column ``mid``.
 
-    Returns ``multiplier`` (``delta^2 Phi``), ``w0`` (``s'+^2``), ``w`` (on the
-    ``s`` grid), ``cost`` (integral of ``|u|^2`` dt per step length),
-    ``u_max2`` (largest ``u_i^2`` on the grid), ``clearance`` (swing-foot
-    height at ``s = 1/2``), ``margin`` (height above the clearance envelope at
-    the interior grid points), ``period``.
-    """
+    Parameters
+    ----------
+    mid : casadi.MX or array_like, the 4 mid-stride Bezier coefficients of th2..th5
+
+    Returns
+    -------
+    dict of str to casadi.MX
+        ``multiplier``, ``w0``, ``w``, ``cost``, ``u_max2``, ``clearance``, ``margin``,
+        ``period``, ``speed_plus``: see :func:`evaluate` (``w``, ``margin`` on the grid)."""
     import casadi as ca
 
     mdl = _model()
@@ -192,9 +195,21 @@ def _orbit_function() -> tuple[tuple[str, ...], Any]:
 def evaluate(mid: np.ndarray) -> dict[str, float]:
     """Zero-dynamics orbit values of the design with mid-stride column ``mid`` (numbers).
 
-    Keys as :func:`orbit` (``u_max`` in N m instead of ``u_max2``) plus
-    ``w_min`` (smallest ``s'^2``) and ``margin_min`` (smallest height above the
-    clearance envelope; < 0: the foot dips below it).
+    Parameters
+    ----------
+    mid : array_like
+        The 4 mid-stride Bezier coefficients of th2..th5 [rad].
+
+    Returns
+    -------
+    dict of str to float
+        ``multiplier`` (``delta^2 Phi``, the zero dynamics' multiplier), ``w0``
+        (``s'+^2``), ``cost`` (integral of ``|u|^2`` dt per step length,
+        (N m)^2 s/m), ``u_max`` (largest torque on the ``s`` grid, N m),
+        ``clearance`` (swing-foot height at ``s = 1/2``, m), ``period`` (s),
+        ``speed_plus`` (``s'+``), ``w_min`` (smallest ``s'^2``; <= 0: no orbit)
+        and ``margin_min`` (smallest height above the clearance envelope at the
+        interior grid points, m; < 0: the foot dips below it).
 
     Examples
     --------
@@ -329,11 +344,26 @@ def full_order_gait(mid: np.ndarray) -> tuple[Any, dict[str, float]]:
 
     Newton on the stride map of the closed loop with that design, started at
     the zero dynamics' prediction ``q+ = R q-``, ``qd+ = q'(0) s'+``.
-    Returns the :class:`~symgait.walkers.poincare.Gait` and a dict with the
-    zero-dynamics prediction (:func:`orbit` values, key ``"predicted"``) and
-    the same quantities measured on the full-order stride (``"full"``:
-    ``cost``, ``u_max`` from the simulated torques, trapezoid in time;
-    ``clearance``, the swing-foot height where the phase passes 1/2).
+
+    Parameters
+    ----------
+    mid : numpy.ndarray
+        The 4 mid-stride Bezier coefficients of th2..th5 [rad].
+
+    Returns
+    -------
+    gait : Gait
+        The full-order :class:`~symgait.walkers.poincare.Gait`.
+    compare : dict
+        ``"predicted"``: the :func:`evaluate` values; ``"full"``: the same
+        measured on the full-order stride (``cost``, ``u_max`` from the
+        simulated torques, trapezoid in time; ``period``, ``multiplier`` (largest
+        modulus); ``clearance``, the swing-foot height where the phase passes 1/2).
+
+    Raises
+    ------
+    GaitFailure
+        If Newton's method finds no gait.
     """
     import casadi as ca
 

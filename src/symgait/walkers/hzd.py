@@ -35,7 +35,24 @@ import numpy as np
 def bezier(alpha: Any, s: Any) -> tuple[Any, Any, Any]:
     """``h(s), h'(s), h''(s)`` of the Bezier polynomials with coefficient rows ``alpha``.
 
-    ``alpha`` is ``(k, m + 1)`` (NumPy); ``s`` a float or CasADi scalar.
+    Parameters
+    ----------
+    alpha : array_like
+        Shape ``(k, m + 1)``: one row of ``m + 1`` coefficients per output (m >= 2).
+    s : float or casadi.SX/MX
+        The phase, in [0, 1] on the stride.
+
+    Returns
+    -------
+    h, dh, ddh
+        Shape ``(k, 1)`` each: the polynomials and their first and second
+        derivatives in ``s`` (NumPy arrays for a float ``s``, CasADi otherwise).
+
+    Examples
+    --------
+    >>> h, dh, ddh = bezier([[0.0, 1.0, 2.0]], 0.5)
+    >>> h.tolist(), dh.tolist(), ddh.tolist()
+    ([[1.0]], [[2.0]], [[0.0]])
     """
     alpha = np.asarray(alpha, dtype=float)
     m = alpha.shape[1] - 1
@@ -105,7 +122,34 @@ def closed_loop(M: Any, h: Any, B: np.ndarray, H0: np.ndarray, c: np.ndarray, al
 
 def surface_velocity(H0: np.ndarray, c: np.ndarray, alpha: np.ndarray, s: float,
                      theta_plus: float, theta_minus: float) -> np.ndarray:
-    """``dq/ds`` on the zero dynamics surface at phase ``s``."""
+    """``dq/ds`` on the zero dynamics surface at phase ``s``.
+
+    Solves ``H0 dq = h'(s)``, ``c dq = theta_minus - theta_plus``.
+
+    Parameters
+    ----------
+    H0 : numpy.ndarray
+        Shape ``(n - 1, n)``: the controlled outputs' coefficients.
+    c : numpy.ndarray
+        Shape ``(n,)``: the phase variable ``theta = c q``.
+    alpha : numpy.ndarray
+        Bezier coefficients, ``(n - 1, m + 1)``.
+    s : float
+        The phase, in [0, 1].
+    theta_plus, theta_minus : float
+        ``theta`` just after and just before impact [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n,)``: ``dq/ds`` [rad per unit phase].
+
+    Examples
+    --------
+    >>> surface_velocity(np.array([[1.0, 0.0]]), np.array([0.0, 1.0]),
+    ...                  np.array([[0.0, 0.5, 1.0]]), 0.3, -0.2, 0.2).tolist()
+    [1.0, 0.4]
+    """
     _, hd1, _ = bezier(alpha, s)
     A = np.vstack([H0, c])
     return np.linalg.solve(A, np.concatenate([np.ravel(hd1), [theta_minus - theta_plus]]))
@@ -119,6 +163,26 @@ def impact_invariant(alpha: np.ndarray, H0: np.ndarray, c: np.ndarray, q_minus: 
     column 1 follows from the post-impact velocity direction; ``impact(x-)``
     maps the full pre-impact state.  The last two columns (posture and
     velocity direction before impact) are kept.
+
+    Parameters
+    ----------
+    alpha : numpy.ndarray
+        Bezier coefficients, ``(n - 1, m + 1)`` (not modified).
+    H0 : numpy.ndarray
+        Shape ``(n - 1, n)``: the controlled outputs' coefficients.
+    c : numpy.ndarray
+        Shape ``(n,)``: the phase variable ``theta = c q``.
+    q_minus : numpy.ndarray
+        Shape ``(n,)``: the posture just before impact [rad].
+    impact : callable
+        ``impact(x-) -> x+`` on full states ``(2 n,)`` (a CasADi function works).
+    relabel : numpy.ndarray
+        Shape ``(n, n)``: the leg relabelling ``q+ = R q-``.
+
+    Returns
+    -------
+    numpy.ndarray
+        A copy of ``alpha`` with columns 0 and 1 replaced.
     """
     alpha = np.array(alpha, dtype=float)
     m = alpha.shape[1] - 1

@@ -74,7 +74,25 @@ class StanceChain:
 
 
 def plain_state(n: int, names: Sequence[str] | None = None) -> tuple[list[sp.Symbol], ...]:
-    """Plain symbols ``q, qd, qdd`` for ``n`` coordinates (named ``names``)."""
+    """Plain symbols ``q, qd, qdd`` for ``n`` coordinates (named ``names``).
+
+    Parameters
+    ----------
+    n : int
+        Number of coordinates.
+    names : sequence of str, optional
+        Their names (default ``q1, q2, ...``; ``n`` is then unused).
+
+    Returns
+    -------
+    q, qd, qdd : list of sympy.Symbol
+        ``name``, ``namedot``, ``nameddot`` per coordinate.
+
+    Examples
+    --------
+    >>> plain_state(2)
+    ([q1, q2], [q1dot, q2dot], [q1ddot, q2ddot])
+    """
     names = list(names) if names is not None else [f"q{i + 1}" for i in range(n)]
     q = [sp.Symbol(s) for s in names]
     qd = [sp.Symbol(f"{s}dot") for s in names]
@@ -84,7 +102,31 @@ def plain_state(n: int, names: Sequence[str] | None = None) -> tuple[list[sp.Sym
 
 def to_plain(expr: Any, qt: Sequence[Any], q: Sequence[sp.Symbol], qd: Sequence[sp.Symbol],
              qdd: Sequence[sp.Symbol] | None = None) -> Any:
-    """Replace ``q(t)``, ``q'(t)``, ``q''(t)`` by plain symbols."""
+    """Replace ``q(t)``, ``q'(t)``, ``q''(t)`` by plain symbols.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        An expression (or matrix) in dynamic symbols.
+    qt : sequence of sympy.Function
+        The dynamic symbols ``q(t)``.
+    q, qd : sequence of sympy.Symbol
+        Their plain replacements and those of ``q'(t)``.
+    qdd : sequence of sympy.Symbol, optional
+        Replacements of ``q''(t)`` (default: second derivatives are kept).
+
+    Returns
+    -------
+    sympy.Basic
+        ``expr`` in plain symbols.
+
+    Examples
+    --------
+    >>> th = me.dynamicsymbols("th")
+    >>> q, qd, qdd = plain_state(1, ["th"])
+    >>> to_plain(sp.sin(th) * th.diff() ** 2, [th], q, qd)
+    thdot**2*sin(th)
+    """
     t = me.dynamicsymbols._t
     rep: dict[Any, Any] = {}
     if qdd is not None:
@@ -138,6 +180,22 @@ def angular_momentum(chain: StanceChain, bodies: Sequence[str], pivot: str,
     Absolute velocities are used and the pivot is held where it is: this is
     the quantity whose jump equals the moment of the impulses about the
     pivot's position at the instant of impact.
+
+    Parameters
+    ----------
+    chain : StanceChain
+        The walker.
+    bodies : sequence of str
+        Keys of ``chain.bodies``.
+    pivot : str
+        ``"origin"`` or a key of ``chain.points``.
+    q, qd : sequence of sympy.Symbol
+        Plain symbols replacing the coordinates and their rates.
+
+    Returns
+    -------
+    sympy.Expr
+        The z-component, in plain symbols.
     """
     P = chain.origin if pivot == "origin" else chain.points[pivot]
     h = sum((chain.bodies[b].angular_momentum(P, chain.frame).dot(chain.frame.z)
@@ -204,6 +262,18 @@ def momentum_balances(chain: StanceChain, groups: Sequence[tuple[str, Sequence[s
     velocities and one balance per group (linear in those symbols), for a
     caller that solves them symbolically (:func:`impact_map`) or keeps them
     as a linear system ``A qd+ = b``.
+
+    Parameters
+    ----------
+    chain, groups, mirror, relabel, names
+        As for :func:`impact_map`.
+
+    Returns
+    -------
+    qdot_plus : list of sympy.Symbol
+        ``<name>dot_plus`` per coordinate.
+    balances : list of sympy.Expr
+        One expanded balance per group.
     """
     n = len(chain.q)
     q, qd, _ = plain_state(n, names)
@@ -226,6 +296,18 @@ def leading_order(expr: sp.Expr, eps: sp.Symbol) -> sp.Expr:
     >>> e = sp.Symbol("e"); x = sp.Symbol("x")
     >>> leading_order(e * x + e**2 * x**2, e)
     x
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        A polynomial in ``eps``.
+    eps : sympy.Symbol
+        The small parameter.
+
+    Returns
+    -------
+    sympy.Expr
+        That coefficient (0 if every coefficient is 0).
     """
     poly = sp.Poly(sp.expand(expr), eps)
     terms = sorted(poly.terms(), key=lambda t: t[0][0])
@@ -241,6 +323,31 @@ def first_order_form(M: sp.Matrix, C: sp.Matrix, G: sp.Matrix, B: sp.Matrix,
 
     Solved with ``LUsolve`` and simplified; for large mechanisms keep ``M``
     symbolic and solve numerically instead.
+
+    Parameters
+    ----------
+    M : sympy.Matrix
+        ``n x n`` mass matrix.
+    C, G : sympy.Matrix
+        ``n x 1`` velocity and gravity terms.
+    B : sympy.Matrix
+        ``n x len(u)`` input matrix (unused when ``u`` is empty).
+    qd : sequence of sympy.Symbol
+        The velocities.
+    u : sequence of sympy.Symbol, optional
+        The inputs (default none: passive).
+
+    Returns
+    -------
+    list of sympy.Expr
+        The ``2 n`` entries of ``xdot``.
+
+    Examples
+    --------
+    >>> x, v, u = sp.symbols("x v u")
+    >>> M, C, G, B = sp.Matrix([[2]]), sp.Matrix([0]), sp.Matrix([x]), sp.Matrix([[1]])
+    >>> first_order_form(M, C, G, B, [v], [u])
+    [v, u/2 - x/2]
     """
     rhs = -C - G
     if u:

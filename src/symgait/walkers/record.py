@@ -252,6 +252,16 @@ def compiled_pieces(model: str) -> dict[str, Any]:
 
     The generated C batch loop (ctypes, no per-row Python or CasADi call
     overhead); CasADi's evaluator when there is no C compiler.  Cached per process.
+
+    Parameters
+    ----------
+    model : str
+        A passive walker of the derivation (``"simplest"`` or ``"compass"``).
+
+    Returns
+    -------
+    dict of str to CompiledFunction
+        ``"dynamics"``, ``"guard"``, ``"impact"``.
     """
     from symgait.codegen.batch import CompiledFunction
     from symgait.models import derivation

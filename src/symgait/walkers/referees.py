@@ -35,21 +35,76 @@ STRIKE, FALL, NO_STRIKE, DIVERGED = range(4)
 
 
 def simplest_referee_rhs(x: np.ndarray, gamma: float) -> np.ndarray:
-    """Garcia et al.'s printed equations (typed in; not from the derivation)."""
+    """Garcia et al.'s printed equations (typed in; not from the derivation).
+
+    Parameters
+    ----------
+    x : array_like
+        State ``(theta, phi, thetadot, phidot)`` [rad, rad per dimensionless time].
+    gamma : float
+        Slope [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``xdot``, shape ``(4,)``.
+
+    Examples
+    --------
+    >>> simplest_referee_rhs(np.zeros(4), 0.0).tolist()
+    [0.0, 0.0, 0.0, 0.0]
+    """
     th, ph, thd, _ = x
     return np.array([x[2], x[3], math.sin(th - gamma),
                      math.sin(ph) * (thd**2 - math.cos(th - gamma)) + math.sin(th - gamma)])
 
 
 def simplest_referee_impact(x: np.ndarray, gamma: float) -> np.ndarray:
-    """Garcia et al.'s printed heel-strike map (valid on ``phi = 2 theta``)."""
+    """Garcia et al.'s printed heel-strike map (valid on ``phi = 2 theta``).
+
+    Parameters
+    ----------
+    x : array_like
+        State just before heel strike ``(theta, phi, thetadot, phidot)``.
+    gamma : float
+        Slope [rad] (unused: the map does not depend on it).
+
+    Returns
+    -------
+    numpy.ndarray
+        The state just after, shape ``(4,)``.
+
+    Examples
+    --------
+    >>> simplest_referee_impact(np.array([0.2, 0.4, -0.2, 0.0]), 0.009).round(5).tolist()
+    [-0.2, -0.4, -0.18421, -0.01454]
+    """
     th, _, thd, _ = x
     c = math.cos(2 * th)
     return np.array([-th, -2 * th, c * thd, c * (1 - c) * thd])
 
 
 def compass_referee_rhs(x: np.ndarray, p: dict) -> np.ndarray:
-    """Compass gait in the textbook form (Goswami et al.), typed in by hand."""
+    """Compass gait in the textbook form (Goswami et al.), typed in by hand.
+
+    Parameters
+    ----------
+    x : array_like
+        State ``(theta_s, theta_ns, theta_sdot, theta_nsdot)`` [rad, rad/s].
+    p : dict
+        ``m``, ``m_H`` [kg], ``a``, ``b`` [m] (leg length ``a + b``), ``g`` [m/s^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``xdot``, shape ``(4,)``.
+
+    Examples
+    --------
+    >>> p = {"m": 5.0, "m_H": 10.0, "a": 0.5, "b": 0.5, "g": 9.81}
+    >>> compass_referee_rhs(np.zeros(4), p).tolist()
+    [0.0, 0.0, 0.0, 0.0]
+    """
     ts, tns, tsd, tnsd = x
     m, mH, a, b, g = p["m"], p["m_H"], p["a"], p["b"], p["g"]
     l = a + b
@@ -73,6 +128,26 @@ def _compass_points(qe: np.ndarray, p: dict) -> list[tuple[float, np.ndarray]]:
 
 
 def complex_step_jac(fun: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> np.ndarray:
+    """Jacobian of ``fun`` at ``x`` by complex steps (step 1e-30, exact to rounding).
+
+    Parameters
+    ----------
+    fun : callable
+        ``fun(z) -> array``, analytic and written to accept complex ``z``.
+    x : numpy.ndarray
+        The point, shape ``(n,)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(m, n)``.
+
+    Examples
+    --------
+    >>> complex_step_jac(lambda z: np.array([z[0] * z[1], np.sin(z[0])]), np.array([0.0, 2.0]))
+    array([[2., 0.],
+           [1., 0.]])
+    """
     h = 1e-30
     cols = []
     for k in range(len(x)):
@@ -83,7 +158,20 @@ def complex_step_jac(fun: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> 
 
 
 def compass_referee_impact(x: np.ndarray, p: dict) -> np.ndarray:
-    """Heel strike by the extended-coordinate impulse method, then relabelling."""
+    """Heel strike by the extended-coordinate impulse method, then relabelling.
+
+    Parameters
+    ----------
+    x : array_like
+        State just before heel strike ``(theta_s, theta_ns, theta_sdot, theta_nsdot)``.
+    p : dict
+        ``m``, ``m_H``, ``a``, ``b`` as for :func:`compass_referee_rhs`.
+
+    Returns
+    -------
+    numpy.ndarray
+        The state just after (legs relabelled), shape ``(4,)``.
+    """
     qe = np.array([x[0], x[1], 0.0, 0.0])
     qde = np.array([x[2], x[3], 0.0, 0.0])
     pts = _compass_points(qe, p)
@@ -187,7 +275,20 @@ class ScipyStride:
         self._strike, self._fall, self._turn, self._leave = strike, fall, turn, leave
 
     def guard(self, t: float, y: np.ndarray) -> float:
-        """The heel-strike function."""
+        """The heel-strike function.
+
+        Parameters
+        ----------
+        t : float
+            Time (unused; the solver's event signature).
+        y : numpy.ndarray
+            State.
+
+        Returns
+        -------
+        float
+            The heel-strike function (crosses 0 upwards at a strike).
+        """
         return float(self.pieces["guard"](y))
 
     def _solve(self, t0: float, t1: float, y0: np.ndarray, events: list) -> Any:
@@ -239,7 +340,24 @@ class ScipyStride:
         return self._solve(t, self.t_max, y, events), events
 
     def outcome(self, x0: Any) -> tuple[int, np.ndarray, float, np.ndarray]:
-        """``(status, x_next, T, x_minus)`` of the stride from ``x0`` (NaN where failed)."""
+        """``(status, x_next, T, x_minus)`` of the stride from ``x0`` (NaN where failed).
+
+        Parameters
+        ----------
+        x0 : array_like
+            State just after heel strike.
+
+        Returns
+        -------
+        status : int
+            ``STRIKE``, ``FALL``, ``NO_STRIKE`` or ``DIVERGED`` (0 to 3).
+        x_next : numpy.ndarray
+            The state after the next heel strike and impact.
+        T : float
+            Stride time (when the stride failed: the time it failed at).
+        x_minus : numpy.ndarray
+            The state just before the impact.
+        """
         nan = np.full(len(x0), np.nan)
         y = np.asarray(x0, dtype=float)
         if not np.all(np.isfinite(y)):
@@ -276,14 +394,58 @@ class ScipyStride:
 def scipy_stride(model: str, params: dict, tol: float = 1e-13, *,
                  extrema: bool = False) -> ScipyStride:
     """The SciPy referee stride of ``model`` (:class:`ScipyStride`; plain by default: near a
-    gait the guard has no dips within a step)."""
+    gait the guard has no dips within a step).
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"`` or ``"compass"``.
+    params : dict
+        Parameter overrides.
+    tol : float, optional
+        ``rtol`` and ``atol`` of DOP853 (default 1e-13).
+    extrema : bool, optional
+        Also locate the guard's extrema, so a strike hidden between two
+        samples of a dipping guard is found (default False).
+
+    Returns
+    -------
+    ScipyStride
+    """
     return ScipyStride(model, params, tol, extrema=extrema)
 
 
 def referee_gait(model: str, params: dict, guess: np.ndarray, tol: float = 1e-13
                  ) -> tuple[np.ndarray, np.ndarray, float]:
     """Fixed point, multipliers and period by SciPy (:func:`scipy_stride`, fsolve, central
-    differences)."""
+    differences).
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"`` or ``"compass"``.
+    params : dict
+        Parameter overrides.
+    guess : numpy.ndarray
+        Full state just after heel strike near the gait.
+    tol : float, optional
+        Integrator and ``fsolve`` tolerance (default 1e-13).
+
+    Returns
+    -------
+    fixed_point : numpy.ndarray
+        The state just after heel strike.
+    multipliers : numpy.ndarray
+        Complex, sorted by decreasing modulus (central differences, step 1e-6).
+    period : float
+        The stride time.
+
+    Raises
+    ------
+    StrideFailed
+        If a stride on the way fails (no convergence is not detected: check
+        the fixed point).
+    """
     from scipy.optimize import fsolve
 
     from symgait.walkers.fixedpoint import sorted_eigvals
@@ -307,6 +469,30 @@ def basin_referee(model: str, params: dict, states: np.ndarray, fixed_point: np.
     within ``tol`` of ``fixed_point`` (max norm, before the first stride too),
     failed when a stride does not end in a heel strike; codes 0 converged,
     1 fall, 2 no strike, 3 diverged, 4 not converged within ``strides``.
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"`` or ``"compass"``.
+    params : dict
+        Parameter overrides.
+    states : numpy.ndarray
+        Shape ``(n, dim)``: full states just after heel strike.
+    fixed_point : numpy.ndarray
+        The gait's state.
+    strides : int, optional
+        Largest number of strides (default 100).
+    tol : float, optional
+        Convergence distance (default 1e-6).
+    ode_tol : float, optional
+        Integrator tolerance (default 1e-12).
+
+    Returns
+    -------
+    outcome : numpy.ndarray
+        Shape ``(n,)``, int8 codes as above.
+    count : numpy.ndarray
+        Shape ``(n,)``, int64: strides taken.
     """
     P = ScipyStride(model, params, ode_tol)
     x_star = np.asarray(fixed_point, dtype=float)

@@ -73,7 +73,24 @@ def nodes() -> np.ndarray:
 
 
 def numpy_step(f: Callable[[np.ndarray], np.ndarray]) -> Callable[[np.ndarray, float], np.ndarray]:
-    """One step ``(x, h) -> x_next`` of ``x' = f(x)`` in NumPy (same operations as the C)."""
+    """One step ``(x, h) -> x_next`` of ``x' = f(x)`` in NumPy (same operations as the C).
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x) -> xdot`` on NumPy arrays (autonomous).
+
+    Returns
+    -------
+    callable
+        ``step(x, h) -> x_next`` (a new float array).
+
+    Examples
+    --------
+    >>> step = numpy_step(lambda x: -x)
+    >>> bool(abs(step(np.ones(1), 0.5)[0] - np.exp(-0.5)) < 1e-9)  # 8th order: error ~ h**9
+    True
+    """
     a = matrix()
 
     def step(x: np.ndarray, h: float) -> np.ndarray:
@@ -99,6 +116,30 @@ def casadi_step(f: Any, n: int, n_p: int, name: str = "rk8_step") -> Any:
     ``f`` is a ``casadi.Function``; the step is an MX graph calling it once per
     stage, so CasADi's algorithmic differentiation of the step is independent
     of the hand-written sensitivity recursion of the C driver.
+
+    Parameters
+    ----------
+    f : casadi.Function
+        ``(x, p) -> (xdot, ...)``; only its first output is used.
+    n : int
+        State dimension.
+    n_p : int
+        Number of parameters.
+    name : str, optional
+        Name of the returned function (default ``"rk8_step"``).
+
+    Returns
+    -------
+    casadi.Function
+        ``(x[n], h, p[n_p]) -> x_next``.
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> x, p = ca.SX.sym("x"), ca.SX.sym("p")
+    >>> step = casadi_step(ca.Function("f", [x, p], [p * x]), 1, 1)
+    >>> bool(abs(float(step(1.0, 0.5, -1.0)) - np.exp(-0.5)) < 1e-9)
+    True
     """
     import casadi as ca
 

@@ -50,6 +50,27 @@ def model_info(model: str) -> ModelInfo:
     Step lengths: the stride's end state agrees with SciPy's DOP853 at
     tolerance 1e-13 to ~1e-12 (simplest, compass) and ~4e-11 (five-link) at
     and around the gaits (``docs/walkers.md``).
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+
+    Returns
+    -------
+    ModelInfo
+        State and parameter names, defaults, Newton guess and stride options.
+
+    Raises
+    ------
+    InputError
+        Naming ``model``, for any other name.
+
+    Examples
+    --------
+    >>> info = model_info("simplest")
+    >>> info.state, info.params, info.opts
+    (('theta', 'phi', 'thetadot', 'phidot'), ('gamma',), (0.125, 0.3, 12.0))
     """
     if model == "simplest":
         from symgait.walkers import simplest as m
@@ -70,7 +91,31 @@ def model_info(model: str) -> ModelInfo:
 
 
 def parameter_vector(info: ModelInfo, params: dict[str, float] | None) -> np.ndarray:
-    """Defaults overridden by ``params``, validated, in the order of ``info.params``."""
+    """Defaults overridden by ``params``, validated, in the order of ``info.params``.
+
+    Parameters
+    ----------
+    info : ModelInfo
+        The model (:func:`model_info`).
+    params : dict of str to float or None
+        Overrides of the defaults (None: none).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(len(info.params),)``.
+
+    Raises
+    ------
+    InputError
+        Naming ``params`` for an unknown key, ``gamma`` outside (-0.5, 0.5) rad,
+        or another parameter that is not positive and finite.
+
+    Examples
+    --------
+    >>> parameter_vector(model_info("simplest"), {"gamma": 0.01}).tolist()
+    [0.01]
+    """
     from symgait.errors import require_positive, require_range
 
     vals = dict(info.defaults)

@@ -50,6 +50,23 @@ def guess_from(theta: float, thetadot: float) -> tuple[float, ...]:
 
     On the guard ``phi = 2 theta`` and, by the impact map,
     ``phidot = (1 - cos 2 theta) thetadot``.
+
+    Parameters
+    ----------
+    theta : float
+        Stance-leg angle just after heel strike [rad].
+    thetadot : float
+        Its rate [rad per unit of ``sqrt(l/g)``].
+
+    Returns
+    -------
+    tuple of float
+        ``(theta, phi, thetadot, phidot)``.
+
+    Examples
+    --------
+    >>> [round(v, 5) for v in guess_from(0.2, -0.2)]
+    [0.2, 0.4, -0.2, -0.01579]
     """
     import math
 

@@ -80,7 +80,22 @@ class GaitFailure(InputError):
 
 
 def fmt_state(x: Any) -> str:
-    """A state as ``[a, b, ...]`` with 6 significant digits (for messages)."""
+    """A state as ``[a, b, ...]`` with 6 significant digits (for messages).
+
+    Parameters
+    ----------
+    x : array_like
+        The state (flattened).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> fmt_state([0.1, 2 / 3])
+    '[0.1, 0.666667]'
+    """
     return "[" + ", ".join(f"{float(v):.6g}" for v in np.ravel(x)) + "]"
 
 
@@ -135,13 +150,49 @@ class StrideBatch(Result):
         return [STATUS[int(s)] for s in self.status]
 
     def message(self, r: int, t_max: float) -> str:
-        """Why row ``r`` failed, in words (empty for a strike)."""
+        """Why row ``r`` failed, in words (empty for a strike).
+
+        Parameters
+        ----------
+        r : int
+            The row.
+        t_max : float
+            The stride's time limit (named for "no strike").
+
+        Returns
+        -------
+        str
+            See :func:`failure_message`.
+        """
         return failure_message(int(self.status[r]), float(self.T[r]), float(self.g_peak[r]),
                                t_max)
 
 
 def failure_message(status: int, t: float, g_peak: float, t_max: float) -> str:
-    """The words of a failed stride (``status`` as in :data:`STATUS`)."""
+    """The words of a failed stride (``status`` as in :data:`STATUS`).
+
+    Parameters
+    ----------
+    status : int
+        The stride's status code (0 strike, 1 fall, 2 no strike, 3 diverged).
+    t : float
+        When it failed (model time units).
+    g_peak : float
+        Closest approach of the heel-strike function to zero from below
+        (``-inf`` if none; finite means grazing).
+    t_max : float
+        The stride's time limit.
+
+    Returns
+    -------
+    str
+        The sentence; empty for a strike.
+
+    Examples
+    --------
+    >>> failure_message(1, 0.52, -math.inf, 3.0)
+    'the walker falls (hip reaches the ground at t = 0.52)'
+    """
     graze = (f"the swing foot approached the ground (heel-strike function peaked at "
              f"{g_peak:.3g} < 0) and left it again (grazing)") if math.isfinite(g_peak) else ""
     if status == FALL:
@@ -289,18 +340,70 @@ class StrideMap:
         return b.x_next[0], b.jacobian[0], float(b.T[0])
 
     def step_only(self, x0: Any, p: Any) -> tuple[np.ndarray, float]:
-        """``(P(x0), T)`` without the Jacobian."""
+        """``(P(x0), T)`` without the Jacobian.
+
+        Parameters
+        ----------
+        x0 : array_like
+            State just after heel strike.
+        p : array_like
+            Parameter vector (:func:`parameter_vector`).
+
+        Returns
+        -------
+        x_next : numpy.ndarray
+            ``P(x0)``.
+        T : float
+            The stride time.
+
+        Raises
+        ------
+        GaitFailure
+            If the stride does not end in a heel strike.
+        """
         b, _ = self._one(x0, p, False)
         return b.x_next[0], float(b.T[0])
 
     def event_time(self, x0: Any, p: Any) -> float:
-        """Heel-strike time from ``x0``; :class:`GaitFailure` on a fall or no strike."""
+        """Heel-strike time from ``x0``; :class:`GaitFailure` on a fall or no strike.
+
+        Parameters
+        ----------
+        x0 : array_like
+            State just after heel strike.
+        p : array_like
+            Parameter vector.
+
+        Returns
+        -------
+        float
+            The time of the next heel strike.
+        """
         return self.step_only(x0, p)[1]
 
     def flow(self, X0: Any, p: Any, h: Any, K: int) -> tuple[np.ndarray, np.ndarray]:
         """``K`` Runge-Kutta steps of length ``h`` (scalar or one per row) from each row of
-        ``X0`` without events: states ``(R, K, n)`` and guards ``(R, K, 3)`` after each step
-        (the nodes of a continuous recording, :mod:`symgait.walkers.record`)."""
+        ``X0`` without events (the nodes of a continuous recording,
+        :mod:`symgait.walkers.record`).
+
+        Parameters
+        ----------
+        X0 : array_like
+            Initial states, ``(R, n)`` (or one state ``(n,)``).
+        p : array_like
+            Parameters, ``(n_p,)`` for every row or ``(R, n_p)``.
+        h : float or array_like
+            Step length, scalar or ``(R,)`` (model time units).
+        K : int
+            Number of steps.
+
+        Returns
+        -------
+        xs : numpy.ndarray
+            Shape ``(R, K, n)``: the states after each step.
+        gs : numpy.ndarray
+            Shape ``(R, K, 3)``: the guard after each step.
+        """
         X0 = np.atleast_2d(np.asarray(X0, dtype=float))
         P = np.asarray(p, dtype=float)
         H = np.broadcast_to(np.asarray(h, dtype=float), (X0.shape[0],))
@@ -317,7 +420,26 @@ class StrideMap:
 
     def trajectory(self, x0: Any, p: Any, T: float, n: int = 200
                    ) -> tuple[np.ndarray, np.ndarray]:
-        """Times and states of one stride of duration ``T`` (``n`` equal Runge-Kutta steps)."""
+        """Times and states of one stride of duration ``T`` (``n`` equal Runge-Kutta steps).
+
+        Parameters
+        ----------
+        x0 : array_like
+            State just after heel strike.
+        p : array_like
+            Parameter vector.
+        T : float
+            Duration (usually the stride time).
+        n : int, optional
+            Number of steps (default 200).
+
+        Returns
+        -------
+        t : numpy.ndarray
+            Shape ``(n + 1,)``, from 0 to ``T``.
+        x : numpy.ndarray
+            Shape ``(n + 1, dim)``: the states (no event handling).
+        """
         step = self.casadi["step"]
         xs = [np.asarray(x0, dtype=float)]
         for _ in range(n):

@@ -42,6 +42,30 @@ def unit_noise(dist: str, rng: np.random.Generator, size: Any) -> np.ndarray:
     The draws of :func:`symgait.floquet.montecarlo.standard_noise` (the
     floquet study's three distributions, lognormal of shape 1), so walker and
     linear-map studies use the same noise.
+
+    Parameters
+    ----------
+    dist : {"normal", "uniform", "lognormal"}
+        The distribution.
+    rng : numpy.random.Generator
+        The generator drawn from.
+    size : int or tuple of int
+        Shape of the draw.
+
+    Returns
+    -------
+    numpy.ndarray
+        Of shape ``size``.
+
+    Raises
+    ------
+    InputError
+        Naming ``dist``, for another distribution.
+
+    Examples
+    --------
+    >>> unit_noise("uniform", np.random.default_rng(0), (2, 3)).shape
+    (2, 3)
     """
     from symgait.floquet.montecarlo import standard_noise
 
@@ -124,7 +148,26 @@ def stride_data(
 
 
 def strides_csv(data: np.ndarray, columns: tuple[str, ...]) -> str:
-    """CSV text: a header naming the state variables, one row per stride."""
+    """CSV text: a header naming the state variables, one row per stride.
+
+    Parameters
+    ----------
+    data : numpy.ndarray
+        Shape ``(strides, len(columns))``.
+    columns : tuple of str
+        The state names.
+
+    Returns
+    -------
+    str
+        The CSV text (values as ``repr``, so they read back exactly).
+
+    Examples
+    --------
+    >>> print(strides_csv(np.array([[0.5, -1.0]]), ("theta", "thetadot")), end="")
+    theta,thetadot
+    0.5,-1.0
+    """
     lines = [",".join(columns)]
     lines += [",".join(repr(float(v)) for v in row) for row in data]
     return "\n".join(lines) + "\n"

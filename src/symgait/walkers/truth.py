@@ -43,6 +43,16 @@ DEFAULT_METHODS = ("yw", "burg", "vaah", "vaah/first-order")
 def split_method(spec: str) -> tuple[str, str]:
     """``"vaah/first-order"`` -> ``("vaah", "first-order")``; no slash: thesis correction.
 
+    Parameters
+    ----------
+    spec : str
+        ``method`` or ``method/correction``.
+
+    Returns
+    -------
+    method, correction : str
+        ``correction`` is ``"thesis"`` without a slash.
+
     Examples
     --------
     >>> split_method("yw"), split_method("vaah/first-order")
@@ -53,7 +63,27 @@ def split_method(spec: str) -> tuple[str, str]:
 
 
 def estimates(spec: str, X: np.ndarray) -> np.ndarray:
-    """Multipliers ``(reps, d)`` of estimator ``spec`` on stride data ``(reps, M, d)``."""
+    """Multipliers ``(reps, d)`` of estimator ``spec`` on stride data ``(reps, M, d)``.
+
+    Parameters
+    ----------
+    spec : str
+        ``method`` or ``method/correction`` (:func:`split_method`).
+    X : numpy.ndarray
+        Stride data, shape ``(reps, M, d)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape ``(reps, d)``
+        (:func:`symgait.floquet.estimators.estimate_multipliers`).
+
+    Examples
+    --------
+    >>> X = np.random.default_rng(0).standard_normal((3, 50, 2))
+    >>> estimates("yw", X).shape
+    (3, 2)
+    """
     from symgait.floquet.estimators import estimate_multipliers
 
     method, corr = split_method(spec)
@@ -63,7 +93,34 @@ def estimates(spec: str, X: np.ndarray) -> np.ndarray:
 def walker_data(model: str, M: int, *, noise: float | None = None, dist: str = "normal",
                 reps: int = 20, seed: int = 0, params: dict[str, float] | None = None,
                 progress: bool = False) -> tuple[np.ndarray, Any]:
-    """``reps`` noisy stride series of length ``M`` and the gait (:func:`.strides.stride_batch`)."""
+    """``reps`` noisy stride series of length ``M`` and the gait (:func:`.strides.stride_batch`).
+
+    Parameters
+    ----------
+    model : str
+        ``"simplest"``, ``"compass"`` or ``"fivelink"``.
+    M : int
+        Strides per series.
+    noise : float, optional
+        Per-stride noise SD (default :data:`DEFAULT_NOISE` of the model).
+    dist : str, optional
+        Noise distribution (default ``"normal"``).
+    reps : int, optional
+        Number of series (default 20).
+    seed : int, optional
+        Seed of the first series (default 0).
+    params : dict of str to float, optional
+        Parameter overrides.
+    progress : bool, optional
+        Show a progress bar (default False).
+
+    Returns
+    -------
+    data : numpy.ndarray
+        Shape ``(reps, M, dim)``.
+    gait : Gait
+        The exact period-one gait.
+    """
     from symgait.walkers.strides import stride_batch
 
     sd = DEFAULT_NOISE[model] if noise is None else noise
@@ -129,6 +186,22 @@ def multiplier_bias(spec: str, D: np.ndarray, gait: Any, Ms: Sequence[int]) -> n
 
     Columns follow ``gait.multipliers`` (largest modulus first, so the zero
     multipliers come last).
+
+    Parameters
+    ----------
+    spec : str
+        ``method`` or ``method/correction``.
+    D : numpy.ndarray
+        Stride data ``(reps, >= max(Ms), d)``.
+    gait : Gait
+        The exact gait (its ``multipliers``).
+    Ms : sequence of int
+        Numbers of strides used.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(len(Ms), d)``: mean estimated modulus minus exact modulus.
     """
     from symgait.floquet.estimators import match_to
 
@@ -140,7 +213,36 @@ def multiplier_bias(spec: str, D: np.ndarray, gait: Any, Ms: Sequence[int]) -> n
 
 
 def bias_table(rows: list[dict[str, Any]], dist: str, title: str) -> str:
-    """Markdown in the layout of seed 000's Tables 7-9 (bias x 10^4, rows FM x method)."""
+    """Markdown in the layout of seed 000's Tables 7-9 (bias x 10^4, rows FM x method).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Rows of :func:`estimator_bias` (other distributions are skipped).
+    dist : str
+        The noise distribution shown.
+    title : str
+        First line of the table.
+
+    Returns
+    -------
+    str
+        The title line and a Markdown table, one column per ``M``.
+
+    Examples
+    --------
+    >>> row = {"method": "yw", "correction": "thesis", "M": 50, "dist": "normal",
+    ...        "exact_mean": 0.5, "exact_max": 0.6, "bias_mean": -1e-3, "bias_max": 2e-3,
+    ...        "se_mean": 1e-4, "se_max": 2e-4}
+    >>> print(bias_table([row], "normal", "Table"))
+    Table (normal noise; bias x 10^4, +- 1 SE)
+    <BLANKLINE>
+    | FM | method | M=50 |
+    |---|---|---|
+    | mean 0.5000 | yw | -10 +- 1 |
+    | max 0.6000 | yw | 20 +- 2 |
+    <BLANKLINE>
+    """
     rows = [r for r in rows if r["dist"] == dist]
     Ms = sorted({r["M"] for r in rows})
     specs = list(dict.fromkeys((r["method"], r["correction"]) for r in rows))
