@@ -101,7 +101,8 @@ class ClosedLoop:
         kp, kd : float, optional
             PD gains (default Table 4.1).
         mode : int, optional
-            Initial controller mode stored in the last entry (default 0).
+            The mode whose field ``field`` evaluates (0 PD, ``k + 1`` saturation at the
+            bound of constraint ``k``; default 0), the last entry.
 
         Returns
         -------

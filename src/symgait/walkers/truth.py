@@ -153,6 +153,10 @@ def estimator_bias(
         Replications (seeds ``seed, seed + 1, ...``).
     methods : sequence of str
         Estimators ``method`` or ``method/correction`` (``"vaah/first-order"``).
+    seed : int
+        Seed of the first replication (default 0).
+    params : dict of str to float, optional
+        Parameter overrides of the walker.
     data : (array, Gait), optional
         Stride data ``(reps, >= max(Ms), d)`` and gait already simulated.
 
