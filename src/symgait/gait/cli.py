@@ -80,6 +80,17 @@ def cmd_strides(args: argparse.Namespace) -> int:
         0; with ``out``, the stride CSVs and ``summary.json`` are in that
         directory (written only when complete).  User mistakes raise
         :class:`~symgait.errors.InputError`.
+
+    Examples
+    --------
+    >>> from symgait.cli import build_parser
+    >>> from symgait.gait.realdata import example_path
+    >>> events = str(example_path("gaitpy_lumbar_events.csv"))
+    >>> cmd_strides(build_parser().parse_args(["gait", "strides", str(example_path()),
+    ...                                        "--events", events]))
+    20 strides (file heel strikes, 0 dropped), mean 1.248 s;
+    state (acc_x, acc_y, acc_z) at 11 phases
+    0
     """
     from symgait.io import output_directory
     from symgait.results import dumps

@@ -218,6 +218,15 @@ def heel_strike_strides(rec, events: np.ndarray | None, detect: str | None,
     InputError
         Naming ``events`` (given events) or ``detect`` (detected ones) when the
         heel strikes are invalid or give too few regular strides.
+
+    Examples
+    --------
+    >>> from symgait.gait.recording import Recording
+    >>> t = np.arange(0.0, 10.001, 0.01)
+    >>> rec = Recording(t, np.sin(2 * np.pi * t)[:, None], ("knee",))
+    >>> s = heel_strike_strides(rec, np.arange(0.5, 9.6, 1.0), None, None)
+    >>> len(s.start), s.dropped
+    (9, 0)
     """
     from symgait.gait.events import check_events, detect_heel_strikes
     from symgait.gait.recording import uniform

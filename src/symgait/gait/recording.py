@@ -151,6 +151,16 @@ class Recording:
         ------
         InputError
             Naming ``argument``, if a name is absent or a non-numeric column.
+
+        Examples
+        --------
+        >>> rec = Recording(np.array([0.0, 0.01]), np.array([[1.0, 5], [2, 6]]), ("knee", "hip"))
+        >>> rec.select(["hip", "knee"]).names
+        ('hip', 'knee')
+        >>> rec.select(["ankle"])
+        Traceback (most recent call last):
+        ...
+        symgait.errors.InputError: channels = 'ankle' is not allowed: names columns ['ankle'] ...
         """
         for n in names:
             if n in self.text_columns:

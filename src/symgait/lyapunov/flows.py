@@ -159,6 +159,11 @@ def lorenz_orbit(n: int, dt: float = 0.01, transient: float = 50.0,
     -------
     numpy.ndarray
         Shape ``(n, 3)``: the states at ``transient + dt * k``.
+
+    Examples
+    --------
+    >>> lorenz_orbit(2, transient=0.0).round(4).tolist()
+    [[1.0, 1.0, 20.0], [1.0035, 1.0723, 19.4839]]
     """
     from scipy.integrate import solve_ivp
 

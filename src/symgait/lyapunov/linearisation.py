@@ -28,6 +28,11 @@ def upright_eigenvalues(params: Any = None, kp: float = 10000.0, kd: float = 200
     -------
     list of float
         Largest first.
+
+    Examples
+    --------
+    >>> [round(v, 4) for v in upright_eigenvalues(kd=3000.0)]
+    [-3.4763, -26.5998]
     """
     import numpy as np
 

@@ -171,6 +171,12 @@ def compass_referee_impact(x: np.ndarray, p: dict) -> np.ndarray:
     -------
     numpy.ndarray
         The state just after (legs relabelled), shape ``(4,)``.
+
+    Examples
+    --------
+    >>> p = {"m": 5.0, "m_H": 10.0, "a": 0.5, "b": 0.5, "g": 9.81}
+    >>> compass_referee_impact(np.array([0.2, -0.2, -1.0, 0.5]), p).round(5).tolist()
+    [-0.2, 0.2, -1.01083, -0.86207]
     """
     qe = np.array([x[0], x[1], 0.0, 0.0])
     qde = np.array([x[2], x[3], 0.0, 0.0])

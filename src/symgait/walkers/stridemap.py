@@ -163,6 +163,14 @@ class StrideBatch(Result):
         -------
         str
             See :func:`failure_message`.
+
+        Examples
+        --------
+        >>> nan = np.full((1, 4), np.nan)
+        >>> b = StrideBatch(nan, np.array([0.52]), np.array([1]), nan, np.array([-np.inf]),
+        ...                 np.array([np.nan]))
+        >>> b.message(0, 3.0)
+        'the walker falls (hip reaches the ground at t = 0.52)'
         """
         return failure_message(int(self.status[r]), float(self.T[r]), float(self.g_peak[r]),
                                t_max)
