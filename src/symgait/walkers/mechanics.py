@@ -152,6 +152,21 @@ def swing_dynamics(chain: StanceChain, names: Sequence[str] | None = None
     tuple of sympy.Matrix
         ``M`` (n x n), ``C`` (n), ``G`` (n), ``B`` (n x len(inputs)), in plain
         symbols ``q``, ``qdot``.
+
+    Examples
+    --------
+    An inverted pendulum of mass ``m`` at height ``l``:
+
+    >>> th = me.dynamicsymbols("th")
+    >>> m, l, g = sp.symbols("m l g", positive=True)
+    >>> N, O = me.ReferenceFrame("N"), me.Point("O")
+    >>> O.set_vel(N, 0)
+    >>> hip = O.locatenew("hip", l * (-sp.sin(th) * N.x + sp.cos(th) * N.y))
+    >>> hip.set_vel(N, hip.pos_from(O).dt(N))
+    >>> chain = StanceChain((th,), N, O, {"hip": hip}, {"hip": me.Particle("hip", hip, m)},
+    ...                     -g * N.y)
+    >>> swing_dynamics(chain, ["th"])[:3]
+    (Matrix([[l**2*m]]), Matrix([[0]]), Matrix([[-g*l*m*sin(th)]]))
     """
     n = len(chain.q)
     q, qd, _ = plain_state(n, names)

@@ -166,6 +166,22 @@ def estimator_bias(
         One row per ``(method, M)``: ``bias_mean``, ``bias_max`` (estimate
         minus exact, averaged over replications), their standard errors
         ``se_mean``, ``se_max``, and ``exact_mean``, ``exact_max``.
+
+    Examples
+    --------
+    Given data (here a linear map with multipliers 0.6 and 0.2, not a walker):
+
+    >>> from types import SimpleNamespace
+    >>> rng = np.random.default_rng(0)
+    >>> D = np.zeros((5, 400, 2))
+    >>> for k in range(1, 400):
+    ...     D[:, k] = D[:, k - 1] * [0.6, 0.2] + rng.standard_normal((5, 2))
+    >>> gait = SimpleNamespace(multipliers=np.array([0.6, 0.2]))
+    >>> r = estimator_bias("simplest", [400], methods=["yw"], data=(D, gait))[0]
+    >>> r["method"], r["M"], r["exact_max"], abs(r["bias_max"]) < 0.1
+    ('yw', 400, 0.6, True)
+    >>> multiplier_bias("yw", D, gait, [100, 400]).shape
+    (2, 2)
     """
     D, gait = data if data is not None else walker_data(
         model, max(Ms), noise=noise, dist=dist, reps=reps, seed=seed, params=params)
