@@ -399,13 +399,16 @@ def uniform(rec: Recording) -> tuple[Recording, bool]:
     >>> u, resampled = uniform(rec)
     >>> resampled, u.time.tolist(), u.data[:, 0].tolist()
     (True, [0.0, 0.5, 1.0, 1.5, 2.0], [0.0, 1.0, 1.5, 2.0, 3.0])
+    >>> gappy = Recording(np.array([0.0, 0.1, 0.3, 0.4]), np.zeros((4, 1)), ("a",))
+    >>> float(uniform(gappy)[0].time[-1])                   # the last sample is kept
+    0.4
     """
     d = np.diff(rec.time)
     h = float(np.median(d))
     if np.all(np.abs(d - h) <= UNIFORM_TOL * h):
         return rec, False
-    n = int(math.floor((rec.time[-1] - rec.time[0]) / h)) + 1
-    t = rec.time[0] + h * np.arange(n)
+    n = int(math.floor((rec.time[-1] - rec.time[0]) / h + 1e-9)) + 1   # 0.3 / 0.1 = 2.9999...
+    t = np.minimum(rec.time[0] + h * np.arange(n), rec.time[-1])
     data = np.column_stack([np.interp(t, rec.time, rec.data[:, j])
                             for j in range(rec.data.shape[1])])
     return replace(rec, time=t, data=data), True
