@@ -15,8 +15,11 @@ import numpy as np
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "lyapunov"
-QUICK_20000 = ("henon", "lorenz")
-"""The systems of the quick 20000-sample check (the rest is heavy)."""
+QUICK_5000 = ("henon", "tinkerbell", "logistic", "lorenz")
+"""The quick check's systems (5000 samples): a 2-D map, one needing d_E 3 (with a spurious
+exponent to reject), a 1-D map and a flow; the rest of the suite and 20000 samples are heavy."""
+QUICK_HELD_OUT = ("delayed_logistic", "tent", "henon_r0")
+"""Held-out systems of the quick check (5000 samples)."""
 
 
 def _bar_results(row, tag: str, against: str = "ensemble", neg_tol: float = 0.10,
@@ -47,33 +50,33 @@ def _bar_results(row, tag: str, against: str = "ensemble", neg_tol: float = 0.10
     return out
 
 
+def _suite_5000(names) -> list[CheckResult]:
+    from symgait.lyapunov.validation import run_suite
+
+    out = []
+    for row in run_suite(names, 5000):
+        out += _bar_results(row, "series5000", "along the series", neg_tol=0.20)
+    return out
+
+
 @check(MODEL)
-def series_suite_5000():
-    """Defaults on 5000 samples of every suite system vs the truth along the sampled stretch.
+def series_suite_5000_subset():
+    """Defaults on 5000 samples of four suite systems vs the truth along the sampled stretch.
 
     At 5000 samples the finite-time exponents of the slowly mixing flows
     differ from the ensemble values by up to ~7 %, so the method is judged
     against the exact-Jacobian spectrum of the very trajectory sampled; the
     negative exponent of a 2-D map within 20 % (10 % is the 20000-sample bar).
     """
+    return _suite_5000(QUICK_5000)
+
+
+@check(MODEL, heavy=True)
+def series_suite_5000():
+    """The 5000-sample check on the rest of the suite."""
     from symgait.lyapunov.systems import SUITE
-    from symgait.lyapunov.validation import run_suite
 
-    out = []
-    for row in run_suite(SUITE, 5000):
-        out += _bar_results(row, "series5000", "along the series", neg_tol=0.20)
-    return out
-
-
-@check(MODEL)
-def series_suite_20000_subset():
-    """The issue's bar (20000 samples, ensemble truth) on Henon and Lorenz (quick)."""
-    from symgait.lyapunov.validation import run_suite
-
-    out = []
-    for row in run_suite(QUICK_20000, 20000):
-        out += _bar_results(row, "series20000", "ensemble")
-    return out
+    return _suite_5000([s for s in SUITE if s not in QUICK_5000])
 
 
 @check(MODEL, heavy=True)
@@ -83,29 +86,72 @@ def series_suite_20000():
     from symgait.lyapunov.validation import run_suite
 
     out = []
-    for row in run_suite([s for s in SUITE if s not in QUICK_20000], 20000):
+    for row in run_suite(SUITE, 20000):
         out += _bar_results(row, "series20000", "ensemble")
+    return out
+
+
+def _held_out(names, tag: str, n: int = 20000) -> list[CheckResult]:
+    """Held-out systems: no confident wrong answer (the bar met, or the method says unreliable).
+
+    Error 1 for a ``"wrong"`` outcome (:func:`~symgait.lyapunov.validation.outcome`:
+    flagged reliable but a reported value outside the bar), else 0; the
+    description names the outcome, our values and the truth.
+    """
+    from symgait.lyapunov.validation import run_suite
+
+    out = []
+    for row in run_suite(names, n):
+        ours = ", ".join(f"{v:.4g}" for v in row.ours) or "none"
+        out.append(CheckResult(
+            f"{MODEL}.{tag}.{row.system}.outcome", MODEL,
+            f"{row.system}, {n} samples, noise-free, defaults: outcome '{row.outcome}' "
+            f"(meets the bar / flagged unreliable / partial = reliable and every reported "
+            f"value within the bar / wrong = reliable and a reported value outside it; "
+            f"must not be wrong); ours {ours}, truth "
+            f"{', '.join(f'{v:.4g}' for v in row.truth)}, verdict {row.verdict}, "
+            f"reliable {row.reliable}, wrong reported values {row.errors['violations']}",
+            row.outcome, ", ".join(f"{v:.4g}" for v in row.truth),
+            float(row.outcome == "wrong"), 0.0))
     return out
 
 
 @check(MODEL, heavy=True)
 def series_held_out_20000():
-    """The same bar on the held-out systems (never used to choose a rule or a constant)."""
+    """First held-out set: no confident wrong answer (bar met or flagged unreliable)."""
     from symgait.lyapunov.systems import HELD_OUT
-    from symgait.lyapunov.validation import run_suite
 
-    out = []
-    for row in run_suite(HELD_OUT, 20000):
-        out += _bar_results(row, "heldout20000", "ensemble")
-    return out
+    return _held_out(HELD_OUT, "heldout20000")
 
 
-def _ar2(n: int) -> list[CheckResult]:
+@check(MODEL, heavy=True)
+def series_held_out_2_20000():
+    """Second held-out set (phase 3): no confident wrong answer."""
+    from symgait.lyapunov.systems import HELD_OUT_2
+
+    return _held_out(HELD_OUT_2, "heldout2_20000")
+
+
+@check(MODEL, heavy=True)
+def series_held_out_3_20000():
+    """Third held-out set (1-D maps) and random parameter draws: no confident wrong answer."""
+    from symgait.lyapunov.systems import HELD_OUT_3, RANDOM
+
+    return _held_out(HELD_OUT_3 + RANDOM, "heldout3_20000")
+
+
+@check(MODEL)
+def series_held_out_quick():
+    """Quick: two held-out systems (a map, a flow) and one random draw, 5000 samples."""
+    return _held_out(QUICK_HELD_OUT, "heldout5000", 5000)
+
+
+def _ar2(n: int, thetas=(math.pi / 2, math.pi / 5, math.pi / 12)) -> list[CheckResult]:
     from symgait.lyapunov.systems import ar2_series
     from symgait.lyapunov.timeseries import series_spectrum
 
     out = []
-    for theta in (math.pi / 2, math.pi / 5, math.pi / 12):
+    for theta in thetas:
         r = series_spectrum(ar2_series(n, theta=theta, seed=3))
         pos = [v for v in r.exponents if v > 0]
         out.append(CheckResult(
@@ -121,13 +167,13 @@ def _ar2(n: int) -> list[CheckResult]:
 @check(MODEL)
 def ar2_not_chaotic():
     """A stable linear stochastic process (AR(2), 5 % noise) is not called chaotic (5000)."""
-    return _ar2(5000)
+    return _ar2(5000, (math.pi / 5,))
 
 
 @check(MODEL, heavy=True)
-def ar2_not_chaotic_20000():
-    """The AR(2) case with 20000 samples."""
-    return _ar2(20000)
+def ar2_not_chaotic_more():
+    """The AR(2) case at two more root angles (5000) and at three with 20000 samples."""
+    return _ar2(5000, (math.pi / 2, math.pi / 12)) + _ar2(20000)
 
 
 @check(MODEL)

@@ -140,7 +140,8 @@ def real_data_section(outdir: Path) -> str:
 
 def series_section(outdir: Path, full: bool) -> str:
     """The time-series validation part of the lyapunov report section."""
-    from symgait.lyapunov.systems import HELD_OUT, SUITE
+    from symgait.lyapunov.checks_series import QUICK_5000
+    from symgait.lyapunov.systems import HELD_OUT, HELD_OUT_2, SUITE
     from symgait.lyapunov.validation import run_suite, table_markdown
 
     parts = ["### Time-series spectra with default settings: the validation suite", "",
@@ -149,41 +150,45 @@ def series_section(outdir: Path, full: bool) -> str:
              "on the variational equations) and along the very stretch of trajectory sampled. "
              "Errors against the ensemble truth. Bar (noise-free, 20000 samples): lambda_1 "
              "5 %, negative exponent of 2-D maps 10 %, an exponent within 0.15 lambda_1 of "
-             "zero for flows, no spurious exponent.", ""]
-    rows5 = run_suite(SUITE, 5000, (0.0,), nolds=False)
-    with_nolds = ("henon", "lorenz") if full else ("henon",)
+             "zero for flows, no spurious exponent. *wrong reported*: reported values outside "
+             "the bar (0 = within it, or the method abstained).", ""]
+    with_nolds = SUITE if full else ("henon",)
+    rows5 = run_suite(SUITE if full else QUICK_5000, 5000, (0.0,), nolds=False)
     quick_nolds = run_suite(with_nolds, 5000, (0.0,), nolds=True)
-    parts += ["**N = 5000, noise-free** (nolds with its defaults on Henon in quick mode, "
-              "on every system in the full report):", "",
+    scope = "every suite system" if full else f"{', '.join(QUICK_5000)} (quick mode)"
+    parts += [f"**N = 5000, noise-free**, {scope}; nolds with its defaults on "
+              f"{'every system' if full else 'Henon'}:", "",
               table_markdown([r for r in rows5 if r.system not in with_nolds] + quick_nolds,
                              nolds=True)]
-    rows20 = run_suite(SUITE if full else ("henon", "lorenz"), 20000, (0.0,))
-    note = "" if full else " (quick mode: two systems; full: all)"
-    parts += [f"**N = 20000, noise-free**{note} (nolds' O(N^2) loops take minutes here; "
-              "they are compared at 5000):", "", table_markdown(rows20, nolds=False)]
     figrows = quick_nolds
     if full:
-        nolds5 = run_suite(SUITE, 5000, (0.0, 0.01, 0.05), nolds=True)
-        noisy = run_suite(SUITE, 20000, (0.01, 0.05))
-        held = run_suite(HELD_OUT, 20000, (0.0,))
-        held5 = run_suite(HELD_OUT, 5000, (0.0,), nolds=True)
-        parts += ["**N = 5000 with nolds, noise-free and 1 %, 5 % noise**:", "",
-                  table_markdown(nolds5, nolds=True),
+        noisy5 = run_suite(SUITE, 5000, (0.01, 0.05), nolds=True)
+        parts += ["**N = 20000, noise-free** (the bar; nolds' O(N^2) loops take minutes "
+                  "here, they are compared at 5000):", "",
+                  table_markdown(run_suite(SUITE, 20000, (0.0,)), nolds=False),
+                  "**N = 5000 with nolds, 1 % and 5 % noise**:", "",
+                  table_markdown(noisy5, nolds=True),
                   "**Measurement noise 1 % and 5 %, N = 20000** (no bar; noise biases the "
-                  "exponents toward zero):", "", table_markdown(noisy, nolds=False),
-                  "**Held-out systems** (never used to choose a rule or constant), N = 20000 "
-                  "and 5000 (with nolds), noise-free:", "", table_markdown(held, nolds=False),
-                  table_markdown(held5, nolds=True)]
-        figrows = nolds5 + held5
+                  "exponents toward zero):", "",
+                  table_markdown(run_suite(SUITE, 20000, (0.01, 0.05)), nolds=False),
+                  "**First held-out set** (phases 1-2), N = 20000, noise-free:", "",
+                  table_markdown(run_suite(HELD_OUT, 20000, (0.0,)), nolds=False),
+                  "**Second held-out set** (phase 3; defined before the method was run on it, "
+                  "evaluated once at the end), N = 20000, noise-free:", "",
+                  table_markdown(run_suite(HELD_OUT_2, 20000, (0.0,)), nolds=False)]
+        figrows = quick_nolds + noisy5
+    else:
+        parts += ["The 20000-sample suite (the bar), noise and both held-out sets are in the "
+                  "full report (`symgait reproduce --full`).", ""]
     fig_validation(figrows, outdir / "lyapunov_series_validation.png",
                    "time-series exponents: error per exponent")
     parts += ["![validation](lyapunov_series_validation.png)", ""]
-    parts.append(ar2_section((5000, 20000) if full else (5000,)))
+    parts.append(ar2_section((5000, 20000) if full else (5000,), full))
     parts.append(real_data_section(outdir))
     return "\n".join(parts)
 
 
-def ar2_section(lengths: tuple = (5000,)) -> str:
+def ar2_section(lengths: tuple = (5000,), full: bool = False) -> str:
     """AR(2) (roots of modulus 0.9) with 5 % measurement noise: the verdict."""
     from symgait.lyapunov.systems import ar2_series
     from symgait.lyapunov.timeseries import series_spectrum
@@ -192,7 +197,7 @@ def ar2_section(lengths: tuple = (5000,)) -> str:
              "AR(2) with complex roots of modulus 0.9 (angle theta), 5 % measurement noise:", "",
              "| theta | N | verdict | largest exponent | reported (real) exponents | reason |",
              "|---|---|---|---|---|---|"]
-    for theta in (math.pi / 2, math.pi / 5, math.pi / 12):
+    for theta in (math.pi / 2, math.pi / 5, math.pi / 12) if full else (math.pi / 5,):
         for n in lengths:
             r = series_spectrum(ar2_series(n, theta=theta, seed=3))
             lines.append(f"| {theta:.3f} | {n} | {r.verdict} | {r.all_exponents[0]:.3g} | "

@@ -51,6 +51,9 @@ LOCAL_DIM_MAX = 6
 """Largest local dimension tried by default."""
 DIM_TOLERANCE = 1.10
 """A local dimension is enough when its error is within this factor of the best."""
+ADMISSIBLE = 2.0
+"""A setting whose prediction error is within this factor of the chosen one's is as good:
+the data cannot tell them apart, so an exponent must not depend on which is taken."""
 
 
 @dataclass(frozen=True)
@@ -73,6 +76,10 @@ class LocalMapChoice:
     evolve: int
     how: dict = field(default_factory=dict)
     scores: dict = field(default_factory=dict)
+    alternatives: list = field(default_factory=list)
+    """``(what, LocalMapChoice, error ratio)``: the best setting that differs from the
+    chosen one in ``what`` (neighbours, order, evolve, local_dim) and predicts within
+    :data:`ADMISSIBLE` of it (the stability test of the exponents)."""
 
 
 def coefficients(local_dim: int, order: int) -> int:
@@ -211,4 +218,38 @@ def choose_local_maps(y: np.ndarray, lag: int, exclusion: int, *, local_dim: int
     how["neighbours"] = ("given" if neighbours_ is not None else
                          "smallest one-step prediction error over " +
                          ", ".join(f"{f:g}" for f in FACTORS) + " times the coefficients")
-    return LocalMapChoice(int(dl_best), int(p_best), int(k_best), int(e_best), how, scores)
+    alts = admissible_alternatives(dl_best, p_best, k_best, e_best, cands, scores["evolve"],
+                                   per_dim)
+    return LocalMapChoice(int(dl_best), int(p_best), int(k_best), int(e_best), how, scores,
+                          alts)
+
+
+def admissible_alternatives(dl: int, p: int, k: int, e: int, cands: dict, evolve_scores: dict,
+                            per_dim: dict, factor: float = ADMISSIBLE) -> list:
+    """The settings next to the chosen one that predict about as well (``<= factor`` x its error).
+
+    One per direction: another neighbour count (same order), another order,
+    another evolve time, one more local dimension; each the best of its kind
+    in the selection's scores.  Returns ``[(what, LocalMapChoice, ratio)]``.
+    """
+    out = []
+    best = cands[(p, k)]
+
+    def add(what: str, c: LocalMapChoice, ratio: float) -> None:
+        if math.isfinite(ratio) and ratio <= factor:
+            out.append((what, c, float(ratio)))
+
+    for what, keep in (("neighbours", lambda q, kk: q == p and kk != k),
+                       ("order", lambda q, kk: q != p)):
+        pool = {key: v for key, v in cands.items() if keep(*key)}
+        if pool:
+            q, kk = min(pool, key=pool.get)
+            add(what, LocalMapChoice(dl, q, kk, e), pool[(q, kk)] / max(best, 1e-300))
+    others = {ee: v for ee, v in evolve_scores.items() if ee != e}
+    if others:
+        ee = min(others, key=others.get)
+        add("evolve", LocalMapChoice(dl, p, k, ee), others[ee] / max(evolve_scores[e], 1e-300))
+    if dl + 1 in per_dim:
+        err, q, kk = per_dim[dl + 1]
+        add("local_dim", LocalMapChoice(dl + 1, q, kk, e), err / max(per_dim[dl][0], 1e-300))
+    return out

@@ -61,6 +61,11 @@ class System:
         Discarded time (iterations for maps) before sampling.
     note : str
         Parameters and provenance.
+    extra : dict
+        The map's parameters.
+    measure : callable, optional
+        The observable ``measure(states) -> series`` (default: the
+        coordinate ``observe``).
     """
 
     name: str
@@ -76,6 +81,7 @@ class System:
     transient: float = 1000.0
     note: str = ""
     extra: dict = field(default_factory=dict)
+    measure: Callable[[np.ndarray], np.ndarray] | None = None
 
     def orbit(self, n: int) -> np.ndarray:
         """``n`` states, ``dt`` apart, after the transient, shape ``(n, dim)``."""
@@ -92,7 +98,8 @@ class System:
         ``noise`` is the standard deviation of white Gaussian noise as a
         fraction of the clean series' standard deviation (0.01 = 1 %).
         """
-        x = self.orbit(n)[:, self.observe]
+        states = self.orbit(n)
+        x = states[:, self.observe] if self.measure is None else self.measure(states)
         if noise:
             x = x + noise * float(np.std(x)) * np.random.default_rng(seed).standard_normal(x.size)
         return x
@@ -308,10 +315,135 @@ def _tent(mu: float = 1.9):
     return step, jac
 
 
+def _kaplan_yorke(alpha: float = 0.2):
+    """``x' = 3 x mod 1, y' = alpha y + cos(4 pi x)`` (Kaplan and Yorke 1979 use 2 x mod 1,
+    which collapses to 0 in binary floating point)."""
+    def step(X):
+        x, y = X[..., 0], X[..., 1]
+        return np.stack([np.mod(3.0 * x, 1.0), alpha * y + np.cos(4 * np.pi * x)], axis=-1)
+
+    def jac(X):
+        J = np.zeros(X.shape[:-1] + (2, 2))
+        J[..., 0, 0] = 3.0
+        J[..., 1, 0] = -4 * np.pi * np.sin(4 * np.pi * X[..., 0])
+        J[..., 1, 1] = alpha
+        return J
+
+    return step, jac
+
+
+def _zaslavsky(eps: float = 0.3, nu: float = 400.0 / 3.0, gamma: float = 3.0):
+    """Zaslavsky's dissipative web map: ``x' = x + nu (1 + mu y) + eps nu mu cos(2 pi x)``
+    (mod 1), ``y' = e^-gamma (y + eps cos(2 pi x))``, ``mu = (1 - e^-gamma) / gamma``."""
+    mu = (1.0 - math.exp(-gamma)) / gamma
+    r = math.exp(-gamma)
+
+    def step(X):
+        x, y = X[..., 0], X[..., 1]
+        c = np.cos(2 * np.pi * x)
+        return np.stack([np.mod(x + nu * (1.0 + mu * y) + eps * nu * mu * c, 1.0),
+                         r * (y + eps * c)], axis=-1)
+
+    def jac(X):
+        s = np.sin(2 * np.pi * X[..., 0])
+        J = np.empty(X.shape[:-1] + (2, 2))
+        J[..., 0, 0] = 1.0 - 2 * np.pi * eps * nu * mu * s
+        J[..., 0, 1] = nu * mu
+        J[..., 1, 0] = -2 * np.pi * eps * r * s
+        J[..., 1, 1] = r
+        return J
+
+    return step, jac
+
+
+def _gingerbreadman():
+    """``x' = 1 - y + |x|, y' = x`` (Devaney 1984; area-preserving, piecewise linear)."""
+    def step(X):
+        x, y = X[..., 0], X[..., 1]
+        return np.stack([1.0 - y + np.abs(x), x], axis=-1)
+
+    def jac(X):
+        J = np.zeros(X.shape[:-1] + (2, 2))
+        J[..., 0, 0] = np.sign(X[..., 0])
+        J[..., 0, 1] = -1.0
+        J[..., 1, 0] = 1.0
+        return J
+
+    return step, jac
+
+
+def _standard(k: float = 6.0):
+    """Chirikov's standard map ``p' = p + k sin(theta), theta' = theta + p'`` on the torus
+    (area-preserving: lambda_2 = -lambda_1)."""
+    two_pi = 2 * np.pi
+
+    def step(X):
+        th, p = X[..., 0], X[..., 1]
+        p2 = np.mod(p + k * np.sin(th), two_pi)
+        return np.stack([np.mod(th + p2, two_pi), p2], axis=-1)
+
+    def jac(X):
+        c = k * np.cos(X[..., 0])
+        J = np.empty(X.shape[:-1] + (2, 2))
+        J[..., 0, 0] = 1.0 + c
+        J[..., 0, 1] = 1.0
+        J[..., 1, 0] = c
+        J[..., 1, 1] = 1.0
+        return J
+
+    return step, jac
+
+
+def _sin_shifted(X: np.ndarray) -> np.ndarray:
+    """``sin(theta + 1)``: a smooth observable of an angle without the symmetry of ``cos``."""
+    return np.sin(X[:, 0] + 1.0)
+
+
+def _generalized_henon(a: float = 1.76, b: float = 0.1):
+    """Baier and Klein's generalized Henon map ``x' = a - y^2 - b z, y' = x, z' = y``
+    (hyperchaotic: two positive exponents)."""
+    def step(X):
+        x, y, z = X[..., 0], X[..., 1], X[..., 2]
+        return np.stack([a - y * y - b * z, x, y], axis=-1)
+
+    def jac(X):
+        J = np.zeros(X.shape[:-1] + (3, 3))
+        J[..., 0, 1] = -2 * X[..., 1]
+        J[..., 0, 2] = -b
+        J[..., 1, 0] = 1.0
+        J[..., 2, 1] = 1.0
+        return J
+
+    return step, jac
+
+
+def _gauss(alpha: float = 6.2, beta: float = -0.5):
+    """The Gauss (mouse) map ``x' = exp(-alpha x^2) + beta``."""
+    def step(X):
+        return np.exp(-alpha * X * X) + beta
+
+    def jac(X):
+        return (-2.0 * alpha * X * np.exp(-alpha * X * X))[..., None]
+
+    return step, jac
+
+
+def _chebyshev3():
+    """The cubic Chebyshev map ``x' = 4 x^3 - 3 x`` on [-1, 1] (exponent ln 3)."""
+    def step(X):
+        return np.clip(4.0 * X**3 - 3.0 * X, -1.0, 1.0)
+
+    def jac(X):
+        return (12.0 * X * X - 3.0)[..., None]
+
+    return step, jac
+
+
 def _map(name: str, maker: Callable, x0: tuple, note: str, dim: int = 2,
-         observe: int = 0, **kw: float) -> System:
+         observe: int = 0, measure: Callable | None = None, **kw: float) -> System:
     step, jac = maker(**kw)
-    return System(name, "map", dim, x0, 1.0, observe, step, jac, note=note, extra=dict(kw))
+    return System(name, "map", dim, x0, 1.0, observe, step, jac, note=note, extra=dict(kw),
+                  measure=measure)
 
 
 # --------------------------------------------------------------------------- flows
@@ -374,6 +506,65 @@ def _sprott_b():
     return (x, y, z), (y * z, x - y, 1 - x * y)
 
 
+def _lorenz84():
+    """Lorenz's 1984 Hadley-circulation model, a = 1/4, b = 4, F = 8, G = 1."""
+    import sympy as sp
+
+    x, y, z = _sym(3)
+    a, b, F, G = sp.Rational(1, 4), sp.Integer(4), sp.Integer(8), sp.Integer(1)
+    return (x, y, z), (-y * y - z * z - a * x + a * F, x * y - b * x * z - y + G,
+                       b * x * y + x * z - z)
+
+
+def _rabinovich_fabrikant():
+    """Rabinovich-Fabrikant, alpha = 1.1, gamma = 0.87."""
+    import sympy as sp
+
+    x, y, z = _sym(3)
+    al, ga = sp.Rational(11, 10), sp.Rational(87, 100)
+    return (x, y, z), (y * (z - 1 + x * x) + ga * x, x * (3 * z + 1 - x * x) + ga * y,
+                       -2 * z * (al + x * y))
+
+
+def _moore_spiegel():
+    """Moore-Spiegel oscillator, T = 6, R = 20."""
+    x, y, z = _sym(3)
+    return (x, y, z), (y, z, -z - (6 - 20 + 20 * x * x) * y - 6 * x)
+
+
+def _arneodo():
+    """Arneodo's jerk flow: third derivative of x = 5.5 x - 3.5 x' - x'' - x^3."""
+    import sympy as sp
+
+    x, y, z = _sym(3)
+    return (x, y, z), (y, z, sp.Rational(11, 2) * x - sp.Rational(7, 2) * y - z - x**3)
+
+
+def _genesio_tesi():
+    """Genesio-Tesi jerk flow: third derivative of x = -x - 1.1 x' - 0.44 x'' + x^2."""
+    import sympy as sp
+
+    x, y, z = _sym(3)
+    return (x, y, z), (y, z, -x - sp.Rational(11, 10) * y - sp.Rational(11, 25) * z + x * x)
+
+
+def _sprott_f():
+    import sympy as sp
+
+    x, y, z = _sym(3)
+    return (x, y, z), (y + z, -x + sp.Rational(1, 2) * y, x * x - z)
+
+
+def _duffing_forced():
+    """Forced Duffing oscillator as an autonomous flow with its phase:
+    ``x' = y, y' = x - x^3 - 0.3 y + 0.5 cos(phi), phi' = 1.2`` (phi grows without bound)."""
+    import sympy as sp
+
+    x, y, ph = _sym(3)
+    return (x, y, ph), (y, x - x**3 - sp.Rational(3, 10) * y + sp.Rational(1, 2) * sp.cos(ph),
+                        sp.Rational(6, 5))
+
+
 def _flow(name: str, rhs: Callable, x0: tuple, dt: float, h: float, transient: float,
           note: str, observe: int = 0) -> System:
     return System(name, "flow", 3, x0, dt, observe, rhs=rhs, h=h, transient=transient,
@@ -411,14 +602,94 @@ def _build() -> dict[str, System]:
               "Thomas b = 0.18, x observed, dt 0.2"),
         _flow("sprott_b", _sprott_b, (0.1, 0.1, 0.1), 0.05, 0.01, 200.0,
               "Sprott B, x observed, dt 0.05"),
+        # the second held-out set (defined before the method was run on any of them)
+        _map("kaplan_yorke", _kaplan_yorke, (0.3, 0.1), "Kaplan-Yorke-type map "
+             "x' = 3 x mod 1, y' = 0.2 y + cos(4 pi x), y observed (3x: 2x mod 1 collapses to 0 "
+             "in binary floating point)", observe=1, alpha=0.2),
+        _map("zaslavsky", _zaslavsky, (0.1, 0.1), "Zaslavsky's dissipative map eps 0.3, "
+             "nu 400/3, Gamma 3, y observed", observe=1, eps=0.3, nu=400.0 / 3.0, gamma=3.0),
+        _map("gingerbreadman", _gingerbreadman, (-0.1, 0.0), "gingerbreadman map, chaotic "
+             "sea from (-0.1, 0), x observed"),
+        _map("standard", _standard, (0.5, 0.5), "standard map k = 6 (chaotic sea), "
+             "sin(theta + 1) observed", measure=_sin_shifted, k=6.0),
+        _map("generalized_henon", _generalized_henon, (0.1, 0.1, 0.1), "generalized Henon "
+             "map (Baier and Klein 1990) a = 1.76, b = 0.1, x observed", dim=3, a=1.76, b=0.1),
+        _flow("lorenz84", _lorenz84, (1.0, 1.0, 1.0), DT2["lorenz84"], H2["lorenz84"], 500.0,
+              "Lorenz-84 a = 1/4, b = 4, F = 8, G = 1, x observed"),
+        _flow("rabinovich_fabrikant", _rabinovich_fabrikant, (-1.0, 0.0, 0.5),
+              DT2["rabinovich_fabrikant"], H2["rabinovich_fabrikant"], 500.0,
+              "Rabinovich-Fabrikant alpha 1.1, gamma 0.87, x observed"),
+        _flow("moore_spiegel", _moore_spiegel, (0.1, 0.0, 0.0), DT2["moore_spiegel"],
+              H2["moore_spiegel"], 500.0, "Moore-Spiegel T 6, R 20, x observed"),
+        _flow("arneodo", _arneodo, (0.2, 0.2, 0.2), DT2["arneodo"], H2["arneodo"], 500.0,
+              "Arneodo a = -5.5, b = 3.5, d = -1, x observed"),
+        _flow("genesio_tesi", _genesio_tesi, (0.1, 0.1, 0.1), DT2["genesio_tesi"],
+              H2["genesio_tesi"], 500.0, "Genesio-Tesi a = 0.44, b = 1.1, c = 1, x observed"),
+        _flow("sprott_f", _sprott_f, (0.1, 0.1, 0.1), DT2["sprott_f"], H2["sprott_f"], 500.0,
+              "Sprott F, x observed"),
+        _flow("duffing", _duffing_forced, (1.0, 0.0, 0.0), DT2["duffing"], H2["duffing"], 500.0,
+              "forced Duffing delta 0.3, gamma 0.5, omega 1.2 with its phase, x observed"),
+        # the third held-out set (this phase; defined before the method was run on it)
+        _map("gauss", _gauss, (0.1,), "Gauss map alpha 6.2, beta -0.5", dim=1, alpha=6.2,
+             beta=-0.5),
+        _map("chebyshev3", _chebyshev3, (0.3,), "cubic Chebyshev map 4 x^3 - 3 x", dim=1),
     ]
+    s += random_draws()
     return {v.name: v for v in s}
 
+
+RANDOM_SEED = 20261216
+"""Seed of :func:`random_draws` (fixed: the draws are part of the definition of the checks)."""
+RANDOM_FAMILIES = {"henon": (_henon, (0.1, 0.1), {"a": (1.25, 1.40), "b": (0.20, 0.30)}),
+                   "ikeda": (_ikeda, (0.1, 0.1), {"u": (0.80, 0.95)}),
+                   "lozi": (_lozi, (0.1, 0.1), {"a": (1.60, 1.75), "b": (0.40, 0.50)})}
+"""Families and uniform parameter ranges of :func:`random_draws` (chosen before any draw)."""
+
+
+def random_draws(count: int = 2, seed: int = RANDOM_SEED) -> list[System]:
+    """``count`` random parameter sets of each of :data:`RANDOM_FAMILIES` (``<family>_r<i>``).
+
+    A draw may land in a periodic window: the truth (computed in the check)
+    then has lambda_1 <= 0 and the method must not call the series chaotic.
+
+    Examples
+    --------
+    >>> [s.name for s in random_draws(1)]
+    ['henon_r0', 'ikeda_r0', 'lozi_r0']
+    """
+    rng = np.random.default_rng(seed)
+    out = []
+    for fam, (maker, x0, ranges) in RANDOM_FAMILIES.items():
+        for i in range(count):
+            kw = {k: round(float(rng.uniform(lo, hi)), 4) for k, (lo, hi) in ranges.items()}
+            note = f"{fam} map, random draw {i}: " + ", ".join(f"{k} = {v}" for k, v in
+                                                                kw.items()) + ", x observed"
+            out.append(_map(f"{fam}_r{i}", maker, x0, note, **kw))
+    return out
+
+
+DT2 = {"lorenz84": 0.1, "rabinovich_fabrikant": 0.05, "moore_spiegel": 0.05, "arneodo": 0.1,
+       "genesio_tesi": 0.1, "sprott_f": 0.1, "duffing": 0.1}
+"""Sampling intervals of the second held-out flows: about 50 samples per mean oscillation
+(the mean spacing of the observed coordinate's turning points), fixed from the orbits alone."""
+H2 = {"lorenz84": 0.01, "rabinovich_fabrikant": 0.001, "moore_spiegel": 0.005, "arneodo": 0.01,
+      "genesio_tesi": 0.01, "sprott_f": 0.01, "duffing": 0.01}
+"""Their RK4 steps (the truth's step too)."""
 
 SYSTEMS: dict[str, System] = _build()
 SUITE = ("henon", "lozi", "ikeda", "tinkerbell", "holmes", "logistic", "lorenz", "rossler",
          "chua")
-HELD_OUT = tuple(k for k in SYSTEMS if k not in SUITE)
+HELD_OUT = ("delayed_logistic", "burgers", "tent", "chen", "halvorsen", "thomas", "sprott_b")
+"""The first held-out set (phases 1-2)."""
+HELD_OUT_2 = ("kaplan_yorke", "zaslavsky", "gingerbreadman", "standard", "generalized_henon",
+              "lorenz84", "rabinovich_fabrikant", "moore_spiegel", "arneodo", "genesio_tesi",
+              "sprott_f", "duffing")
+"""The second held-out set (phase 3): defined, with its truths checked, before the method was
+run on any of them, and evaluated once at the end."""
+HELD_OUT_3 = ("gauss", "chebyshev3")
+"""The third held-out set (phase 4): 1-D maps unlike the suite's, defined before a run."""
+RANDOM = tuple(s.name for s in random_draws())
+"""Random parameter draws of three map families (:func:`random_draws`)."""
 
 
 def ar2_series(n: int, r: float = 0.9, theta: float = math.pi / 5, noise: float = 0.05,

@@ -88,6 +88,12 @@ SE_SIGMAS = 3.0
 """Standard errors by which a largest exponent must exceed zero (and partners may differ)."""
 PREDICTION_RATIO = 0.75
 """The local maps' mean squared error must be below this fraction of the linear one."""
+BATCHES = 20
+"""Batches of the batch-means standard errors."""
+STABLE_LAMBDA1 = 0.05
+"""Largest change of lambda_1, relative, under an admissible alternative setting (the bar)."""
+STABLE_REL = 0.10
+"""Largest relative change of the other exponents under an admissible alternative."""
 
 
 @dataclass(frozen=True)
@@ -104,6 +110,10 @@ class SeriesSpectrum(Result):
         Rejected exponents, and those the method cannot decide.
     all_exponents, all_standard_errors : ndarray
         The whole spectrum of the local maps (``local_dim`` values).
+    setting_spread : ndarray
+        Per ``all_exponents``: the largest change under the admissible
+        alternative settings (``alternatives``; 0 without any), a systematic
+        uncertainty the standard error does not contain.
     classification : list of str
         Per ``all_exponents``: ``"real"``, ``"spurious"`` or ``"undecided"``.
     reasons : list of str
@@ -128,13 +138,22 @@ class SeriesSpectrum(Result):
         samples, samples used, references, and the bounds ``max_refs``, ``max_pool``.
     cond_max : float or None
         The refit threshold, when given.
+    alternatives : list of dict
+        The admissible alternative settings (``what``, ``local_dim``,
+        ``order``, ``neighbours``, ``evolve``, ``error_ratio``) and their
+        ``exponents`` and ``standard_errors``: an exponent is real only if
+        each of them reproduces it (the stability test).
+    reliable : bool
+        (property) Whether the largest exponent can be quoted: the verdict is
+        ``"chaotic"`` and lambda_1 is real.  ``False`` means the method
+        declines to give a number; :attr:`reliability_reasons` says why.
 
     Examples
     --------
     >>> from symgait.lyapunov.systems import SYSTEMS
     >>> res = series_spectrum(SYSTEMS["henon"].series(3000), dim=3, local_dim=3)
-    >>> res.classification, round(float(res.exponents[0]), 2)
-    (['real', 'real', 'spurious'], 0.42)
+    >>> res.classification, round(float(res.exponents[0]), 2), res.reliable
+    (['real', 'real', 'spurious'], 0.42, True)
     """
 
     exponents: np.ndarray
@@ -155,6 +174,8 @@ class SeriesSpectrum(Result):
     dt: float
     work: dict = field(default_factory=dict)
     cond_max: float | None = None
+    alternatives: list = field(default_factory=list)
+    setting_spread: np.ndarray | None = None
 
     @property
     def settings(self) -> dict:
@@ -165,6 +186,22 @@ class SeriesSpectrum(Result):
         out.update(dt=self.dt, degenerate_fits=self.degenerate_fits)
         if self.cond_max is not None:
             out["cond_max"] = self.cond_max
+        return out
+
+    @property
+    def reliable(self) -> bool:
+        """The verdict is chaotic and the largest exponent is real (it may be quoted)."""
+        return (self.verdict == "chaotic" and bool(self.classification)
+                and self.classification[0] == "real")
+
+    @property
+    def reliability_reasons(self) -> list[str]:
+        """Why :attr:`reliable` is ``False`` (empty when it is ``True``)."""
+        out = []
+        if self.verdict != "chaotic":
+            out.append("the series is not clearly chaotic: " + "; ".join(self.verdict_reasons))
+        if self.classification and self.classification[0] != "real":
+            out.append(f"the largest exponent is {self.classification[0]}: {self.reasons[0]}")
         return out
 
     @property
@@ -182,9 +219,13 @@ class SeriesSpectrum(Result):
                "all_standard_errors": [finite_or_none(v) for v in self.all_standard_errors],
                "classification": list(self.classification), "reasons": list(self.reasons),
                "verdict": self.verdict, "verdict_reasons": list(self.verdict_reasons),
+               "reliable": self.reliable, "reliability_reasons": self.reliability_reasons,
                "n_jacobians": int(self.n_jacobians), **self.settings,
                "embedding": _plain(self.embedding), "prediction": _plain(self.prediction),
-               "work": _plain(self.work)}
+               "work": _plain(self.work),
+               "alternatives": [_plain(a) for a in self.alternatives],
+               "setting_spread": ([] if self.setting_spread is None else
+                                  [finite_or_none(v) for v in self.setting_spread])}
         if self.reversed_exponents is not None:
             out["reversed_exponents"] = [float(v) for v in self.reversed_exponents]
             out["spurious"] = self.spurious
@@ -355,8 +396,12 @@ def series_spectrum(x, *, dim: int | None = None, lag: int | None = None,
     pred = prediction_test(xs, emb, choice, runs[0]["refs"], runs[0]["errors"])
     runs = accumulate(runs, choice.evolve, dt)
     fwd, rev = runs[0], (runs[1] if reverse else None)
+    alts = alternative_runs(y, choice, exclusion, max_refs, cond_max, ridge, chains, dt)
     status, why = classify(fwd, rev, choice.local_dim)
-    verdict, vwhy, status, why = decide(fwd, status, why, pred, emb.unfolded)
+    reversal_real = status[0] == "real"
+    status, why, spread = confirm_stable(fwd, alts, status, why)
+    verdict, vwhy, status, why = decide(fwd, status, why, pred, emb.unfolded, reversal_real,
+                                        alts)
     lam, se = fwd["exponents"], fwd["standard_errors"]
     st = np.array(status)
     how = dict(emb.how)
@@ -376,7 +421,10 @@ def series_spectrum(x, *, dim: int | None = None, lag: int | None = None,
         lam, se, list(status), list(why),
         None if rev is None else -rev["exponents"][::-1], verdict, vwhy, embedding, pred,
         int(fwd["n_jacobians"]), int(fwd["degenerate"]), dt, work,
-        None if cond_max is None else float(cond_max))
+        None if cond_max is None else float(cond_max),
+        [dict(a["setting"], exponents=[float(v) for v in a["exponents"]],
+              standard_errors=[finite_or_none(v) for v in a["standard_errors"]])
+         for _, a in alts], np.asarray(spread, dtype=float))
 
 
 def _check_window(n: int, dim: int | None, lag: int | None) -> None:
@@ -400,8 +448,65 @@ def _check_room(n_vec: int, exclusion: int, evolve: int | None, emb, dim_given: 
                      f"{exclusion} samples either side and 24 neighbours)")
 
 
+def alternative_runs(y: np.ndarray, choice, exclusion: int, max_refs: int,
+                     cond_max: float | None, ridge: float, chains: int | None, dt: float
+                     ) -> list[tuple[str, dict]]:
+    """Forward spectra at the admissible alternative settings of ``choice`` (:func:`stability`)."""
+    out = []
+    for what, alt, ratio in choice.alternatives:
+        run = accumulate(chain_fits(y, alt, exclusion, max_refs, cond_max, ridge, False, chains,
+                                    diagnostics=False), alt.evolve, dt)[0]
+        run["setting"] = {"what": what, "local_dim": alt.local_dim, "order": alt.order,
+                          "neighbours": alt.neighbours, "evolve": alt.evolve,
+                          "error_ratio": ratio}
+        out.append((f"{what} ({_setting_text(alt)})", run))
+    return out
+
+
+def _setting_text(c) -> str:
+    return f"d_L {c.local_dim}, order {c.order}, {c.neighbours} neighbours, T_evol {c.evolve}"
+
+
+def confirm_stable(fwd: dict, alts: list[tuple[str, dict]], status: list[str], why: list[str]
+                   ) -> tuple[list[str], list[str], np.ndarray]:
+    """Demote real exponents that are not stable under the alternatives (:func:`stability`).
+
+    And when the largest exponent is then undecided, every exponent is: an
+    exponent's place in the spectrum (which one it is) is not known without it.
+    """
+    status, why = list(status), list(why)
+    if not alts:
+        return status, [w + ("; no alternative setting predicts within "
+                             "a factor 2 (stability not tested)" if s == "real" else "")
+                        for s, w in zip(status, why, strict=True)], np.zeros(len(status))
+    stable, swhy, spread = stability(fwd, alts)
+    for i, s in enumerate(status):
+        if s != "real":
+            continue
+        if stable[i]:
+            why[i] += f"; stable under {len(alts)} alternative setting(s)"
+        else:
+            status[i] = "undecided"
+            why[i] += f"; but depends on the setting: {swhy[i]}"
+    return (*undecided_below(status, why), spread)
+
+
+def undecided_below(status: list[str], why: list[str]) -> tuple[list[str], list[str]]:
+    """Without a decided largest exponent no exponent is real: which one it is is unknown."""
+    status, why = list(status), list(why)
+    if status and status[0] == "undecided":
+        for i in range(1, len(status)):
+            if status[i] == "real":
+                status[i] = "undecided"
+                why[i] = ("the largest exponent is undecided, so this one's place in the "
+                          "spectrum is unknown")
+    return status, why
+
+
 def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: float | None,
-               ridge: float, reverse: bool, chains: int | None = None) -> list[dict]:
+               # long: the forward run, and the reversed one with or without a shared design
+               ridge: float, reverse: bool, chains: int | None = None,
+               diagnostics: bool = True) -> list[dict]:
     """Local maps along ``T_evol`` interleaved reference chains, forward (and reversed).
 
     References: chains ``i, i + T_evol, ...`` over at most ``max_refs``
@@ -433,7 +538,7 @@ def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: f
         fits = [(y, flat, fw), (None, None, bw)]
     else:
         fits = [(y, flat, fit_local_maps(y, flat, nb, e, choice.order, d, ridge=ridge,
-                                         cond_max=cond_max, want_cond=True))]
+                                         cond_max=cond_max, want_cond=diagnostics))]
         if reverse:  # the reversed chains run backwards through the same references
             yr, rr = y[::-1, ::-1], (n - 1 - refs).ravel()
             fits.append((yr, rr, fit_local_maps(yr, rr, n - 1 - nb, e, choice.order, d,
@@ -447,7 +552,7 @@ def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: f
                                              max(f.checked, 1))),
                      "error": float(np.mean(f.error)), "errors": f.error, "refs": flat,
                      "flow_transport": (velocity_transport(yy, rf, f.jacobians, e, d)
-                                        if k == 0 else math.inf)})
+                                        if k == 0 and diagnostics else math.inf)})
     return runs
 
 
@@ -468,19 +573,83 @@ def accumulate(runs: list[dict], evolve: int, dt: float) -> list[dict]:
         at += c
         d = per_block.shape[1]
         lam = per_block.mean(axis=0)
-        nbk = per_block.shape[0]
-        nbatch = min(20, nbk)
-        if nbatch >= 2:
-            cut = (nbk // nbatch) * nbatch
-            bm = per_block[:cut].reshape(nbatch, -1, d).mean(axis=1)
-            se = bm.std(axis=0, ddof=1) / math.sqrt(nbatch)
-        else:
-            se = np.full(d, np.inf)
+        bm = batch_means(per_block)
+        se = (bm.std(axis=0, ddof=1) / math.sqrt(bm.shape[0]) if bm.shape[0] >= 2 else
+              np.full(d, np.inf))
         idx = np.argsort(lam)[::-1]
         res = {k: v for k, v in r.items() if k not in ("jacobians", "errors", "refs")}
-        res.update(exponents=lam[idx], standard_errors=se[idx], block=int(block))
+        res.update(exponents=lam[idx], standard_errors=se[idx], block=int(block),
+                   batches=bm[:, idx])
         out.append(res)
     return out
+
+
+def batch_means(per_block: np.ndarray, n_batches: int = BATCHES) -> np.ndarray:
+    """Means of ``per_block`` (rows in time order) over ``n_batches`` equal fractions of time.
+
+    Block ``t`` of ``T`` goes to batch ``floor(t n_batches / T)``, so the
+    batches of two runs over the same stretch of series cover the same
+    times whatever their block lengths (the paired differences of
+    :func:`stability`).
+    """
+    nbk, d = per_block.shape
+    nb = min(int(n_batches), nbk)
+    if nb < 1:
+        return np.zeros((0, d))
+    which = np.arange(nbk) * nb // nbk
+    sums = np.zeros((nb, d))
+    np.add.at(sums, which, per_block)
+    return sums / np.bincount(which, minlength=nb)[:, None]
+
+
+def stability(fwd: dict, alts: list[tuple[str, dict]]
+              ) -> tuple[np.ndarray, list[str], np.ndarray]:
+    """Does each forward exponent keep its value under the admissible alternative settings?
+
+    Each exponent is paired (greedy, one to one, nearest first) with one of
+    every alternative's spectrum; the pair differs by less than
+    ``max(3 SE_diff, tolerance)``, where ``SE_diff`` is the standard error
+    of the paired batch-mean differences (the two runs see the same
+    stretch of series, so their common fluctuation cancels) and the
+    tolerance is :data:`STABLE_LAMBDA1` ``|lambda_1|`` for the largest
+    exponent, ``max(STABLE_REL |lambda|, STABLE_LAMBDA1 |lambda_1|)`` for
+    the others (the accuracy the bar asks of them).  Returns per exponent
+    whether it is stable, why, and the largest change ``max_a |lambda - lambda_a|``
+    (the spread over the settings, a systematic uncertainty beside the standard error).
+    """
+    lam, bm = fwd["exponents"], fwd["batches"]
+    d = lam.size
+    lam1 = abs(float(lam[0]))
+    ok = np.ones(d, dtype=bool)
+    why = [""] * d
+    worst = np.zeros(d)
+    spread = np.zeros(d)
+    for what, alt in alts:
+        mu, bn = alt["exponents"], alt["batches"]
+        pairs = sorted((abs(lam[i] - mu[j]), i, j) for i in range(d) for j in range(mu.size))
+        used_i, used_j = set(), set()
+        for dist, i, j in pairs:
+            if i in used_i or j in used_j:
+                continue
+            used_i.add(i)
+            used_j.add(j)
+            if bm.shape[0] == bn.shape[0] and bm.shape[0] >= 2:
+                se = float(np.std(bm[:, i] - bn[:, j], ddof=1) / math.sqrt(bm.shape[0]))
+            else:
+                se = math.hypot(fwd["standard_errors"][i], alt["standard_errors"][j])
+            tol = max(SE_SIGMAS * se, STABLE_LAMBDA1 * lam1 if i == 0 else
+                      max(STABLE_REL * abs(lam[i]), STABLE_LAMBDA1 * lam1))
+            spread[i] = max(spread[i], dist)
+            if dist / tol > worst[i]:
+                worst[i] = dist / tol
+                why[i] = f"{mu[j]:.4g} with the alternative {what} ({dist:.3g} away, tolerance " \
+                         f"{tol:.3g})"
+            ok[i] &= dist <= tol
+        for i in set(range(d)) - used_i:  # an alternative of lower dimension: no partner
+            ok[i] = False
+            why[i] = f"no partner with the alternative {what}"
+            spread[i] = math.inf
+    return ok, why, spread
 
 
 def velocity_transport(y: np.ndarray, refs: np.ndarray, jac: np.ndarray, evolve: int,
@@ -574,7 +743,8 @@ def classify(fwd: dict, rev: dict | None, local_dim: int) -> tuple[list[str], li
     return status, why
 
 
-def decide(fwd: dict, status: list[str], why: list[str], pred: dict, unfolded: bool
+def decide(fwd: dict, status: list[str], why: list[str], pred: dict, unfolded: bool,
+           reversal_real: bool | None = None, alts: list | None = None
            ) -> tuple[str, list[str], list[str], list[str]]:
     """The chaos verdict (module notes); a non-chaotic series' positive exponents: undecided."""
     lam, se = fwd["exponents"], fwd["standard_errors"]
@@ -583,7 +753,12 @@ def decide(fwd: dict, status: list[str], why: list[str], pred: dict, unfolded: b
     if not sig:
         reasons.append(f"largest exponent {lam[0]:.4g} is not positive by {SE_SIGMAS:g} "
                        f"standard errors ({se[0]:.2g})")
-    if status[0] != "real":
+    for what, alt in alts or []:
+        a, b = float(alt["exponents"][0]), float(alt["standard_errors"][0])
+        if not a > SE_SIGMAS * b:
+            reasons.append(f"with the alternative {what} the largest exponent {a:.4g} is not "
+                           f"positive by {SE_SIGMAS:g} standard errors ({b:.2g})")
+    if not (status[0] == "real" if reversal_real is None else reversal_real):
         reasons.append(f"largest exponent not confirmed real ({why[0]})")
     beats = pred["ratio"] < PREDICTION_RATIO and pred["z"] < -SE_SIGMAS
     if not beats:
@@ -598,10 +773,14 @@ def decide(fwd: dict, status: list[str], why: list[str], pred: dict, unfolded: b
         for i, v in enumerate(lam):
             if status[i] == "real" and v > 0:
                 status[i], why[i] = "undecided", "positive, but the series is not clearly chaotic"
-        return "not clearly chaotic", reasons, status, why
-    return "chaotic", [f"largest exponent {lam[0]:.4g} +- {se[0]:.2g} > 0, confirmed by time "
-                       "reversal; local maps predict better than a linear AR "
-                       f"(mean squared error ratio {pred['ratio']:.3g})"], status, why
+        return ("not clearly chaotic", reasons, *undecided_below(status, why))
+    out = [f"largest exponent {lam[0]:.4g} +- {se[0]:.2g} > 0, confirmed by time "
+           "reversal" + (f" and positive under {len(alts)} alternative setting(s)" if alts
+                         else "") + "; local maps predict better than a linear AR "
+           f"(mean squared error ratio {pred['ratio']:.3g})"]
+    if status[0] != "real":
+        out.append(f"but the value of the largest exponent is undecided ({why[0]})")
+    return "chaotic", out, status, why
 
 
 def thesis_fit(dim: int, order: int, lag: int) -> dict:

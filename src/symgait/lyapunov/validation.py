@@ -65,12 +65,17 @@ class ValidationRow(Result):
         ``lambda1``, ``negative`` (2-D maps), ``zero`` (flows), ``spurious``
         (count) for ours against the ensemble truth; ``*_along`` the same
         against the along-series truth; ``nolds_e_*``, ``nolds_r_lambda1``,
-        ``divergence_lambda1``.
+        ``divergence_lambda1``; ``violations``: wrong reported values
+        (:func:`answer_errors`; 0 = within the bar or abstained).
     passes : bool
         Our result meets :data:`BAR` against the ensemble truth.
     embedding : dict
     seconds : dict
         Wall times of ours and nolds.
+    reliable : bool
+        The method's own flag (:attr:`~symgait.lyapunov.timeseries.SeriesSpectrum.reliable`).
+    outcome : str
+        :func:`outcome`: ``"meets"``, ``"flagged"``, ``"partial"`` or ``"wrong"``.
     """
 
     system: str
@@ -90,6 +95,8 @@ class ValidationRow(Result):
     passes: bool
     embedding: dict = field(default_factory=dict)
     seconds: dict = field(default_factory=dict)
+    reliable: bool = True
+    outcome: str = ""
 
 
 def spectrum_errors(est: list[float], truth: list[float], kind: str, dim: int) -> dict:
@@ -130,6 +137,57 @@ def spectrum_errors(est: list[float], truth: list[float], kind: str, dim: int) -
     del free
     out["spurious"] = int(spurious)
     return out
+
+
+def answer_errors(est: list[float], truth: list[float], kind: str, dim: int) -> dict:
+    """What is wrong in what was *reported* (a missing exponent is not wrong, a false one is).
+
+    ``lambda1``: the first reported exponent is more than 5 % off the true
+    lambda_1; ``negative`` (2-D maps, two reported): the smaller is more than
+    10 % off; ``zero`` (flows, two or more reported): none within
+    ``0.15 lambda_1`` of zero; ``spurious``: as in :func:`spectrum_errors`.
+    ``violations`` counts them: 0 means the method answered within the bar or
+    abstained.
+
+    Examples
+    --------
+    >>> answer_errors([], [0.42, -1.62], "map", 2)["violations"]
+    0
+    >>> answer_errors([0.5], [0.42, -1.62], "map", 2)["violations"]
+    1
+    """
+    if not est:
+        return {"lambda1": False, "negative": False, "zero": False, "spurious": 0,
+                "violations": 0}
+    err = spectrum_errors(est, truth, kind, dim)
+    out = {"lambda1": bool(err["lambda1"] > BAR["lambda1"]),
+           "negative": bool(kind == "map" and dim == 2 and len(est) >= 2 and
+                            err["negative"] > BAR["negative"]),
+           "zero": bool(kind == "flow" and len(est) >= 2 and err["zero"] > BAR["zero"]),
+           "spurious": int(err["spurious"])}
+    out["violations"] = int(out["lambda1"] + out["negative"] + out["zero"] + out["spurious"])
+    return out
+
+
+def outcome(passes: bool, reliable: bool, violations: int) -> str:
+    """What a user got: the bar met, an honest refusal, a right partial answer, or a wrong one.
+
+    ``"meets"``: the whole bar holds; ``"flagged"``: not met, and the method
+    said it is not reliable (``reliable`` false); ``"partial"``: reliable,
+    every reported value right (``violations`` 0) but something the bar asks
+    for is missing (undecided); ``"wrong"``: reliable and a reported value is
+    outside the bar -- a confident wrong answer, the failure.
+
+    Examples
+    --------
+    >>> outcome(False, False, 1), outcome(False, True, 1), outcome(True, True, 0)
+    ('flagged', 'wrong', 'meets')
+    """
+    if passes:
+        return "meets"
+    if not reliable:
+        return "flagged"
+    return "wrong" if violations else "partial"
 
 
 def meets_bar(err: dict) -> bool:
@@ -197,6 +255,7 @@ def _validate(name: str, n: int, noise: float, seed: int, nolds: bool) -> Valida
     err = spectrum_errors(ours, truth, system.kind, system.dim)
     for k, v in spectrum_errors(ours, along, system.kind, system.dim).items():
         err[f"{k}_along"] = v
+    err["violations"] = answer_errors(ours, truth, system.kind, system.dim)["violations"]
     err["divergence_lambda1"] = abs(div.rosenstein_exponent - truth[0]) / abs(truth[0])
     ne = nr = None
     secs = {"ours": t1 - t0, "divergence": t2 - t1}
@@ -213,10 +272,12 @@ def _validate(name: str, n: int, noise: float, seed: int, nolds: bool) -> Valida
         err["nolds_r_lambda1"] = abs(nr - truth[0]) / abs(truth[0])
     emb = {k: res.embedding[k] for k in ("dim", "lag", "local_dim", "order", "neighbours",
                                          "evolve", "theiler")}
+    passes = noise == 0 and meets_bar(err)
     return ValidationRow(system.name, system.kind, int(n), float(noise), truth, along, ours,
                          [float(v) for v in res.all_exponents], list(res.classification),
                          res.verdict, float(div.rosenstein_exponent), ne, nr, err,
-                         noise == 0 and meets_bar(err), emb, secs)
+                         passes, emb, secs, res.reliable,
+                         outcome(passes, res.reliable, err["violations"]))
 
 
 def _pct(v: float | None) -> str:
@@ -229,8 +290,8 @@ def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
     """Markdown table: per system, truth, ours, nolds and the errors (%)."""
     head = ("| system | N | noise | truth (ensemble) | along the series | ours (real) | "
             "verdict | err lambda_1 % | err neg. (maps) % | zero / lambda_1 % (flows) | "
-            "spurious | Rosenstein err % |")
-    sep = "|---" * 12 + "|"
+            "spurious | reliable | outcome | wrong reported | Rosenstein err % |")
+    sep = "|---" * 15 + "|"
     if nolds:
         head += " nolds.lyap_e | err lambda_1 % | err neg./zero % | nolds.lyap_r err % |"
         sep += "---|---|---|---|"
@@ -242,7 +303,8 @@ def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
                  fmt(f"{v:.4g}" for v in r.truth), fmt(f"{v:.4g}" for v in r.along),
                  fmt(f"{v:.4g}" for v in r.ours) or "none", r.verdict, _pct(e["lambda1"]),
                  _pct(e["negative"]), _pct(e["zero"]), str(e["spurious"]),
-                 _pct(e["divergence_lambda1"])]
+                 "yes" if r.reliable else "no", r.outcome if r.noise == 0 else "",
+                 str(e.get("violations", "")), _pct(e["divergence_lambda1"])]
         if nolds:
             if r.nolds_e is not None:
                 other = e["nolds_e_negative"] if e["nolds_e_negative"] is not None else \
@@ -253,6 +315,21 @@ def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
                 cells += ["", "", "", ""]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def outcome_counts(rows: list[ValidationRow]) -> dict[str, int]:
+    """How many rows have each :func:`outcome` (``meets``, ``flagged``, ``partial``, ``wrong``).
+
+    Examples
+    --------
+    >>> outcome_counts([])
+    {'meets': 0, 'flagged': 0, 'partial': 0, 'wrong': 0}
+    """
+    out = dict.fromkeys(("meets", "flagged", "partial", "wrong"), 0)
+    for r in rows:
+        if r.outcome in out:
+            out[r.outcome] += 1
+    return out
 
 
 def run_suite(names, n: int, noises=(0.0,), nolds: bool = False) -> list[ValidationRow]:
