@@ -19,7 +19,7 @@ QUICK_5000 = ("henon", "tinkerbell", "logistic", "lorenz")
 """The quick check's systems (5000 samples): a 2-D map, one needing d_E 3 (with a spurious
 exponent to reject), a 1-D map and a flow; the rest of the suite and 20000 samples are heavy."""
 QUICK_HELD_OUT = ("delayed_logistic", "tent", "henon_r0")
-"""Held-out systems of the quick check (5000 samples)."""
+"""Held-out systems of the quick check (20000 samples; cheap maps, chosen for cost)."""
 
 
 def _bar_results(row, tag: str, against: str = "ensemble", neg_tol: float = 0.10,
@@ -106,9 +106,10 @@ def _held_out(names, tag: str, n: int = 20000) -> list[CheckResult]:
         out.append(CheckResult(
             f"{MODEL}.{tag}.{row.system}.outcome", MODEL,
             f"{row.system}, {n} samples, noise-free, defaults: outcome '{row.outcome}' "
-            f"(meets the bar / flagged unreliable / partial = reliable and every reported "
-            f"value within the bar / wrong = reliable and a reported value outside it; "
-            f"must not be wrong); ours {ours}, truth "
+            f"(meets the bar / flagged unreliable / warned = reliable, a value outside the "
+            f"bar, and the result warns lambda_1 is not known to 5 % / partial = reliable and "
+            f"every reported value within the bar / wrong = none of these, a confident wrong "
+            f"answer; must not be wrong); ours {ours} (+-{100 * row.precision:.3g} %), truth "
             f"{', '.join(f'{v:.4g}' for v in row.truth)}, verdict {row.verdict}, "
             f"reliable {row.reliable}, wrong reported values {row.errors['violations']}",
             row.outcome, ", ".join(f"{v:.4g}" for v in row.truth),
@@ -142,8 +143,8 @@ def series_held_out_3_20000():
 
 @check(MODEL)
 def series_held_out_quick():
-    """Quick: two held-out systems (a map, a flow) and one random draw, 5000 samples."""
-    return _held_out(QUICK_HELD_OUT, "heldout5000", 5000)
+    """Quick: two held-out maps and one random draw, 20000 samples."""
+    return _held_out(QUICK_HELD_OUT, "heldout_quick")
 
 
 def _ar2(n: int, thetas=(math.pi / 2, math.pi / 5, math.pi / 12)) -> list[CheckResult]:

@@ -86,7 +86,7 @@ def format_spectrum(res: Any) -> str:
     e = res.embedding
     lines = [f"verdict: {res.verdict}"] + [f"  - {r}" for r in res.verdict_reasons]
     lines += [f"reliable: {'yes' if res.reliable else 'no'}"] + [
-        f"  - {r}" for r in res.reliability_reasons]
+        f"  - {r}" for r in res.reliability_reasons + res.warnings]
     lines += [f"exponents (real, per unit of dt): {vals(res.exponents, res.standard_errors)}",
               f"spurious exponents: {vals(res.spurious_exponents)}",
               f"undecided exponents: {vals(res.undecided_exponents)}"]

@@ -141,8 +141,13 @@ def real_data_section(outdir: Path) -> str:
 def series_section(outdir: Path, full: bool) -> str:
     """The time-series validation part of the lyapunov report section."""
     from symgait.lyapunov.checks_series import QUICK_5000
-    from symgait.lyapunov.systems import HELD_OUT, HELD_OUT_2, SUITE
-    from symgait.lyapunov.validation import run_suite, table_markdown
+    from symgait.lyapunov.systems import HELD_OUT, HELD_OUT_2, HELD_OUT_3, RANDOM, SUITE
+    from symgait.lyapunov.validation import outcome_counts, run_suite, table_markdown
+
+    def held(names) -> str:
+        rows = run_suite(names, 20000, (0.0,))
+        counts = ", ".join(f"{k} {v}" for k, v in outcome_counts(rows).items())
+        return table_markdown(rows, nolds=False) + f"\nOutcomes: {counts}.\n"
 
     parts = ["### Time-series spectra with default settings: the validation suite", "",
              "Ours = `series_spectrum(x, dt=dt)` with every setting chosen from the data. "
@@ -172,10 +177,12 @@ def series_section(outdir: Path, full: bool) -> str:
                   "exponents toward zero):", "",
                   table_markdown(run_suite(SUITE, 20000, (0.01, 0.05)), nolds=False),
                   "**First held-out set** (phases 1-2), N = 20000, noise-free:", "",
-                  table_markdown(run_suite(HELD_OUT, 20000, (0.0,)), nolds=False),
-                  "**Second held-out set** (phase 3; defined before the method was run on it, "
-                  "evaluated once at the end), N = 20000, noise-free:", "",
-                  table_markdown(run_suite(HELD_OUT_2, 20000, (0.0,)), nolds=False)]
+                  held(HELD_OUT),
+                  "**Second held-out set** (phase 3; defined before the method was run on it), "
+                  "N = 20000, noise-free:", "", held(HELD_OUT_2),
+                  "**Third held-out set and random parameter draws** (1-D maps; Henon, Ikeda, "
+                  "Lozi at random parameters), N = 20000, noise-free:", "",
+                  held(HELD_OUT_3 + RANDOM)]
         figrows = quick_nolds + noisy5
     else:
         parts += ["The 20000-sample suite (the bar), noise and both held-out sets are in the "

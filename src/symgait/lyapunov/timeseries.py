@@ -92,6 +92,9 @@ BATCHES = 20
 """Batches of the batch-means standard errors."""
 STABLE_LAMBDA1 = 0.05
 """Largest change of lambda_1, relative, under an admissible alternative setting (the bar)."""
+PRECISION = 0.05
+"""Relative precision of lambda_1 (2 SE plus the setting spread) above which a warning says the
+data do not determine it to the bar's 5 %."""
 STABLE_REL = 0.10
 """Largest relative change of the other exponents under an admissible alternative."""
 
@@ -147,6 +150,10 @@ class SeriesSpectrum(Result):
         (property) Whether the largest exponent can be quoted: the verdict is
         ``"chaotic"`` and lambda_1 is real.  ``False`` means the method
         declines to give a number; :attr:`reliability_reasons` says why.
+    precision : float
+        (property) Relative uncertainty of lambda_1: ``(2 SE + setting
+        spread) / |lambda_1|``; above :data:`PRECISION` :attr:`warnings` says
+        the data do not determine lambda_1 to 5 %.
 
     Examples
     --------
@@ -205,6 +212,27 @@ class SeriesSpectrum(Result):
         return out
 
     @property
+    def precision(self) -> float:
+        """``(2 SE + setting spread) / |lambda_1|`` of the largest exponent (inf if unknown)."""
+        if not len(self.all_exponents):
+            return math.inf
+        spread = (float(self.setting_spread[0]) if self.setting_spread is not None
+                  and len(self.setting_spread) else 0.0)
+        lam = abs(float(self.all_exponents[0]))
+        v = (2 * float(self.all_standard_errors[0]) + spread) / lam if lam > 0 else math.inf
+        return v if math.isfinite(v) else math.inf
+
+    @property
+    def warnings(self) -> list[str]:
+        """Caveats of a reliable result (lambda_1 less precise than :data:`PRECISION`)."""
+        p = self.precision
+        if self.reliable and p > PRECISION:
+            return [f"lambda_1 is determined only to +-{100 * p:.3g} % (2 standard errors plus "
+                    f"the spread over alternative settings), not to {100 * PRECISION:g} %: "
+                    "a longer record is needed for a 5 % answer"]
+        return []
+
+    @property
     def spurious(self) -> list[bool]:
         """Per ``all_exponents``: classified spurious."""
         return [c == "spurious" for c in self.classification]
@@ -220,6 +248,7 @@ class SeriesSpectrum(Result):
                "classification": list(self.classification), "reasons": list(self.reasons),
                "verdict": self.verdict, "verdict_reasons": list(self.verdict_reasons),
                "reliable": self.reliable, "reliability_reasons": self.reliability_reasons,
+               "precision": finite_or_none(self.precision), "warnings": self.warnings,
                "n_jacobians": int(self.n_jacobians), **self.settings,
                "embedding": _plain(self.embedding), "prediction": _plain(self.prediction),
                "work": _plain(self.work),

@@ -75,7 +75,10 @@ class ValidationRow(Result):
     reliable : bool
         The method's own flag (:attr:`~symgait.lyapunov.timeseries.SeriesSpectrum.reliable`).
     outcome : str
-        :func:`outcome`: ``"meets"``, ``"flagged"``, ``"partial"`` or ``"wrong"``.
+        :func:`outcome`: ``"meets"``, ``"flagged"``, ``"warned"``, ``"partial"`` or
+        ``"wrong"``.
+    precision : float
+        Our stated relative uncertainty of lambda_1 (2 SE + setting spread).
     """
 
     system: str
@@ -97,6 +100,7 @@ class ValidationRow(Result):
     seconds: dict = field(default_factory=dict)
     reliable: bool = True
     outcome: str = ""
+    precision: float = math.inf
 
 
 def spectrum_errors(est: list[float], truth: list[float], kind: str, dim: int) -> dict:
@@ -169,11 +173,13 @@ def answer_errors(est: list[float], truth: list[float], kind: str, dim: int) -> 
     return out
 
 
-def outcome(passes: bool, reliable: bool, violations: int) -> str:
+def outcome(passes: bool, reliable: bool, violations: int, warned: bool = False) -> str:
     """What a user got: the bar met, an honest refusal, a right partial answer, or a wrong one.
 
     ``"meets"``: the whole bar holds; ``"flagged"``: not met, and the method
-    said it is not reliable (``reliable`` false); ``"partial"``: reliable,
+    said it is not reliable (``reliable`` false); ``"warned"``: reliable, a
+    reported value outside the bar, and the result warned that lambda_1 is
+    not determined to 5 % (``warned``); ``"partial"``: reliable,
     every reported value right (``violations`` 0) but something the bar asks
     for is missing (undecided); ``"wrong"``: reliable and a reported value is
     outside the bar -- a confident wrong answer, the failure.
@@ -182,12 +188,16 @@ def outcome(passes: bool, reliable: bool, violations: int) -> str:
     --------
     >>> outcome(False, False, 1), outcome(False, True, 1), outcome(True, True, 0)
     ('flagged', 'wrong', 'meets')
+    >>> outcome(False, True, 1, warned=True), outcome(False, True, 0)
+    ('warned', 'partial')
     """
     if passes:
         return "meets"
     if not reliable:
         return "flagged"
-    return "wrong" if violations else "partial"
+    if not violations:
+        return "partial"
+    return "warned" if warned else "wrong"
 
 
 def meets_bar(err: dict) -> bool:
@@ -277,7 +287,8 @@ def _validate(name: str, n: int, noise: float, seed: int, nolds: bool) -> Valida
                          [float(v) for v in res.all_exponents], list(res.classification),
                          res.verdict, float(div.rosenstein_exponent), ne, nr, err,
                          passes, emb, secs, res.reliable,
-                         outcome(passes, res.reliable, err["violations"]))
+                         outcome(passes, res.reliable, err["violations"], bool(res.warnings)),
+                         float(res.precision))
 
 
 def _pct(v: float | None) -> str:
@@ -290,8 +301,8 @@ def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
     """Markdown table: per system, truth, ours, nolds and the errors (%)."""
     head = ("| system | N | noise | truth (ensemble) | along the series | ours (real) | "
             "verdict | err lambda_1 % | err neg. (maps) % | zero / lambda_1 % (flows) | "
-            "spurious | reliable | outcome | wrong reported | Rosenstein err % |")
-    sep = "|---" * 15 + "|"
+            "spurious | reliable | +- lambda_1 % | outcome | wrong reported | Rosenstein err % |")
+    sep = "|---" * 16 + "|"
     if nolds:
         head += " nolds.lyap_e | err lambda_1 % | err neg./zero % | nolds.lyap_r err % |"
         sep += "---|---|---|---|"
@@ -303,7 +314,8 @@ def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
                  fmt(f"{v:.4g}" for v in r.truth), fmt(f"{v:.4g}" for v in r.along),
                  fmt(f"{v:.4g}" for v in r.ours) or "none", r.verdict, _pct(e["lambda1"]),
                  _pct(e["negative"]), _pct(e["zero"]), str(e["spurious"]),
-                 "yes" if r.reliable else "no", r.outcome if r.noise == 0 else "",
+                 "yes" if r.reliable else "no", _pct(r.precision),
+                 r.outcome if r.noise == 0 else "",
                  str(e.get("violations", "")), _pct(e["divergence_lambda1"])]
         if nolds:
             if r.nolds_e is not None:
@@ -318,14 +330,14 @@ def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
 
 
 def outcome_counts(rows: list[ValidationRow]) -> dict[str, int]:
-    """How many rows have each :func:`outcome` (``meets``, ``flagged``, ``partial``, ``wrong``).
+    """How many rows have each :func:`outcome`.
 
     Examples
     --------
     >>> outcome_counts([])
-    {'meets': 0, 'flagged': 0, 'partial': 0, 'wrong': 0}
+    {'meets': 0, 'flagged': 0, 'warned': 0, 'partial': 0, 'wrong': 0}
     """
-    out = dict.fromkeys(("meets", "flagged", "partial", "wrong"), 0)
+    out = dict.fromkeys(("meets", "flagged", "warned", "partial", "wrong"), 0)
     for r in rows:
         if r.outcome in out:
             out[r.outcome] += 1
