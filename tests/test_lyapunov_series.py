@@ -64,6 +64,28 @@ def test_white_noise_is_not_chaotic_and_has_no_low_dimensional_embedding():
     assert res.verdict == "not clearly chaotic"
     assert not res.embedding["unfolded"]
     assert all(v <= 0 for v in res.exponents)
+    assert not res.reliable and res.reliability_reasons and not res.warnings
+    assert res.as_dict()["reliable"] is False
+
+
+def test_kaplan_yorke_map_exponents_are_ln3_and_ln_alpha_or_refused():
+    # x' = 3 x mod 1, y' = 0.2 y + cos(4 pi x): a triangular Jacobian, so the exponents
+    # are exactly ln 3 and ln 0.2 (first principles, no integration)
+    res = series_spectrum(SYSTEMS["kaplan_yorke"].series(5000))
+    if res.reliable:
+        assert res.exponents[0] == pytest.approx(math.log(3.0), rel=0.05)
+        if len(res.exponents) == 2:
+            assert res.exponents[1] == pytest.approx(math.log(0.2), rel=0.20)
+    else:
+        assert res.reliability_reasons and not len(res.exponents) or res.exponents[0] <= 0
+
+
+def test_precision_warning_follows_the_stated_uncertainty():
+    # the warning law: a reliable result warns exactly when 2 SE + spread exceed 5 % of lambda_1
+    res = series_spectrum(SYSTEMS["rossler"].series(3000), dt=0.1)
+    lam, se = abs(res.all_exponents[0]), res.all_standard_errors[0]
+    assert res.precision == pytest.approx((2 * se + res.setting_spread[0]) / lam)
+    assert bool(res.warnings) == (res.reliable and res.precision > 0.05)
 
 
 def test_mutual_information_of_independent_samples_is_at_the_bias():
@@ -116,7 +138,8 @@ def test_cli_series_json_fields_and_divergence_plot(tmp_path, capsys):
     assert main(["lyapunov", "series", f, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     for key in ("exponents", "spurious_exponents", "undecided_exponents", "standard_errors",
-                "verdict", "embedding", "reversed_exponents", "spurious", "n_jacobians", "work"):
+                "verdict", "embedding", "reversed_exponents", "spurious", "n_jacobians", "work",
+                "reliable", "reliability_reasons", "precision", "warnings"):
         assert key in out
     for key in ("dim", "lag", "local_dim", "theiler", "evolve", "neighbours", "order"):
         assert key in out["embedding"] and key in out["embedding"]["how"]
