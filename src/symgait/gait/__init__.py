@@ -1,10 +1,8 @@
 """From a gait recording to stability numbers: strides, Floquet multipliers per phase, placement.
 
 Imports are lazy (PEP 562): ``import symgait.gait`` loads neither SciPy nor
-SymPy nor CasADi.
+SymPy nor CasADi (see docs/gait.md for a walk from a file to figures):
 
-Examples
---------
 >>> import symgait.gait as g
 >>> "phase_multipliers" in g.__all__
 True
@@ -12,8 +10,7 @@ True
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from symgait.lazy import lazy_exports
 
 _WHERE = {
     "read_recording": "symgait.gait.recording",
@@ -36,14 +33,4 @@ _WHERE = {
     "PlacementFit": "symgait.gait.placement",
 }
 
-__all__ = sorted(_WHERE)
-
-
-def __getattr__(name: str) -> Any:
-    if name in _WHERE:
-        return getattr(importlib.import_module(_WHERE[name]), name)
-    raise AttributeError(f"module 'symgait.gait' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return __all__
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _WHERE)
