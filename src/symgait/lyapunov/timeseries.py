@@ -421,11 +421,15 @@ def series_spectrum(x, *, dim: int | None = None, lag: int | None = None,
                                neighbours_=neighbours, evolve=evolve, seed=seed,
                                min_local_dim=2 if emb.lag > 1 else 1,
                                max_local_dim=6 if emb.unfolded else 3)
-    runs = chain_fits(y, choice, exclusion, max_refs, cond_max, ridge, reverse, chains)
+    cache: dict = {"k": {}}
+    for c in [choice] + [a for _, a, _ in choice.alternatives]:
+        cache["k"][c.evolve] = max(cache["k"].get(c.evolve, 0), c.neighbours)
+    runs = chain_fits(y, choice, exclusion, max_refs, cond_max, ridge, reverse, chains, True,
+                      cache)
     pred = prediction_test(xs, emb, choice, runs[0]["refs"], runs[0]["errors"])
     runs = accumulate(runs, choice.evolve, dt)
     fwd, rev = runs[0], (runs[1] if reverse else None)
-    alts = alternative_runs(y, choice, exclusion, max_refs, cond_max, ridge, chains, dt)
+    alts = alternative_runs(y, choice, exclusion, max_refs, cond_max, ridge, chains, dt, cache)
     status, why = classify(fwd, rev, choice.local_dim)
     reversal_real = status[0] == "real"
     status, why, spread = confirm_stable(fwd, alts, status, why)
@@ -478,13 +482,13 @@ def _check_room(n_vec: int, exclusion: int, evolve: int | None, emb, dim_given: 
 
 
 def alternative_runs(y: np.ndarray, choice, exclusion: int, max_refs: int,
-                     cond_max: float | None, ridge: float, chains: int | None, dt: float
-                     ) -> list[tuple[str, dict]]:
+                     cond_max: float | None, ridge: float, chains: int | None, dt: float,
+                     cache: dict | None = None) -> list[tuple[str, dict]]:
     """Forward spectra at the admissible alternative settings of ``choice`` (:func:`stability`)."""
     out = []
     for what, alt, ratio in choice.alternatives:
         run = accumulate(chain_fits(y, alt, exclusion, max_refs, cond_max, ridge, False, chains,
-                                    diagnostics=False), alt.evolve, dt)[0]
+                                    diagnostics=False, cache=cache), alt.evolve, dt)[0]
         run["setting"] = {"what": what, "local_dim": alt.local_dim, "order": alt.order,
                           "neighbours": alt.neighbours, "evolve": alt.evolve,
                           "error_ratio": ratio}
@@ -535,7 +539,7 @@ def undecided_below(status: list[str], why: list[str]) -> tuple[list[str], list[
 def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: float | None,
                # long: the forward run, and the reversed one with or without a shared design
                ridge: float, reverse: bool, chains: int | None = None,
-               diagnostics: bool = True) -> list[dict]:
+               diagnostics: bool = True, cache: dict | None = None) -> list[dict]:
     """Local maps along ``T_evol`` interleaved reference chains, forward (and reversed).
 
     References: chains ``i, i + T_evol, ...`` over at most ``max_refs``
@@ -544,7 +548,10 @@ def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: f
     delay vectors of the time-reversed series are those of the series with
     their coordinates in reverse order (``y[::-1, ::-1]``), so the reversed
     run reuses the neighbour sets.  Returns per run the Jacobians
-    ``(C, L, d, d)`` and diagnostics.
+    ``(C, L, d, d)`` and diagnostics.  ``cache`` (a dict shared by the runs
+    of one series) keeps the tree and the neighbour sets per evolve time;
+    ``cache["k"][evolve]``, if set, is the most neighbours any run will ask
+    for (the nearest ``k`` are a prefix of the nearest ``k' > k``).
     """
     from scipy.spatial import cKDTree
 
@@ -555,8 +562,14 @@ def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: f
     per = min((hi - lo) // e, max(max_refs // c, 2))
     start = lo + (hi - lo - per * e) // 2
     refs = start + np.arange(c)[:, None] + e * np.arange(per)[None, :]  # (c, per)
-    tree = cKDTree(y[lo:hi])
-    nb = neighbours(y, refs.ravel(), choice.neighbours, exclusion, hi, tree=tree, offset=lo)
+    cache = {} if cache is None else cache
+    key = ("nb", e, c, exclusion)
+    k = choice.neighbours
+    if key not in cache or cache[key].shape[1] < k:
+        kq = max(k, cache.get("k", {}).get(e, k))
+        cache[key] = neighbours(y, refs.ravel(), kq, exclusion, hi, tree=cKDTree(y[lo:hi]),
+                                offset=lo)
+    nb = cache[key][:, :k]
     d = choice.local_dim
     flat = refs.ravel()
     if reverse and d == y.shape[1]:
