@@ -439,6 +439,28 @@ def _chebyshev3():
     return step, jac
 
 
+def _ricker(r: float = 3.0):
+    """Ricker's population map ``x' = x exp(r (1 - x))``."""
+    def step(X):
+        return X * np.exp(r * (1.0 - X))
+
+    def jac(X):
+        return ((1.0 - r * X) * np.exp(r * (1.0 - X)))[..., None]
+
+    return step, jac
+
+
+def _sine(mu: float = 0.99):
+    """The sine map ``x' = mu sin(pi x)`` on [0, 1]."""
+    def step(X):
+        return mu * np.sin(np.pi * X)
+
+    def jac(X):
+        return (mu * np.pi * np.cos(np.pi * X))[..., None]
+
+    return step, jac
+
+
 def _map(name: str, maker: Callable, x0: tuple, note: str, dim: int = 2,
          observe: int = 0, measure: Callable | None = None, **kw: float) -> System:
     step, jac = maker(**kw)
@@ -565,6 +587,55 @@ def _duffing_forced():
                         sp.Rational(6, 5))
 
 
+def _lu():
+    """Lu and Chen's system a = 36, b = 3, c = 20."""
+    x, y, z = _sym(3)
+    return (x, y, z), (36 * (y - x), -x * z + 20 * y, x * y - 3 * z)
+
+
+def _rucklidge():
+    """Rucklidge's convection model kappa = 2, lambda = 6.7."""
+    import sympy as sp
+
+    x, y, z = _sym(3)
+    return (x, y, z), (-2 * x + sp.Rational(67, 10) * y - y * z, x, -z + y * y)
+
+
+def _shimizu_morioka():
+    """Shimizu-Morioka a = 0.75, b = 0.45."""
+    import sympy as sp
+
+    x, y, z = _sym(3)
+    return (x, y, z), (y, x - sp.Rational(3, 4) * y - x * z, -sp.Rational(9, 20) * z + x * x)
+
+
+def _sprott_d():
+    x, y, z = _sym(3)
+    return (x, y, z), (-y, x + z, x * z + 3 * y * y)
+
+
+def _lorenz_rho(rho: float):
+    def rhs():
+        import sympy as sp
+
+        x, y, z = _sym(3)
+        return (x, y, z), (10 * (y - x), x * (sp.Float(rho) - z) - y,
+                           x * y - sp.Rational(8, 3) * z)
+
+    return rhs
+
+
+def _rossler_c(c: float):
+    def rhs():
+        import sympy as sp
+
+        x, y, z = _sym(3)
+        a = sp.Rational(1, 5)
+        return (x, y, z), (-y - z, x + a * y, a + z * (x - sp.Float(c)))
+
+    return rhs
+
+
 def _flow(name: str, rhs: Callable, x0: tuple, dt: float, h: float, transient: float,
           note: str, observe: int = 0) -> System:
     return System(name, "flow", 3, x0, dt, observe, rhs=rhs, h=h, transient=transient,
@@ -633,9 +704,46 @@ def _build() -> dict[str, System]:
         _map("gauss", _gauss, (0.1,), "Gauss map alpha 6.2, beta -0.5", dim=1, alpha=6.2,
              beta=-0.5),
         _map("chebyshev3", _chebyshev3, (0.3,), "cubic Chebyshev map 4 x^3 - 3 x", dim=1),
+        # the fourth held-out set (this phase, after the precision warning; defined, with dt
+        # = the mean spacing of the observed coordinate's maxima / 50 rounded down to 1-2-5
+        # and h = dt / 10, before the method was run on it)
+        _map("ricker", _ricker, (0.5,), "Ricker map r = 3", dim=1, r=3.0),
+        _map("sine", _sine, (0.3,), "sine map mu = 0.99", dim=1, mu=0.99),
+        _flow("lu", _lu, (1.0, 1.0, 1.0), 0.01, 0.001, 100.0, "Lu a = 36, b = 3, c = 20, "
+              "x observed, dt 0.01"),
+        _flow("rucklidge", _rucklidge, (1.0, 0.0, 4.5), 0.05, 0.005, 200.0,
+              "Rucklidge kappa 2, lambda 6.7, x observed, dt 0.05"),
+        _flow("shimizu_morioka", _shimizu_morioka, (0.1, 0.0, 0.0), 0.2, 0.02, 500.0,
+              "Shimizu-Morioka a = 0.75, b = 0.45, x observed, dt 0.2"),
+        _flow("sprott_d", _sprott_d, (0.1, 0.1, 0.1), 0.1, 0.01, 500.0,
+              "Sprott D, x observed, dt 0.1"),
     ]
-    s += random_draws()
+    s += random_draws() + random_draws_2()
     return {v.name: v for v in s}
+
+
+def random_draws_2(count: int = 2, seed: int | None = None) -> list[System]:
+    """Random parameters of the fourth set: Lorenz rho ~ U(25, 45) (dt 0.01), Roessler
+    c ~ U(5, 7) (dt 0.1), delayed logistic a ~ U(2.2, 2.27) (``<family>_r<i>``).
+
+    Examples
+    --------
+    >>> [s.name for s in random_draws_2(1)]
+    ['lorenz_r0', 'rossler_r0', 'delayed_logistic_r0']
+    """
+    rng = np.random.default_rng(RANDOM_SEED + 1 if seed is None else seed)
+    out = []
+    for i in range(count):
+        rho = round(float(rng.uniform(25.0, 45.0)), 3)
+        out.append(_flow(f"lorenz_r{i}", _lorenz_rho(rho), (1.0, 1.0, 20.0), 0.01, 0.005, 50.0,
+                         f"Lorenz sigma 10, beta 8/3, random rho = {rho}, x observed, dt 0.01"))
+        c = round(float(rng.uniform(5.0, 7.0)), 3)
+        out.append(_flow(f"rossler_r{i}", _rossler_c(c), (1.0, 1.0, 0.0), 0.1, 0.01, 200.0,
+                         f"Roessler a = b = 0.2, random c = {c}, x observed, dt 0.1"))
+        a = round(float(rng.uniform(2.2, 2.27)), 4)
+        out.append(_map(f"delayed_logistic_r{i}", _delayed_logistic, (0.6, 0.6),
+                        f"delayed logistic map, random a = {a}, x observed", a=a))
+    return out
 
 
 RANDOM_SEED = 20261216
@@ -690,6 +798,10 @@ HELD_OUT_3 = ("gauss", "chebyshev3")
 """The third held-out set (phase 4): 1-D maps unlike the suite's, defined before a run."""
 RANDOM = tuple(s.name for s in random_draws())
 """Random parameter draws of three map families (:func:`random_draws`)."""
+HELD_OUT_4 = ("ricker", "sine", "lu", "rucklidge", "shimizu_morioka", "sprott_d")
+"""The fourth held-out set (defined after the precision warning, before a run on it)."""
+RANDOM_2 = tuple(s.name for s in random_draws_2())
+"""Random parameter draws of two flow families and a map (:func:`random_draws_2`)."""
 
 
 def ar2_series(n: int, r: float = 0.9, theta: float = math.pi / 5, noise: float = 0.05,

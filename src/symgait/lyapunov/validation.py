@@ -173,6 +173,21 @@ def answer_errors(est: list[float], truth: list[float], kind: str, dim: int) -> 
     return out
 
 
+def chaotic_truth(truth: list[float]) -> bool:
+    """Whether the true lambda_1 is positive beyond 1 % of the largest |exponent|.
+
+    Otherwise (a periodic or quasi-periodic orbit, e.g. a random parameter
+    draw in a window) the right answer is the verdict "not clearly chaotic",
+    and a "chaotic" verdict is the wrong one.
+
+    Examples
+    --------
+    >>> chaotic_truth([0.42, -1.62]), chaotic_truth([-0.0006, -0.35])
+    (True, False)
+    """
+    return truth[0] > 0.01 * max(abs(v) for v in truth)
+
+
 def outcome(passes: bool, reliable: bool, violations: int, warned: bool = False) -> str:
     """What a user got: the bar met, an honest refusal, a right partial answer, or a wrong one.
 
@@ -283,6 +298,9 @@ def _validate(name: str, n: int, noise: float, seed: int, nolds: bool) -> Valida
     emb = {k: res.embedding[k] for k in ("dim", "lag", "local_dim", "order", "neighbours",
                                          "evolve", "theiler")}
     passes = noise == 0 and meets_bar(err)
+    if not chaotic_truth(truth):  # a regular orbit: right is "not clearly chaotic"
+        err["violations"] = int(res.verdict == "chaotic")
+        passes = noise == 0 and res.verdict != "chaotic"
     return ValidationRow(system.name, system.kind, int(n), float(noise), truth, along, ours,
                          [float(v) for v in res.all_exponents], list(res.classification),
                          res.verdict, float(div.rosenstein_exponent), ne, nr, err,
