@@ -141,6 +141,14 @@ def series_held_out_3_20000():
     return _held_out(HELD_OUT_3 + RANDOM, "heldout3_20000")
 
 
+@check(MODEL, heavy=True)
+def series_held_out_4_20000():
+    """Fourth held-out set and random draws of flows and a map: no confident wrong answer."""
+    from symgait.lyapunov.systems import HELD_OUT_4, RANDOM_2
+
+    return _held_out(HELD_OUT_4 + RANDOM_2, "heldout4_20000")
+
+
 @check(MODEL)
 def series_held_out_quick():
     """Quick: two held-out maps and one random draw, 20000 samples."""

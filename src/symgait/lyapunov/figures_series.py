@@ -141,7 +141,15 @@ def real_data_section(outdir: Path) -> str:
 def series_section(outdir: Path, full: bool) -> str:
     """The time-series validation part of the lyapunov report section."""
     from symgait.lyapunov.checks_series import QUICK_5000
-    from symgait.lyapunov.systems import HELD_OUT, HELD_OUT_2, HELD_OUT_3, RANDOM, SUITE
+    from symgait.lyapunov.systems import (
+        HELD_OUT,
+        HELD_OUT_2,
+        HELD_OUT_3,
+        HELD_OUT_4,
+        RANDOM,
+        RANDOM_2,
+        SUITE,
+    )
     from symgait.lyapunov.validation import outcome_counts, run_suite, table_markdown
 
     def held(names) -> str:
@@ -182,7 +190,10 @@ def series_section(outdir: Path, full: bool) -> str:
                   "N = 20000, noise-free:", "", held(HELD_OUT_2),
                   "**Third held-out set and random parameter draws** (1-D maps; Henon, Ikeda, "
                   "Lozi at random parameters), N = 20000, noise-free:", "",
-                  held(HELD_OUT_3 + RANDOM)]
+                  held(HELD_OUT_3 + RANDOM),
+                  "**Fourth held-out set and random draws** (Ricker, sine; Lu, Rucklidge, "
+                  "Shimizu-Morioka, Sprott D; Lorenz rho, Roessler c, delayed logistic a at "
+                  "random), N = 20000, noise-free:", "", held(HELD_OUT_4 + RANDOM_2)]
         figrows = quick_nolds + noisy5
     else:
         parts += ["The 20000-sample suite (the bar), noise and both held-out sets are in the "
