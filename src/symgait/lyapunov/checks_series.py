@@ -55,7 +55,15 @@ def _suite_5000(names) -> list[CheckResult]:
 
     out = []
     for row in run_suite(names, 5000):
-        out += _bar_results(row, "series5000", "along the series", neg_tol=0.20)
+        if row.reliable:
+            out += _bar_results(row, "series5000", "along the series", neg_tol=0.20)
+        else:  # an honest refusal is right; the 20000-sample bar asks for the numbers
+            out.append(CheckResult(
+                f"{MODEL}.series5000.{row.system}.refused", MODEL,
+                f"{row.system}, 5000 samples: flagged unreliable (verdict {row.verdict}, "
+                f"classification {', '.join(row.classification)}): no number claimed, so "
+                "nothing wrong reported (error = reported exponents)", "refused",
+                "no claim", float(len(row.ours) and row.ours[0] > 0), 0.0))
     return out
 
 
