@@ -73,8 +73,19 @@ def function_c(f: ca.Function, description: str = "") -> dict[str, str]:
     """C source and header of any ``casadi.Function`` (e.g. an MX stride map).
 
     Same output as :func:`generate_c` (batch loop, size macros, ``-Wextra``
-    clean), for functions not built from a :class:`FunctionSpec`; the files
-    are named after ``f.name()``.
+    clean), for functions not built from a :class:`FunctionSpec`.
+
+    Parameters
+    ----------
+    f : casadi.Function
+        Any CasADi function (SX or MX); its name must be a C identifier.
+    description : str, optional
+        One line for the header comment (default: the function's name).
+
+    Returns
+    -------
+    dict of str to str
+        ``{"<name>.c": source, "<name>.h": header}`` with ``<name> = f.name()``.
 
     Examples
     --------
