@@ -206,7 +206,7 @@ class SeriesSpectrum(Result):
         """Why :attr:`reliable` is ``False`` (empty when it is ``True``)."""
         out = []
         if self.verdict != "chaotic":
-            out.append("the series is not clearly chaotic: " + "; ".join(self.verdict_reasons))
+            out.append(f"the verdict is '{self.verdict}' (the reasons under verdict_reasons)")
         if self.classification and self.classification[0] != "real":
             out.append(f"the largest exponent is {self.classification[0]}: {self.reasons[0]}")
         return out
