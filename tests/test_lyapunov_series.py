@@ -192,3 +192,27 @@ def test_reversed_spectrum_of_reversed_series_is_the_forward_one():
                         theiler=2)
     assert a.reversed_exponents == pytest.approx(-b.all_exponents[::-1], rel=0.02, abs=0.01)
     assert math.isfinite(a.standard_errors[0])
+
+
+def _fake_run(lam, noise, seed):
+    # 20 batch means of a spectrum ``lam`` with independent scatter ``noise`` per batch
+    rng = np.random.default_rng(seed)
+    bm = np.asarray(lam)[None, :] + noise * rng.standard_normal((20, len(lam)))
+    return {"exponents": bm.mean(axis=0), "batches": bm,
+            "standard_errors": bm.std(axis=0, ddof=1) / math.sqrt(20)}
+
+
+def test_stability_test_keeps_a_reproduced_exponent_and_demotes_a_moved_one():
+    from symgait.lyapunov.timeseries import confirm_stable, stability
+
+    fwd = _fake_run([0.5, -1.0], 1e-3, 1)
+    same = dict(fwd, exponents=fwd["exponents"] + 1e-4, batches=fwd["batches"] + 1e-4)
+    moved = dict(fwd, exponents=fwd["exponents"] * np.array([1.2, 1.0]),
+                 batches=fwd["batches"] * np.array([1.2, 1.0]))
+    ok, _, spread = stability(fwd, [("same", same)])
+    assert ok.all() and spread == pytest.approx([1e-4, 1e-4])
+    ok, why, _ = stability(fwd, [("moved", moved)])
+    assert not ok[0] and ok[1] and "moved" in why[0]
+    # lambda_1 moved by 20 % (> the 5 % bar): it is undecided, and so is every exponent below
+    status, _, _ = confirm_stable(fwd, [("moved", moved)], ["real", "real"], ["", ""])
+    assert status == ["undecided", "undecided"]
