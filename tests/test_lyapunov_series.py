@@ -64,6 +64,28 @@ def test_white_noise_is_not_chaotic_and_has_no_low_dimensional_embedding():
     assert res.verdict == "not clearly chaotic"
     assert not res.embedding["unfolded"]
     assert all(v <= 0 for v in res.exponents)
+    assert not res.reliable and res.reliability_reasons and not res.warnings
+    assert res.as_dict()["reliable"] is False
+
+
+def test_kaplan_yorke_map_exponents_are_ln3_and_ln_alpha_or_refused():
+    # x' = 3 x mod 1, y' = 0.2 y + cos(4 pi x): a triangular Jacobian, so the exponents
+    # are exactly ln 3 and ln 0.2 (first principles, no integration)
+    res = series_spectrum(SYSTEMS["kaplan_yorke"].series(5000))
+    if res.reliable:
+        assert res.exponents[0] == pytest.approx(math.log(3.0), rel=0.05)
+        if len(res.exponents) == 2:
+            assert res.exponents[1] == pytest.approx(math.log(0.2), rel=0.20)
+    else:
+        assert res.reliability_reasons and not len(res.exponents) or res.exponents[0] <= 0
+
+
+def test_precision_warning_follows_the_stated_uncertainty():
+    # the warning law: a reliable result warns exactly when 2 SE + spread exceed 5 % of lambda_1
+    res = series_spectrum(SYSTEMS["rossler"].series(3000), dt=0.1)
+    lam, se = abs(res.all_exponents[0]), res.all_standard_errors[0]
+    assert res.precision == pytest.approx((2 * se + res.setting_spread[0]) / lam)
+    assert bool(res.warnings) == (res.reliable and res.precision > 0.05)
 
 
 def test_mutual_information_of_independent_samples_is_at_the_bias():
@@ -116,7 +138,8 @@ def test_cli_series_json_fields_and_divergence_plot(tmp_path, capsys):
     assert main(["lyapunov", "series", f, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     for key in ("exponents", "spurious_exponents", "undecided_exponents", "standard_errors",
-                "verdict", "embedding", "reversed_exponents", "spurious", "n_jacobians", "work"):
+                "verdict", "embedding", "reversed_exponents", "spurious", "n_jacobians", "work",
+                "reliable", "reliability_reasons", "precision", "warnings"):
         assert key in out
     for key in ("dim", "lag", "local_dim", "theiler", "evolve", "neighbours", "order"):
         assert key in out["embedding"] and key in out["embedding"]["how"]
@@ -169,3 +192,27 @@ def test_reversed_spectrum_of_reversed_series_is_the_forward_one():
                         theiler=2)
     assert a.reversed_exponents == pytest.approx(-b.all_exponents[::-1], rel=0.02, abs=0.01)
     assert math.isfinite(a.standard_errors[0])
+
+
+def _fake_run(lam, noise, seed):
+    # 20 batch means of a spectrum ``lam`` with independent scatter ``noise`` per batch
+    rng = np.random.default_rng(seed)
+    bm = np.asarray(lam)[None, :] + noise * rng.standard_normal((20, len(lam)))
+    return {"exponents": bm.mean(axis=0), "batches": bm,
+            "standard_errors": bm.std(axis=0, ddof=1) / math.sqrt(20)}
+
+
+def test_stability_test_keeps_a_reproduced_exponent_and_demotes_a_moved_one():
+    from symgait.lyapunov.timeseries import confirm_stable, stability
+
+    fwd = _fake_run([0.5, -1.0], 1e-3, 1)
+    same = dict(fwd, exponents=fwd["exponents"] + 1e-4, batches=fwd["batches"] + 1e-4)
+    moved = dict(fwd, exponents=fwd["exponents"] * np.array([1.2, 1.0]),
+                 batches=fwd["batches"] * np.array([1.2, 1.0]))
+    ok, _, spread = stability(fwd, [("same", same)])
+    assert ok.all() and spread == pytest.approx([1e-4, 1e-4])
+    ok, why, _ = stability(fwd, [("moved", moved)])
+    assert not ok[0] and ok[1] and "moved" in why[0]
+    # lambda_1 moved by 20 % (> the 5 % bar): it is undecided, and so is every exponent below
+    status, _, _ = confirm_stable(fwd, [("moved", moved)], ["real", "real"], ["", ""])
+    assert status == ["undecided", "undecided"]
