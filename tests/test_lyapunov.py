@@ -274,7 +274,7 @@ def test_switch_point_state_steps_vs_region_scheme(eq_id, bound, after):
     import sympy as sp
 
     from symgait.lyapunov.checks import switch_surface_points
-    from symgait.lyapunov.nsfd import nsfd_symbols
+    from symgait.lyapunov.nsfd_scheme import nsfd_symbols
     from symgait.models import derivation
     from symgait.standing import symbols as S
     from symgait.standing.bounds import torque_bounds

@@ -233,10 +233,7 @@ def test_import_is_light(pkg):
 
 #: Functions over 80 lines today (issue 12 splits them); emptied as they are. A function may stay
 #: long with a reason: a comment ``# long: <why>`` on its ``def`` line.
-KNOWN_LONG = {
-    "symgait.lyapunov.controller.simulate",
-    "symgait.lyapunov.nsfd.printed_nsfd", "symgait.lyapunov.printed.printed_switch_points",
-}
+KNOWN_LONG: set[str] = set()
 
 
 def test_no_function_over_80_lines_without_a_reason():

@@ -210,8 +210,9 @@ def switch_point_corrections_vanish():
     on the switching surface (standing referee ``torque_bounds``, finite-difference H)."""
     import sympy as sp
 
-    from symgait.lyapunov.nsfd import SWITCHES, derive_alpha_beta, nsfd_jump, switch_symbols
+    from symgait.lyapunov.nsfd import nsfd_jump
     from symgait.lyapunov.saltation import saltation_matrix
+    from symgait.lyapunov.switch_points import SWITCHES, derive_alpha_beta, switch_symbols
     from symgait.standing.bounds import torque_bounds
     from symgait.standing.params import StandingParams
 

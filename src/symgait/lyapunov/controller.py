@@ -148,8 +148,45 @@ def loop_params(params: Any = None, kp: float = 10000.0, kd: float = 2000.0) -> 
     """Closed-loop parameter vector (standing parameters, gains, mode 0)."""
     from symgait.lyapunov.closedloop import closed_loop
 
-    return closed_loop().with_params(params, require_finite("--kp", kp),
-                                     require_finite("--kd", kd))
+    return closed_loop().with_params(params, require_finite("kp", kp),
+                                     require_finite("kd", kd))
+
+
+def check_inputs(theta0: float, thetadot0: float, duration: float, h: float, kp: float,
+                 kd: float, transient: float, scheme: str) -> tuple[float, float, float, float]:
+    """Validate the arguments of :func:`simulate`; ``(theta0, thetadot0, duration, h)`` as floats.
+
+    Raises :class:`~symgait.errors.InputError` naming the argument (bounded work
+    included: ``duration / h`` steps at most :data:`MAX_STEPS`).
+
+    Examples
+    --------
+    >>> check_inputs(0.1, 0.0, 2.0, 1e-3, 1e4, 2e3, 0.0, "rk4")
+    (0.1, 0.0, 2.0, 0.001)
+    """
+    from symgait.lyapunov.nsfd import SCHEMES
+
+    th0 = require_finite("theta0", theta0)
+    if not abs(th0) < math.pi / 2:
+        raise InputError("theta0", theta0, "must satisfy |theta0| < pi/2")
+    td0 = require_finite("thetadot0", thetadot0)
+    duration = require_positive("duration", duration)
+    h = require_positive("h", h)
+    if h > duration:  # name the one the user most likely changed
+        if h == H_DEFAULT:
+            raise InputError("duration", duration, f"must be at least one step h = {h:g} s (a "
+                             "shorter run gives no exponent)")
+        raise InputError("h", h, f"must be <= duration = {duration:g} s (a step longer than the "
+                         "run gives no exponent)")
+    require_work("duration/h", duration / h, MAX_STEPS, "integration steps (bounded so that no "
+                 "input can run for hours)", value=f"{duration:g} / {h:g}")
+    require_finite("kp", kp)
+    require_finite("kd", kd)
+    if not 0 <= transient < duration:
+        raise InputError("transient", transient, f"must be in [0, duration = {duration})")
+    if scheme not in SCHEMES:
+        raise InputError("scheme", scheme, "must be one of " + ", ".join(SCHEMES))
+    return th0, td0, duration, h
 
 
 def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float = 10000.0,
@@ -195,173 +232,205 @@ def simulate(theta0: float, thetadot0: float, *, params: Any = None, kp: float =
     >>> [round(float(v), 2) for v in run.exponents]  # the upright linearisation's eigenvalues
     [-7.19, -12.86]
     """
-    from scipy.optimize import brentq
+    th0, td0, duration, h = check_inputs(theta0, thetadot0, duration, h, kp, kd, transient,
+                                         scheme)
+    loop = _Integration(_functions(int(chunk), scheme), loop_params(params, kp, kd), scheme,
+                        conventional, record, transient)
+    loop.start(th0, td0)
+    while loop.outcome == "running" and loop.t < duration - 1e-13:
+        loop.advance(duration, h, int(chunk))
+    lam = loop.exponents()
+    inputs = {"theta0": th0, "thetadot0": td0, "kp": kp, "kd": kd, "h": h, "params": params}
+    require_finite_result("the Lyapunov exponents and final state", np.r_[lam, loop.w[:2]],
+                          inputs, hint="the parameters take the model outside the range it can "
+                          "be integrated in")
+    return loop.result(lam)
 
-    from symgait.lyapunov.saltation import saltation_matrix
-    from symgait.lyapunov.spectrum import pack, unpack
 
-    th0 = require_finite("theta0", theta0)
-    if not abs(th0) < math.pi / 2:
-        raise InputError("theta0", theta0, "must satisfy |theta0| < pi/2")
-    td0 = require_finite("thetadot0", thetadot0)
-    duration = require_positive("duration", duration)
-    h = require_positive("h", h)
-    if h > duration:  # name the one the user most likely changed
-        if h == H_DEFAULT:
-            raise InputError("duration", duration, f"must be at least one step h = {h:g} s (a "
-                             "shorter run gives no exponent)")
-        raise InputError("h", h, f"must be <= duration = {duration:g} s (a step longer than the "
-                         "run gives no exponent)")
-    require_work("duration/h", duration / h, MAX_STEPS, "integration steps (bounded so that no "
-                 "input can run for hours)", value=f"{duration:g} / {h:g}")
-    require_finite("kp", kp)
-    require_finite("kd", kd)
-    if not 0 <= transient < duration:
-        raise InputError("transient", transient, f"must be in [0, duration = {duration})")
-    from symgait.lyapunov.nsfd import SCHEMES
+class _Integration:
+    """State of one run of :func:`simulate`: stepping by chunks, event location, switches."""
 
-    if scheme not in SCHEMES:
-        raise InputError("scheme", scheme, "must be one of " + ", ".join(SCHEMES))
-    fn = _functions(int(chunk), scheme)
-    p = loop_params(params, kp, kd)
     n = 2
-    w = pack(np.array([th0, td0]), np.eye(n), np.zeros(n))
-    t = 0.0
-    ev0 = np.asarray(fn["event1"](w[:n], p)).ravel()
-    mode = 0 if conventional else int(ev0[6])
-    outcome = "running"
-    events: list[tuple[float, str]] = []
-    if not conventional and (ev0[7] < 0 or ev0[8] < 0):
-        outcome = "falls" if ev0[7] < 0 else "leaves"
-        events.append((0.0, outcome))
-    # recorded pieces (arrays), concatenated at the end
-    ts, xs, ms = [np.zeros(1)], [w[:n].reshape(1, n).copy()], [np.array([mode])]
-    hist_t, hist = [], []
-    s_at_transient = np.zeros(n) if transient == 0 else None
-    n_sw = 0
-    while outcome == "running" and t < duration - 1e-13:
-        p[-1] = mode
-        steps = min(chunk, int(math.floor((duration - t) / h + 1e-9)))
+
+    def __init__(self, fn: dict[str, Any], p: np.ndarray, scheme: str, conventional: bool,
+                 record: bool, transient: float) -> None:
+        self.fn, self.p, self.scheme = fn, p, scheme
+        self.conventional, self.record, self.transient = conventional, record, transient
+        self.t = 0.0
+        self.outcome = "running"
+        self.events: list[tuple[float, str]] = []
+        self.n_sw = 0
+        self.hist_t: list[float] = []
+        self.hist: list[np.ndarray] = []
+        self.s_at_transient = np.zeros(self.n) if transient == 0 else None
+        self.t_tr = 0.0
+
+    def start(self, th0: float, td0: float) -> None:
+        """Initial state, frame and mode; a state that violates the constraints ends at once."""
+        from symgait.lyapunov.spectrum import pack
+
+        n = self.n
+        self.w = pack(np.array([th0, td0]), np.eye(n), np.zeros(n))
+        ev0 = np.asarray(self.fn["event1"](self.w[:n], self.p)).ravel()
+        self.mode = 0 if self.conventional else int(ev0[6])
+        if not self.conventional and (ev0[7] < 0 or ev0[8] < 0):
+            self.outcome = "falls" if ev0[7] < 0 else "leaves"
+            self.events.append((0.0, self.outcome))
+        # recorded pieces (arrays), concatenated at the end
+        self.ts = [np.zeros(1)]
+        self.xs = [self.w[:n].reshape(1, n).copy()]
+        self.ms = [np.array([self.mode])]
+
+    def _chunk(self, duration: float, h: float, chunk: int) -> tuple[np.ndarray, np.ndarray,
+                                                                     int, float]:
+        """Step from ``t`` by one compiled chunk (or the last, shorter step)."""
+        fn, p, n = self.fn, self.p, self.n
+        steps = min(chunk, int(math.floor((duration - self.t) / h + 1e-9)))
         if steps > 0:
-            hstep = h
-            W, E = fn["chunk"](w, p, h)
-        else:  # the last, shorter step ends the run exactly at `duration`
-            hstep = duration - t
-            steps = 1
-            W = np.asarray(fn["step"](w, p, hstep)).reshape(-1, 1)
-            e = np.asarray(fn["event1"](W[:n, 0], p)).ravel()
-            E = np.array([[e[6] != mode or e[7] < 0 or e[8] < 0]], dtype=float)
+            W, E = fn["chunk"](self.w, p, h)
+            return W, E, steps, h
+        hstep = duration - self.t  # the last, shorter step ends the run exactly at `duration`
+        W = np.asarray(fn["step"](self.w, p, hstep)).reshape(-1, 1)
+        e = np.asarray(fn["event1"](W[:n, 0], p)).ravel()
+        E = np.array([[e[6] != self.mode or e[7] < 0 or e[8] < 0]], dtype=float)
+        return W, E, 1, hstep
+
+    def _first_event(self, X: np.ndarray, E: np.ndarray, steps: int) -> tuple[int | None, Any]:
+        """Index of the first flagged step and its event quantities (None: no event)."""
+        if self.conventional:
+            return None, None
+        hit = np.flatnonzero(np.asarray(E).ravel()[:steps] > 0.5)
+        if not hit.size:
+            return None, None
+        first = int(hit[0])
+        e = np.asarray(self.fn["event1"](X[:, first], self.p)).ravel()
+        if not (e[6] != self.mode or e[7] < 0 or e[8] < 0):
+            return None, None  # a margin within round-off of zero: no event
+        return first, e
+
+    def advance(self, duration: float, h: float, chunk: int) -> None:
+        """One chunk of steps up to the first event, then the event itself."""
+        from symgait.lyapunov.spectrum import unpack
+
+        n = self.n
+        self.p[-1] = self.mode
+        W, E, steps, hstep = self._chunk(duration, h, chunk)
         X = W[:n]
-        if conventional:
-            first = None
-        else:
-            hit = np.flatnonzero(np.asarray(E).ravel()[:steps] > 0.5)
-            first = int(hit[0]) if hit.size else None
-            if first is not None:  # the full event quantities at the flagged step
-                e = np.asarray(fn["event1"](X[:, first], p)).ravel()
-                cls, fall, leave = {first: e[6]}, {first: e[7]}, {first: e[8]}
-                if not (e[6] != mode or e[7] < 0 or e[8] < 0):
-                    first = None  # a margin within round-off of zero: no event
+        first, e = self._first_event(X, E, steps)
         upto = steps if first is None else first
-        if record and upto:
-            ts.append(t + hstep * np.arange(1, upto + 1))
-            xs.append(X[:, :upto].T)
-            ms.append(np.full(upto, mode))
+        if self.record and upto:
+            self.ts.append(self.t + hstep * np.arange(1, upto + 1))
+            self.xs.append(X[:, :upto].T)
+            self.ms.append(np.full(upto, self.mode))
         if upto:
-            w_prev = W[:, upto - 1].copy()
-            t_prev = t + hstep * upto
+            w_prev, t_prev = W[:, upto - 1].copy(), self.t + hstep * upto
         else:
-            w_prev, t_prev = w, t
-        if transient and s_at_transient is None and t_prev >= transient:
-            s_at_transient = unpack(w_prev, n)[2].copy() - 0.0
-            t_tr = t_prev
+            w_prev, t_prev = self.w, self.t
+        if self.transient and self.s_at_transient is None and t_prev >= self.transient:
+            self.s_at_transient = unpack(w_prev, n)[2].copy()
+            self.t_tr = t_prev
         if first is None:
-            w, t = w_prev, t_prev
-            hist_t.append(t)
-            hist.append(unpack(w, n)[2].copy())
-            continue
-        # locate the event within step `first` (from w_prev at t_prev)
-        new_mode = int(cls[first])
+            self.w, self.t = w_prev, t_prev
+        else:
+            self._event(w_prev, t_prev, hstep, e)
+            if self.record:
+                self.ts.append(np.array([self.t]))
+                self.xs.append(self.w[:n].reshape(1, n).copy())
+                self.ms.append(np.array([self.mode]))
+        self.hist_t.append(self.t)
+        self.hist.append(unpack(self.w, n)[2].copy())
 
-        def indicator(sv: float, kind: str, w_prev: np.ndarray = w_prev, mode: int = mode,
-                      new_mode: int = new_mode) -> float:
-            ww = np.asarray(fn["step"](w_prev, p, sv)).ravel()
-            e = np.asarray(fn["event1"](ww[:n], p)).ravel()
-            if kind == "fall":
-                return float(e[7])
-            if kind == "leave":
-                return float(e[8])
-            return float(e[mode] - e[new_mode])
+    def _indicator(self, sv: float, kind: str, w_prev: np.ndarray, new_mode: int) -> float:
+        """Event quantity ``kind`` after a step of length ``sv`` from ``w_prev``."""
+        ww = np.asarray(self.fn["step"](w_prev, self.p, sv)).ravel()
+        e = np.asarray(self.fn["event1"](ww[:self.n], self.p)).ravel()
+        if kind == "fall":
+            return float(e[7])
+        if kind == "leave":
+            return float(e[8])
+        return float(e[self.mode] - e[new_mode])
 
-        cands = []
-        if fall[first] < 0:
-            cands.append("fall")
-        if leave[first] < 0:
-            cands.append("leave")
-        if cls[first] != mode:
-            cands.append("switch")
+    def _locate(self, w_prev: np.ndarray, hstep: float, e: np.ndarray) -> tuple[float, str]:
+        """Earliest event within the step (Brent's method on the step length)."""
+        from scipy.optimize import brentq
+
+        new_mode = int(e[6])
+        cands = [k for k, hit in (("fall", e[7] < 0), ("leave", e[8] < 0),
+                                  ("switch", e[6] != self.mode)) if hit]
         best_s, best_kind = hstep, cands[0]
         for kind in cands:
-            a0, b0 = indicator(0.0, kind), indicator(hstep, kind)
+            def f(sv: float, kind: str = kind) -> float:
+                return self._indicator(sv, kind, w_prev, new_mode)
+
+            a0, b0 = f(0.0), f(hstep)
             if a0 == 0.0:
                 sroot = 0.0
             elif np.sign(a0) == np.sign(b0):
                 sroot = hstep
             else:
-                sroot = brentq(lambda sv, k=kind: indicator(sv, k), 0.0, hstep, xtol=1e-15,
-                               rtol=1e-14)
+                sroot = brentq(f, 0.0, hstep, xtol=1e-15, rtol=1e-14)
             if sroot < best_s or (sroot == best_s and kind != "switch"):
                 best_s, best_kind = sroot, kind
-        w = np.asarray(fn["step"](w_prev, p, best_s)).ravel()
-        t = t_prev + best_s
-        if best_kind in ("fall", "leave"):
-            outcome = "falls" if best_kind == "fall" else "leaves"
-            events.append((t, outcome))
+        return best_s, best_kind
+
+    def _event(self, w_prev: np.ndarray, t_prev: float, hstep: float, e: np.ndarray) -> None:
+        """Locate the event of the flagged step and apply it (end of run or switch)."""
+        s, kind = self._locate(w_prev, hstep, e)
+        self.w = np.asarray(self.fn["step"](w_prev, self.p, s)).ravel()
+        self.t = t_prev + s
+        if kind in ("fall", "leave"):
+            self.outcome = "falls" if kind == "fall" else "leaves"
+            self.events.append((self.t, self.outcome))
         else:
-            xe, q, s = unpack(w, n)
-            p_old = p.copy()
-            p_new = p.copy()
-            p_new[-1] = new_mode
-            f_old = np.asarray(fn["field"](xe, p_old)[0]).ravel()
-            f_new = np.asarray(fn["field"](xe, p_new)[0]).ravel()
-            H = indicator_gradient(xe, p, mode, new_mode)
-            if scheme == "nsfd":  # the thesis's switch-point schemes (4.40)-(4.99), derived
-                from symgait.lyapunov.nsfd import nsfd_jump
+            self._switch(int(e[6]))
 
-                q_plus = nsfd_jump(q, f_old, f_new, H)
-            else:
-                q_plus = saltation_matrix(f_old, f_new, H) @ q
-            from symgait.lyapunov.qr import qr_positive
+    def _switch(self, new_mode: int) -> None:
+        """Map the frame across the switch ``mode -> new_mode`` (saltation or the NSFD
+        switch-point scheme), re-orthonormalise it and change mode."""
+        from symgait.lyapunov.qr import qr_positive
+        from symgait.lyapunov.saltation import saltation_matrix
+        from symgait.lyapunov.spectrum import pack, unpack
 
-            qn, r = qr_positive(q_plus)
-            s = s + np.log(np.abs(np.diag(r)))
-            w = pack(xe, qn, s)
-            events.append((t, f"switch {mode}->{new_mode}"))
-            mode = new_mode
-            n_sw += 1
-        if record:
-            ts.append(np.array([t]))
-            xs.append(w[:n].reshape(1, n).copy())
-            ms.append(np.array([mode]))
-        hist_t.append(t)
-        hist.append(unpack(w, n)[2].copy())
-    if not record or ts[-1][-1] != t:
-        ts.append(np.array([t]))
-        xs.append(w[:n].reshape(1, n).copy())
-        ms.append(np.array([mode]))
-    s_end = unpack(w, n)[2]
-    if transient and s_at_transient is not None:
-        lam = (s_end - s_at_transient) / max(t - t_tr, 1e-300)
-    else:
-        lam = s_end / max(t, 1e-300)
-    ht = np.array(hist_t)
-    hh = np.array(hist) / np.maximum(ht, 1e-300)[:, None] if hist else None
-    inputs = {"theta0": th0, "thetadot0": td0, "kp": kp, "kd": kd, "h": h, "params": params}
-    require_finite_result("the Lyapunov exponents and final state", np.r_[lam, w[:n]], inputs,
-                          hint="the parameters take the model outside the range it can be "
-                          "integrated in")
-    return Run(np.concatenate(ts), np.concatenate(xs), np.concatenate(ms).astype(int), outcome, t,
-               np.sort(lam)[::-1], n_sw, events, ht, hh)
+        fn, n = self.fn, self.n
+        xe, q, s = unpack(self.w, n)
+        p_old, p_new = self.p.copy(), self.p.copy()
+        p_new[-1] = new_mode
+        f_old = np.asarray(fn["field"](xe, p_old)[0]).ravel()
+        f_new = np.asarray(fn["field"](xe, p_new)[0]).ravel()
+        H = indicator_gradient(xe, self.p, self.mode, new_mode)
+        if self.scheme == "nsfd":  # the thesis's switch-point schemes (4.40)-(4.99), derived
+            from symgait.lyapunov.nsfd import nsfd_jump
+
+            q_plus = nsfd_jump(q, f_old, f_new, H)
+        else:
+            q_plus = saltation_matrix(f_old, f_new, H) @ q
+        qn, r = qr_positive(q_plus)
+        self.w = pack(xe, qn, s + np.log(np.abs(np.diag(r))))
+        self.events.append((self.t, f"switch {self.mode}->{new_mode}"))
+        self.mode = new_mode
+        self.n_sw += 1
+
+    def exponents(self) -> np.ndarray:
+        """Accumulated logarithms over the averaging time (from ``transient``)."""
+        from symgait.lyapunov.spectrum import unpack
+
+        s_end = unpack(self.w, self.n)[2]
+        if self.transient and self.s_at_transient is not None:
+            return (s_end - self.s_at_transient) / max(self.t - self.t_tr, 1e-300)
+        return s_end / max(self.t, 1e-300)
+
+    def result(self, lam: np.ndarray) -> Run:
+        """The :class:`Run` (trajectory pieces concatenated)."""
+        n = self.n
+        if not self.record or self.ts[-1][-1] != self.t:
+            self.ts.append(np.array([self.t]))
+            self.xs.append(self.w[:n].reshape(1, n).copy())
+            self.ms.append(np.array([self.mode]))
+        ht = np.array(self.hist_t)
+        hh = np.array(self.hist) / np.maximum(ht, 1e-300)[:, None] if self.hist else None
+        return Run(np.concatenate(self.ts), np.concatenate(self.xs),
+                   np.concatenate(self.ms).astype(int), self.outcome, self.t,
+                   np.sort(lam)[::-1], self.n_sw, self.events, ht, hh)
 
 
 def indicator_gradient(x: np.ndarray, p: np.ndarray, old: int, new: int) -> np.ndarray:

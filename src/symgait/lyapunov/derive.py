@@ -97,19 +97,69 @@ def derive() -> DerivationSet:
                  "normal equations of the second-order map, d_E = 2, one neighbour "
                  "(rows scaled as in (5.18))", lhs="C", derived_from=(f"{Y}:5.17",)),
     ]
-    from symgait.lyapunov.nsfd import derive_nsfd
-
-    eqs += derive_nsfd() + switch_point_equations()
+    eqs += nsfd_equations() + switch_point_equations()
     return DerivationSet(model="lyapunov",
                          title="Switching balance control and Lyapunov exponents "
                          "(Yang 2007, chapters 2, 4, 5)",
                          equations=eqs, printed=printed_forms(), notes=NOTES)
 
 
+def nsfd_equations() -> list:
+    """Equations of the NSFD scheme inside a region ((2.30), (4.11), (4.21), (4.23), (4.12),
+    (4.16), (4.24), (4.28)) and of the switch-point scheme of the switch 1 -> 2 ((4.45)-(4.51))."""
+    from symgait.lyapunov.nsfd_scheme import (
+        derive_denominator,
+        derive_region1_velocity,
+        derive_tangent_update,
+        nsfd_symbols,
+        saturated_field,
+    )
+    from symgait.lyapunov.switch_points import derive_jump_update
+
+    s = nsfd_symbols()
+    eqs = [
+        Equation(f"{Y}:2.30", "nsfd_denominator", derive_denominator(),
+                 "denominator function of (2.29): the step for which the forward difference "
+                 "is exact for dx/dt = -R* x", lhs=r"\phi(h, R^*)"),
+        Equation(f"{Y}:4.11", "nsfd_region1_velocity", derive_region1_velocity(),
+                 "PD-region velocity update with the damping at the new time", lhs="x_2^{new}",
+                 derived_from=(f"{Y}:4.5",)),
+        Equation(f"{Y}:4.23", "nsfd_tangent_negative", derive_tangent_update("neg"),
+                 "tangent update for f_j22 < 0 (x_5 -> 2 x_5^new - x_5); (4.11) with j = 1",
+                 lhs="x_5^{new}", derived_from=(f"{Y}:4.10", f"{Y}:4.22")),
+        Equation(f"{Y}:4.21", "nsfd_tangent_positive", derive_tangent_update("pos"),
+                 "tangent update for f_j22 > 0 (x_5 -> 2 x_5 - x_5^new)", lhs="x_5^{new}",
+                 derived_from=(f"{Y}:4.20",)),
+    ]
+    for n, row, rule in ((45, "top", "pos"), (47, "top", "neg"), (49, "bottom", "pos"),
+                         (51, "bottom", "neg")):
+        eqs.append(Equation(f"{Y}:4.{n}", f"nsfd_jump_{row}_{rule}", derive_jump_update(row, rule),
+                            f"switch-point scheme (Region 1 -> 2), {row} row, non-local rule "
+                            f"for {'alpha_1 h_11' if row == 'top' else 'beta_1 h_12'} "
+                            f"{'> 0' if rule == 'pos' else '< 0'}",
+                            lhs="x_3^{new}" if row == "top" else "x_5^{new}",
+                            derived_from=(f"{Y}:4.43",)))
+    for eq_id, name, k, what in ((f"{Y}:4.12", "f22", "cop_heel", "upper bound, heel COP"),
+                                 (f"{Y}:4.24", "f32", "cop_toe", "lower bound, toe COP")):
+        f = saturated_field(k)
+        eqs.append(Equation(eq_id, f"nsfd_{name}", f, f"saturated field ({what})",
+                            lhs=f"f_{{{name[1:]}}}", assumptions=("c = L_f/2 - a",),
+                            derived_from=(f"{Y}:3.1a",)))
+        n = eq_id.split(":")[1].split(".")[1]
+        jac_id = f"{Y}:4.{int(n) + 4}"
+        eqs.append(Equation(f"{jac_id}a", f"nsfd_{name}1", sp.diff(f, s["x1"]),
+                            f"d f_{name[1:]} / d x_1", lhs=f"f_{{{name[1:]}1}}",
+                            derived_from=(eq_id,)))
+        eqs.append(Equation(f"{jac_id}b", f"nsfd_{name}2", sp.diff(f, s["x2"]),
+                            f"d f_{name[1:]} / d x_2", lhs=f"f_{{{name[1:]}2}}",
+                            derived_from=(eq_id,)))
+    return eqs
+
+
 def switch_point_equations() -> list:
     """The switch-point schemes of 4.4.2 for the switches 2 -> 1, 1 -> 3, 3 -> 1 ((4.58)-(4.99)),
     derived from the transition condition (2.16) with G = I and the non-local rules."""
-    from symgait.lyapunov import nsfd
+    from symgait.lyapunov import switch_points as nsfd
 
     eqs = []
     for k, jump, step, upd in ((2, "4.58", "4.59", (61, 63, 65, 67)),

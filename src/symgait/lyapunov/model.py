@@ -17,7 +17,8 @@ from symgait.lyapunov.linearisation import THESIS_EXPONENTS, upright_eigenvalues
 NAME = "lyapunov"
 DERIVATION_MODULES = ("symgait.lyapunov.derive", "symgait.lyapunov.printed",
                       "symgait.lyapunov.saltation", "symgait.lyapunov.localmaps",
-                      "symgait.lyapunov.nsfd", "symgait.lyapunov.errata",
+                      "symgait.lyapunov.nsfd", "symgait.lyapunov.nsfd_scheme",
+                      "symgait.lyapunov.switch_points", "symgait.lyapunov.errata",
                       "symgait.lyapunov.linearisation")
 CHECK_MODULES = ("symgait.lyapunov.checks", "symgait.lyapunov.checks_series")
 

@@ -73,8 +73,6 @@ def printed_forms() -> list:
             _c_printed(),
             seed=SEED),
     ]
-    from symgait.lyapunov.nsfd import printed_nsfd
-
     return out + printed_nsfd(SEED) + printed_switch_points()
 
 
@@ -127,29 +125,40 @@ def printed_switch_points() -> list:
     the derivation makes, and (4.69), (4.70), (4.85), (4.86) are the definitions
     ``H = [dh/dx_1, dh/dx_2]``, ``G = I`` it uses.
     """
-    from symgait.lyapunov.nsfd import nsfd_symbols, printed_f22, switch_symbols
+    return printed_switch_updates() + printed_switch_conditions()
+
+
+#: Why the printed state step from the switch point (4.59), (4.75), (4.91) is not the scheme
+#: of the region entered.
+STEP_NOTES = {
+    2: "After the switch 2 -> 1 the state is in Region 1, whose scheme is (4.11) (PD field, "
+       "damping at the new time); the print repeats (4.43)'s Region-2 field f_22. On the "
+       "switching surface f_22 = f_12 (tau_PD = tau_upper), so at the switch point itself "
+       "the two steps differ only by O(h^2), but the printed formula is not Region 1's.",
+    3: "After the switch 1 -> 3 the state is in Region 3 (saturated at the lower, toe-COP "
+       "bound), whose scheme is x_2 + h f_32(x_1^new, x_2) (4.31); the print repeats "
+       "(4.43)'s f_22 (the upper, heel-COP bound). At the switch point f_22 - f_32 = "
+       "(tau_lower - tau_upper)/M, O(1): the printed step would put an O(h) error in the "
+       "velocity at every 1 -> 3 switch (Table 3.3: (tau_upper - tau_lower)/M is 1.9-2.0 "
+       "rad/s^2 on the switching surface, i.e. 1e-3 rad/s at h = 5e-4).",
+    4: "After the switch 3 -> 1 the state is in Region 1 (scheme (4.11)); the print repeats "
+       "(4.43)'s f_22. At the switch point f_22 - f_12 = (tau_PD - tau_upper)/M = "
+       "(tau_lower - tau_upper)/M, O(1): an O(h) velocity error at every 3 -> 1 switch "
+       "(about 1e-3 rad/s at h = 5e-4, Table 3.3).",
+}
+
+
+def printed_switch_updates() -> list:
+    """(4.58)-(4.67), (4.74)-(4.83), (4.90)-(4.99): jump, state step and non-local updates of
+    the switches 2 -> 1, 1 -> 3, 3 -> 1."""
+    from symgait.lyapunov.nsfd_scheme import nsfd_symbols
+    from symgait.lyapunov.switch_points import switch_symbols
     from symgait.symbolic import Printed
 
     s = nsfd_symbols()
     h, x1, x2, x1n = s["h"], s["x1"], s["x2"], s["x1n"]
     x3, x5, x3n = s["x3"], s["x5"], s["x3n"]
     out = []
-    step_note = {
-        2: "After the switch 2 -> 1 the state is in Region 1, whose scheme is (4.11) (PD field, "
-           "damping at the new time); the print repeats (4.43)'s Region-2 field f_22. On the "
-           "switching surface f_22 = f_12 (tau_PD = tau_upper), so at the switch point itself "
-           "the two steps differ only by O(h^2), but the printed formula is not Region 1's.",
-        3: "After the switch 1 -> 3 the state is in Region 3 (saturated at the lower, toe-COP "
-           "bound), whose scheme is x_2 + h f_32(x_1^new, x_2) (4.31); the print repeats "
-           "(4.43)'s f_22 (the upper, heel-COP bound). At the switch point f_22 - f_32 = "
-           "(tau_lower - tau_upper)/M, O(1): the printed step would put an O(h) error in the "
-           "velocity at every 1 -> 3 switch (Table 3.3: (tau_upper - tau_lower)/M is 1.9-2.0 "
-           "rad/s^2 on the switching surface, i.e. 1e-3 rad/s at h = 5e-4).",
-        4: "After the switch 3 -> 1 the state is in Region 1 (scheme (4.11)); the print repeats "
-           "(4.43)'s f_22. At the switch point f_22 - f_12 = (tau_PD - tau_upper)/M = "
-           "(tau_lower - tau_upper)/M, O(1): an O(h) velocity error at every 3 -> 1 switch "
-           "(about 1e-3 rad/s at h = 5e-4, Table 3.3).",
-    }
     for k, (jump, step, upd) in ((2, ("4.58", "4.59", (61, 63, 65, 67))),
                                  (3, ("4.74", "4.75", (77, 79, 81, 83))),
                                  (4, ("4.90", "4.91", (93, 95, 97, 99)))):
@@ -170,7 +179,7 @@ def printed_switch_points() -> list:
             f"yang2007:{step}",
             r"x_1^{new} = x_1 + hx_2, x_2^{new} = \{x_2 + hf_{22}(x_1^{new}, x_2)\}",
             sp.Matrix([x1 + h * x2, x2 + h * printed_f22().subs(x1, x1n)]),
-            note=step_note[k], seed=SEED))
+            note=STEP_NOTES[k], seed=SEED))
         n_tp, n_tn, n_bp, n_bn = upd
         out += [
             Printed(f"yang2007:4.{n_tp}", rf"x_3^{{new}} = \{{(1 + {A} h_{{{j}1}})x_3 - {A} "
@@ -186,6 +195,19 @@ def printed_switch_points() -> list:
                     rf"h_{{{j}1}}x_3^{{new}}\}} / (1 - {B} h_{{{j}2}})",
                     ((1 - 2 * be * hj2) * x5 - be * hj1 * x3n) / (1 - be * hj2), seed=SEED),
         ]
+    return out
+
+
+def printed_switch_conditions() -> list:
+    """(4.68), (4.71)-(4.73), (4.84), (4.87)-(4.89): indicator, transition condition, its
+    expansion and ``(alpha_k, beta_k)`` of the switches 1 -> 3 and 3 -> 1."""
+    from symgait.lyapunov.nsfd_scheme import nsfd_symbols
+    from symgait.lyapunov.switch_points import switch_symbols
+    from symgait.symbolic import Printed
+
+    s = nsfd_symbols()
+    x1, x2 = s["x1"], s["x2"]
+    out = []
     # switches 1 -> 3 and 3 -> 1: indicator, transition condition, its expansion, alpha, beta
     kp, kd = s["kp"], s["kd"]
     tau_lower = sp.Symbol("tau_lower", real=True)
@@ -222,3 +244,140 @@ def printed_switch_points() -> list:
                     sp.Matrix([fb[0] - fa[0], fb[1] - fa[1]]) / den, seed=SEED),
         ]
     return out
+
+
+def printed_f22() -> sp.Expr:
+    """The printed (4.12) ``f_22(x_1, x_2)`` (Region 2: saturated at the heel-COP bound)."""
+    from symgait.lyapunov.nsfd_scheme import nsfd_symbols
+    from symgait.standing import symbols as S
+
+    s = nsfd_symbols()
+    m, g, r, M, a, b, Lf, mf = S.m, S.g, S.r, S.M, S.a, S.b, S.L_f, S.m_f
+    x2 = s["x2"]
+    sn, cs = sp.sin(s["x1"]), sp.cos(s["x1"])
+    return (m * g * r * sn / M - (m**2 * r**2 * g * sn * (a * sn - b * cs)
+                                  + M * (m * r * x2**2 * (a * cs + b * sn)
+                                         - (Lf * mf / 2 + a * m) * g))
+            / (M * (m * r * (a * sn - b * cs) - M)))
+
+
+def printed_nsfd(seed: str = SEED) -> list:
+    """Transcriptions of (2.30), (4.11), (4.12), (4.16), (4.21), (4.23), (4.24), (4.28),
+    and the switch-point schemes (4.45), (4.47), (4.49), (4.51) (in that order)."""
+    return printed_first_switch(seed) + printed_region_schemes(seed) + printed_fields(seed)
+
+
+def _scheme_symbols():
+    from symgait.lyapunov.nsfd_scheme import nsfd_symbols
+    from symgait.standing import symbols as S
+
+    return S, nsfd_symbols()
+
+
+def printed_first_switch(seed: str = SEED) -> list:
+    """(4.45), (4.47), (4.49), (4.51): the switch-point updates of the switch 1 -> 2."""
+    from symgait.symbolic import Printed
+
+    _, s = _scheme_symbols()
+    x3, x5, x3n = s["x3"], s["x5"], s["x3n"]
+    al, be, h11, h12 = sp.symbols("alpha_1 beta_1 h_11 h_12", real=True)
+    return [
+        Printed("yang2007:4.45", r"x_3^{new} = \{(1 + \alpha_1 h_{11})x_3 - \alpha_1 h_{12}x_5\} "
+                r"/ (1 + 2\alpha_1 h_{11})",
+                ((1 + al * h11) * x3 - al * h12 * x5) / (1 + 2 * al * h11), seed=seed),
+        Printed("yang2007:4.47", r"x_3^{new} = \{(1 - 2\alpha_1 h_{11})x_3 - \alpha_1 h_{12}x_5\}"
+                r" / (1 - \alpha_1 h_{11})",
+                ((1 - 2 * al * h11) * x3 - al * h12 * x5) / (1 - al * h11), seed=seed),
+        Printed("yang2007:4.49", r"x_5^{new} = \{(1 + \beta_1 h_{12})x_5 - \beta_1 h_{11}"
+                r"x_3^{new}\} / (1 + 2\beta_1 h_{12})",
+                ((1 + be * h12) * x5 - be * h11 * x3n) / (1 + 2 * be * h12), seed=seed),
+        Printed("yang2007:4.51", r"x_5^{new} = \{(1 - 2\beta_1 h_{12})x_5 - \beta_1 h_{11}"
+                r"x_3^{new}\} / (1 - \beta_1 h_{12})",
+                ((1 - 2 * be * h12) * x5 - be * h11 * x3n) / (1 - be * h12), seed=seed),
+    ]
+
+
+def printed_region_schemes(seed: str = SEED) -> list:
+    """(2.30), (4.11), (4.23), (4.21): the denominator function and the region schemes."""
+    from symgait.symbolic import Printed
+
+    S, s = _scheme_symbols()
+    m, g, r, M = S.m, S.g, S.r, S.M
+    x2, h = s["x2"], s["h"]
+    f21, f22, x5, x3n = s["f21"], s["f22"], s["x5"], s["x3n"]
+    return [
+        Printed("yang2007:2.30", r"\phi(h, R^*) = \frac{1 - e^{-R^*h}}{R^*}",
+                (1 - sp.exp(-s["R"] * h)) / s["R"], seed=seed),
+        Printed("yang2007:4.11", r"x_2^{new} = \{x_2 + h \frac{1}{M}(mgr\sin x_1^{new} - "
+                r"kp x_1^{new})\} / (1 + h\frac{kv}{M})",
+                (x2 + h / M * (m * g * r * sp.sin(s["x1n"]) - s["kp"] * s["x1n"]))
+                / (1 + h * s["kd"] / M), seed=seed),
+        Printed("yang2007:4.23", r"x_5^{new} = \{(1 - hf_{222})x_5 + hf_{221}x_3^{new}\} / "
+                r"(1 - 2hf_{222})", ((1 - h * f22) * x5 + h * f21 * x3n) / (1 - 2 * h * f22),
+                seed=seed),
+        Printed("yang2007:4.21", r"x_5^{new} = \{(1 + 2hf_{222})x_5 + hf_{221}x_3^{new}\} / "
+                r"(1 + hf_{222})", ((1 + 2 * h * f22) * x5 + h * f21 * x3n) / (1 + h * f22),
+                seed=seed),
+    ]
+
+
+def printed_fields(seed: str = SEED) -> list:
+    """(4.12), (4.16a-b), (4.24), (4.28a-b): the saturated fields and their Jacobian entries."""
+    from symgait.symbolic import Printed
+
+    S, s = _scheme_symbols()
+    m, g, r, M, a, b, Lf, mf = S.m, S.g, S.r, S.M, S.a, S.b, S.L_f, S.m_f
+    x1, x2 = s["x1"], s["x2"]
+    sn, cs = sp.sin(x1), sp.cos(x1)
+    L = Lf - a
+    return [
+        Printed("yang2007:4.12",
+                r"f_{22} = \frac{mgr\sin x_1}{M} - \frac{1}{M[mr(a\sin x_1 - b\cos x_1) - M]}"
+                r"\{m^2r^2g\sin x_1(a\sin x_1 - b\cos x_1) + M[mrx_2^2(a\cos x_1 + b\sin x_1)"
+                r" - (\frac{L_f m_f}{2} + am)g\}",
+                printed_f22(),
+                note="The bracket '[' after M is never closed in the print (extraction "
+                "damage); read as closing before the final brace.",
+                seed=seed),
+        Printed("yang2007:4.16a",
+                r"f_{221} = \{mr[g\cos x_1 M - Mx_2^2(a\sin x_1 - b\cos x_1) + mx_2^2(a^2 + b^2)"
+                r" + mrgb - (a\cos x_1 + b\sin x_1)(\frac{L_f m_f}{2} + am)g\} / "
+                r"[mr(a\sin x_1 - b\cos x_1) - M]^2",
+                m * r * (g * cs * M - M * x2**2 * (a * sn - b * cs) + m * x2**2 * (a**2 + b**2)
+                         + m * r * g * b - (a * cs + b * sn) * (Lf * mf / 2 + a * m) * g)
+                / (m * r * (a * sn - b * cs) - M)**2,
+                note="The term m x_2^2 (a^2 + b^2) lacks a factor r: the derivative of f_22 "
+                "gives m r x_2^2 (a^2 + b^2), as the same term of f_321 (4.28) prints it "
+                "(m r x_2^2 (a^2 + b^2) + m r x_2^2 L_f (L_f - 2a) = m r x_2^2 ((L_f - a)^2 + "
+                "b^2)). With r added the printed form equals the derivation. The error is "
+                "small (about 1e-5 relative at Table 3.3, r = 1.02 m) but vanishes only for "
+                "r = 1.",
+                seed=seed),
+        Printed("yang2007:4.16b", r"f_{222} = -2\frac{mrx_2(a\cos x_1 + b\sin x_1)}"
+                r"{mr(a\sin x_1 - b\cos x_1) - M}",
+                -2 * m * r * x2 * (a * cs + b * sn) / (m * r * (a * sn - b * cs) - M),
+                seed=seed),
+        Printed("yang2007:4.24",
+                r"f_{32} = \frac{mgr\sin x_1}{M} - \frac{1}{M\{M + mr[(L_f - a)\sin x_1 + "
+                r"b\cos x_1]\}}\{m^2r^2g\sin x_1[(L_f - a)\sin x_1 + b\cos x_1] + Mmrx_2^2"
+                r"[(L_f - a)\cos x_1 - b\sin x_1] - M[\frac{L_f m_f}{2} + (L_f - a)m]g\}",
+                m * g * r * sn / M - (m**2 * r**2 * g * sn * (L * sn + b * cs)
+                                      + M * m * r * x2**2 * (L * cs - b * sn)
+                                      - M * (Lf * mf / 2 + L * m) * g)
+                / (M * (M + m * r * (L * sn + b * cs))),
+                seed=seed),
+        Printed("yang2007:4.28a",
+                r"f_{321} = \frac{mr}{\{M + mr[(L_f - a)\sin x_1 + b\cos x_1]\}^2}\{g\cos x_1 M"
+                r" + Mx_2^2[(L_f - a)\sin x_1 + b\cos x_1] + mrx_2^2(a^2 + b^2) + mrgb - "
+                r"[(L_f - a)\cos x_1 - b\sin x_1][\frac{L_f m_f}{2} + (L_f - a)m]g + "
+                r"mrx_2^2L_f(L_f - 2a)\}",
+                m * r / (M + m * r * (L * sn + b * cs))**2
+                * (g * cs * M + M * x2**2 * (L * sn + b * cs) + m * r * x2**2 * (a**2 + b**2)
+                   + m * r * g * b - (L * cs - b * sn) * (Lf * mf / 2 + L * m) * g
+                   + m * r * x2**2 * Lf * (Lf - 2 * a)),
+                seed=seed),
+        Printed("yang2007:4.28b", r"f_{322} = -2\frac{mrx_2[(L_f - a)\cos x_1 - b\sin x_1]}"
+                r"{M + mr[(L_f - a)\sin x_1 + b\cos x_1]}",
+                -2 * m * r * x2 * (L * cs - b * sn) / (M + m * r * (L * sn + b * cs)),
+                seed=seed),
+    ]
