@@ -410,13 +410,14 @@ def check_run(name: str, argv: list[str], ws: Workspace) -> None:
         return
     if "--json" in argv and out.strip():
         _no_nonfinite(out)
-    out_target = argv[argv.index("--out") + 1] if "--out" in argv else None
+    # outputs: --out, and --store (a directory of per-cell results that a sweep fills)
+    targets = [argv[argv.index(f) + 1] for f in ("--out", "--store") if f in argv]
     for k in set(before) | set(after):
         if before.get(k) == after.get(k):
             continue
-        inside = out_target is not None and (k == out_target or k.startswith(out_target + "/")
-                                             or os.path.realpath(out_target) == k)
-        assert inside, f"{shown}: succeeded but changed {k}, not --out"
+        inside = any(k == t or k.startswith(t + "/") or os.path.realpath(t) == k
+                     for t in targets)
+        assert inside, f"{shown}: succeeded but changed {k}, not --out or --store"
 
 
 @pytest.mark.slow

@@ -224,26 +224,38 @@ def add_simulate_cli(subparsers: Any) -> None:
 
 
 def cmd_region(args: argparse.Namespace) -> int:
-    """``symgait standing region``: classify Gamma on a grid through the sweep layer."""
+    """``symgait standing region``: classify Gamma on a grid through the sweep layer.
+
+    The ``--out`` target is checked before the first cell runs (the CSV appears only when
+    the sweep completes).
+    """
+    import contextlib
     from collections import Counter
 
-    from symgait.io import atomic_write_text
+    import numpy as np
+
+    from symgait.io import csv_writer
     from symgait.lyapunov.region import stability_region
+    from symgait.results import dumps
     from symgait.standing.params import parse_param_overrides
 
     overrides = parse_param_overrides(args.param)
-    _params(args.param)
-    res = stability_region(args.dtheta, args.dthetadot, duration=args.duration,
-                           store=args.store, workers=args.workers, scheduler=args.scheduler,
-                           progress=not args.json, params=overrides)
-    if args.out:
-        lines = ["theta,thetadot,outcome,lambda1,lambda2"] + [
-            f"{r['theta']:.10g},{r['thetadot']:.10g},{r['outcome']},{r['exponents'][0]:.10g},"
-            f"{r['exponents'][1]:.10g}" for r in res]
-        atomic_write_text(args.out, "\n".join(lines) + "\n")
+    names = ["theta", "thetadot", "outcome", "lambda1", "lambda2"]
+    with (csv_writer(args.out, names, argument="out", fmt="%.10g") if args.out
+          else contextlib.nullcontext()) as out:
+        res = stability_region(args.dtheta_deg, args.dthetadot, duration=args.duration,
+                               store=args.store, workers=args.workers,
+                               scheduler=args.scheduler, progress=not args.json,
+                               params=overrides)
+        if out is not None:
+            out.write([np.array([r["theta"] for r in res]),
+                       np.array([r["thetadot"] for r in res]),
+                       np.array([r["outcome"] for r in res]),
+                       np.array([r["exponents"][0] for r in res]),
+                       np.array([r["exponents"][1] for r in res])])
     counts = Counter(r["outcome"] for r in res)
     if args.json:
-        print(json.dumps({"cells": res, "counts": dict(counts)}, indent=1))
+        print(dumps({"cells": res, "counts": dict(counts)}))
     else:
         print(f"{len(res)} cells: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
     return 0
@@ -253,7 +265,8 @@ def add_region_cli(subparsers: Any) -> None:
     """Add ``region`` to the ``symgait standing`` sub-subparsers."""
     p = subparsers.add_parser("region", help="stability region over Gamma (sweep: local "
                               "processes or a Dask cluster)")
-    p.add_argument("--dtheta", type=float, default=5.0, help="theta step [deg]")
+    p.add_argument("--dtheta", dest="dtheta_deg", type=float, default=5.0,
+                   help="theta step [deg]")
     p.add_argument("--dthetadot", type=float, default=0.1, help="thetadot step [rad/s]")
     p.add_argument("--duration", type=float, default=10.0, help="simulated time per cell [s]")
     p.add_argument("--param", action="append", metavar="NAME=VALUE")
@@ -262,4 +275,4 @@ def add_region_cli(subparsers: Any) -> None:
     p.add_argument("--store", help="directory of per-cell results (resume)")
     p.add_argument("--out", help="write the cells as CSV")
     p.add_argument("--json", action="store_true", help="JSON output")
-    p.set_defaults(func=cmd_region)
+    p.set_defaults(func=cmd_region, flag_map={"params": "--param"})

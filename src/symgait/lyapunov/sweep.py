@@ -28,7 +28,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from symgait.errors import InputError
+from symgait.errors import InputError, require_int
 from symgait.io import atomic_write_text
 
 
@@ -76,6 +76,45 @@ def _load(path: Path) -> tuple[bool, Any]:
         return False, None
 
 
+def store_directory(store: str | os.PathLike[str]) -> Path:
+    """The directory of per-cell results, created if missing (with its parents).
+
+    Parameters
+    ----------
+    store : path-like
+        A directory, or a path where one can be made.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    InputError
+        Naming ``store``: the path is a file, or cannot be created or written.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> store_directory(pathlib.Path(tempfile.mkdtemp()) / "cells").is_dir()
+    True
+    """
+    root = Path(store)
+    if str(store) == "":
+        raise InputError("store", str(store), "must be a directory path")
+    if root.exists() and not root.is_dir():
+        raise InputError("store", str(store), "exists and is not a directory (the per-cell "
+                         "results go into a directory)")
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError("store", str(store), f"cannot be created ({exc.strerror or exc})") \
+            from None
+    if not os.access(root, os.W_OK | os.X_OK):
+        raise InputError("store", str(store), "is not a writable directory")
+    return root
+
+
 def run_sweep(func: str | Callable[..., Any], cells: Sequence[dict], *,
               store: str | os.PathLike[str] | None = None, workers: int | None = None,
               scheduler: Any = None, progress: bool = True, desc: str = "sweep") -> list[Any]:
@@ -91,7 +130,8 @@ def run_sweep(func: str | Callable[..., Any], cells: Sequence[dict], *,
         Directory of per-cell result files; finished cells found there are
         not recomputed.
     workers : int, optional
-        Local processes (default: CPU count; ``1`` = serial, in-process).
+        Local processes, at least 1 (default: CPU count; ``1`` = serial, in-process;
+        never more than there are cells to run).
     scheduler : str or distributed.Client, optional
         Dask scheduler address (``tcp://host:port``) or client.
     progress : bool
@@ -108,10 +148,11 @@ def run_sweep(func: str | Callable[..., Any], cells: Sequence[dict], *,
     cells = [dict(c) for c in cells]
     results: list[Any] = [None] * len(cells)
     done = [False] * len(cells)
-    root = Path(store) if store is not None else None
+    if workers is not None:
+        workers = require_int("workers", workers, 1, None)
+    root = store_directory(store) if store is not None else None
     paths: list[Path | None] = [None] * len(cells)
     if root is not None:
-        root.mkdir(parents=True, exist_ok=True)
         for i, c in enumerate(cells):
             paths[i] = root / f"{cell_key(name, c)}.json"
             if paths[i].exists():
