@@ -93,7 +93,9 @@ def errata(ds: Any) -> list:
         "run from (pi/36, -0.1 rad/s) averaged from t = 0 (transient included) gives them "
         "to about 2% (see `symgait check --model lyapunov`).",
         extra={"seed": "001_3a8d4396c689bdcf.txt"}))
-    return out
+    from symgait.lyapunov.errata_text import text_errata
+
+    return out + text_errata()
 
 
 def _default_I() -> float:

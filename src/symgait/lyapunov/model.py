@@ -19,8 +19,12 @@ DERIVATION_MODULES = ("symgait.lyapunov.derive", "symgait.lyapunov.printed",
                       "symgait.lyapunov.saltation", "symgait.lyapunov.localmaps",
                       "symgait.lyapunov.nsfd", "symgait.lyapunov.nsfd_scheme",
                       "symgait.lyapunov.switch_points", "symgait.lyapunov.errata",
+                      "symgait.lyapunov.errata_text",
                       "symgait.lyapunov.linearisation")
-CHECK_MODULES = ("symgait.lyapunov.checks", "symgait.lyapunov.checks_series")
+CHECK_MODULES = ("symgait.lyapunov.checks", "symgait.lyapunov.checks_series",
+                 "symgait.lyapunov.checks_region", "symgait.lyapunov.checks_geometry",
+                 "symgait.lyapunov.checks_tables")
+COVERAGE_MODULE = "symgait.lyapunov.coverage"
 
 
 

@@ -381,3 +381,41 @@ def printed_fields(seed: str = SEED) -> list:
                 -2 * m * r * x2 * (L * cs - b * sn) / (M + m * r * (L * sn + b * cs)),
                 seed=seed),
     ]
+
+
+#: Table 4.1 as printed (physical parameters of Pai and Patton 1997, control gains):
+#: name -> (printed value, unit). The parameters repeat Table 3.3.
+TABLE_4_1 = {
+    "H": (1.78, "m"), "mass": (80.0, "kg"), "m_f": (2.32, "kg"), "m": (77.68, "kg"),
+    "r": (1.02, "m"), "L_f": (0.27, "m"), "a": (0.05, "m"), "b": (0.07, "m"),
+    "c": (0.085, "m"), "L": (1.71, "m"), "mu": (0.5, ""), "g": (9.80, "m/s^2"),
+    "K_p": (10000.0, "N m"), "K_d": (2000.0, "N m s"),
+}
+
+#: Section 4.6, the runs of Figures 4.4 (star S_1) and 4.5 (dot D_3) as the text states them.
+FIG_4_4 = {"theta0_deg": 10.0, "thetadot0": -1.1, "t_over_support": 0.3,
+           "t_near_zero_velocity": 1.0, "thetadot_near_zero": -0.08, "converges": False}
+FIG_4_5 = {"theta0_deg": 50.0, "thetadot0": -2.6, "t_over_heel": 1.0,
+           "thetadot_at_1s": -0.14, "transient": 1.6, "converges": True}
+
+#: Section 4.5.1 on Figure 4.2, from (0 rad, -0.6 rad/s): the switching controller
+#: "oscillates approximately 3 seconds, and then settles down at the upright position".
+FIG_4_2 = {"theta0": 0.0, "thetadot0": -0.6, "oscillates_s": 3.0, "recovers": True}
+
+#: Section 5.3 on Figure 5.1 (a series of 20,000 samples at h = 5e-4 s, i.e. 10 s):
+#: "the biped settles down at the upright position after around 15 seconds".
+FIG_5_1 = {"theta0": "pi/36", "thetadot0": -0.1, "h": 5e-4, "samples": 20000,
+           "settles_after_s": 15.0}
+
+#: The abstract and section 5.3: the minimum average relative errors (%) of the
+#: second-order map in 2-D (Table 5.4, T_lag 500, T_evol 600) and of the local linear map in
+#: 5-D (Table 5.3, T_lag 300, T_evol 400); the acceptance standard of section 5.3
+#: (each relative error below 15 %, their average below 10 %).
+MIN_AVERAGE_ERROR = {"5.4": (6.74, (600, 500)), "5.3": (6.84, (400, 300))}
+ACCEPTANCE = {"each": 15.0, "average": 10.0}
+
+#: (2.12)-(2.15) as printed: ``d(dx')/dt = F_i(t) dx'`` with ``F_i = d f_i / d xdot^T``
+#: (the derivative taken with respect to the velocity, on the velocity perturbation).
+#: (5.8a) as printed: ``DF^(2)_ab = dF_a / dF_b`` (the derivative of the map by itself).
+PRINTED_2_12 = r"\delta\ddot{x} = F_1(t)\delta\dot{x},\ F_1 = \partial f_1/\partial\dot{x}^T"
+PRINTED_5_8A = r"DF^{(2)}_{\alpha\beta}(n) = \partial F_\alpha / \partial F_\beta"

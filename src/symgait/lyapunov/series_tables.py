@@ -104,8 +104,9 @@ def our_table(table: str, x=None, model=None, refit: bool = True) -> list[dict]:
     """Our spectrum at every setting of ``table`` on the biped's series, in bits/s.
 
     Each row: ``evolve, lag``, the thesis's exponents and errors, ours
-    (``ours``, bits/s), our errors (%) against our model-based exponents of
-    the same run (bits/s), and ``degenerate_fits``.  With ``refit``,
+    (``ours``, bits/s), every exponent of the embedding (``all``, bits/s), our
+    errors (%) against our model-based exponents of the same run (bits/s), and
+    ``degenerate_fits``.  With ``refit``,
     rank-deficient local fits are refitted at the highest identifiable
     order (``cond_max = COND_MAX``, see :func:`~symgait.lyapunov.timeseries.series_spectrum`).
     """
@@ -123,6 +124,7 @@ def our_table(table: str, x=None, model=None, refit: bool = True) -> list[dict]:
         ours = [float(res.all_exponents[c - 1]) / ln2 for c in t.columns]
         out.append({"evolve": ev, "lag": lag, "thesis": [la, lb], "thesis_error": [ea, eb],
                     "ours": ours, "reference": ref,
+                    "all": [float(v) / ln2 for v in res.all_exponents],
                     "error": [100 * abs(o - r) / abs(r) for o, r in zip(ours, ref, strict=True)],
                     "degenerate_fits": res.settings["degenerate_fits"],
                     "n_jacobians": res.n_jacobians})
