@@ -50,7 +50,7 @@ BASE: dict[str, list[str]] = {
     "codegen": ["--out", "{outdir}", "--model", "walking"],
     "standing bounds": ["--theta", "0.05", "--thetadot", "-0.1", "--json"],
     "standing simulate": ["--theta0", "0.05", "--thetadot0", "0", "--duration", "0.2", "--json"],
-    "standing region": ["--dtheta", "0.2", "--dthetadot", "0.5", "--duration", "0.2",
+    "standing region": ["--dtheta", "20", "--dthetadot", "1.0", "--duration", "0.2",
                         "--workers", "1", "--json"],
     "walking basin": ["--controller", "positional", "--points", "{csv:z,zdot,zc}", "--json"],
     "floquet estimate": ["{csv:x}", "--json"],   # the "good" x, y columns are collinear
@@ -85,9 +85,7 @@ EXCLUDED = {
 }
 
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
-NOT_YET_HARDENED = {
-    "standing region",
-}
+NOT_YET_HARDENED: set[str] = set()
 
 TRIED: Counter[str] = Counter()
 

@@ -139,7 +139,7 @@ def running_exponents(theta0: float, thetadot0: float, times: Any, *,
     Examples
     --------
     >>> lam = running_exponents(0.0872665, -0.1, [1.0, 50.0])
-    >>> bool(lam[1, 0] < lam[0, 0] < 0)
+    >>> bool(lam[0, 0] > 0 > lam[1, 0])  # transient growth over the first second
     True
     """
     from symgait.errors import require_array, require_positive

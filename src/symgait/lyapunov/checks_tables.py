@@ -70,6 +70,25 @@ def closest_pair(spectrum: np.ndarray, reference: np.ndarray) -> tuple[tuple[int
     return best
 
 
+def mean_error(values: tuple[float, float], reference: tuple[float, float]) -> float:
+    """Mean relative error [%] of two exponents against a reference pair.
+
+    Parameters
+    ----------
+    values, reference : tuple of float
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(mean_error((-10.6537, -19.9426), (-10.3318, -18.0704)), 2)
+    6.74
+    """
+    return 50.0 * sum(abs(v - r) / abs(r) for v, r in zip(values, reference, strict=True))
+
+
 @functools.lru_cache(maxsize=1)
 def best_settings_spectra() -> dict:
     """Our spectra (bits/s) at each table's best printed setting, with the model reference.

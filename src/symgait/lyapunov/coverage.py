@@ -161,22 +161,3 @@ def items() -> list[CoverageItem]:
     assert {i.item for i in out} >= set(NUMBERED)
     return [CoverageItem(SEED, i.item, i.verdict, i.detail, i.where) for i in out]
 
-
-def mean_error(values: tuple[float, float], reference: tuple[float, float]) -> float:
-    """Mean relative error [%] of two exponents against a reference pair.
-
-    Parameters
-    ----------
-    values, reference : tuple of float
-
-    Returns
-    -------
-    float
-
-    Examples
-    --------
-    >>> round(mean_error((-10.6537, -19.9426), (-10.3318, -18.0704)), 2)
-    6.74
-    """
-    return 50.0 * sum(abs(v - r) / abs(r) for v, r in zip(values, reference, strict=True))
-

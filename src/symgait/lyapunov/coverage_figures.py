@@ -210,8 +210,7 @@ def claims() -> list[CoverageItem]:
     >>> claims()[0].item  # doctest: +SKIP
     'abstract: 6.74 % vs 6.84 %'
     """
-    from symgait.lyapunov.checks_tables import best_settings_spectra
-    from symgait.lyapunov.coverage import mean_error
+    from symgait.lyapunov.checks_tables import best_settings_spectra, mean_error
     from symgait.lyapunov.printed import MIN_AVERAGE_ERROR
     from symgait.lyapunov.series_tables import THESIS_REFERENCE, THESIS_TABLES
 

@@ -147,8 +147,12 @@ def fig_region(outdir: Path, full: bool) -> str:
     return "\n".join(lines) + "\n"
 
 
-def table_series(full: bool) -> str:
-    """Tables 5.2-5.4 on the biped's own series (20,000 samples, h = 5e-4), thesis beside ours."""
+def table_series(full: bool, outdir: Path | None = None) -> str:
+    """Tables 5.2-5.4 on the biped's own series (20,000 samples, h = 5e-4), thesis beside ours.
+
+    With ``outdir``, Figures 5.3 and 5.4 are drawn from the same rows.
+    """
+    from symgait.lyapunov.figures_coverage import fig_series_settings
     from symgait.lyapunov.series_tables import (
         THESIS_TABLES,
         biped_series,
@@ -162,8 +166,10 @@ def table_series(full: bool) -> str:
              "the same 10 s run, the thesis's with its -10.3318, -18.0704. *Degenerate fits*: "
              "local maps whose order-2 design was rank-deficient and were fitted at order 1 "
              "(one trajectory converging to a point: all neighbours lie on one curve).", ""]
-    for name in THESIS_TABLES:
-        parts.append(table_markdown(name, our_table(name, x, model)))
+    rows = {name: our_table(name, x, model) for name in THESIS_TABLES}
+    parts += [table_markdown(name, r) for name, r in rows.items()]
+    if outdir is not None:
+        parts.append(fig_series_settings(outdir, {k: rows[k] for k in ("5.3", "5.4")}))
     return "\n".join(parts) + "\n"
 
 
@@ -238,13 +244,18 @@ def table_schemes() -> str:
 def report_section(outdir: Path, full: bool) -> str:
     """Markdown of the lyapunov section, writing its PNGs into ``outdir``."""
     parts = ["## Lyapunov exponents and switching balance control (Yang 2007, ch. 2, 4, 5)", ""]
+    from symgait.lyapunov import figures_coverage as fc
+
+    parts.append(fc.fig_geometry(outdir))
     parts.append(fig_controller(outdir, 0.0, -0.6, "lyapunov_fig4_2.png"))
     parts.append(fig_controller(outdir, math.pi / 36, -0.1, "lyapunov_fig5_1.png"))
     parts.append(table_schemes())
     parts.append(table_inertia(full))
     parts.append(fig_region(outdir, full))
+    parts.append(fc.fig_named_runs(outdir))
+    parts.append(fc.fig_running_exponents(outdir))
     parts.append("### Tables 5.2-5.4 structure: the biped's own series\n")
-    parts.append(table_series(full))
+    parts.append(table_series(full, outdir))
     from symgait.lyapunov.figures_series import series_section
 
     parts.append(series_section(Path(outdir), full))

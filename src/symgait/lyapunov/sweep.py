@@ -190,15 +190,51 @@ def _run_pool(name: str, cells: list[dict], todo: list[int], workers: int,
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     ctx = mp.get_context("spawn")
-    ex = ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx)
+    ex = ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx,
+                             initializer=worker_init)
+    complete = False
     try:
         futs = {ex.submit(call_cell, name, cells[i]): i for i in todo}
         for fut in as_completed(futs):
             finish(futs[fut], fut.result())
-    except BaseException:
-        ex.shutdown(wait=False, cancel_futures=True)
-        raise
-    ex.shutdown(wait=True)
+        complete = True
+    finally:
+        if not complete:  # an error or an interrupt: stop the workers now, never orphan them
+            procs = list((getattr(ex, "_processes", None) or {}).values())
+            for proc in procs:
+                proc.terminate()
+            ex.shutdown(wait=False, cancel_futures=True)
+            for proc in procs:
+                proc.join(timeout=5)
+                if proc.is_alive():
+                    proc.kill()
+                    proc.join(timeout=5)
+        else:
+            ex.shutdown(wait=True)
+
+
+def worker_init() -> None:
+    """Initializer of sweep workers: die with the parent; leave SIGINT to the parent.
+
+    The parent stops its workers when it is interrupted (they ignore the terminal's
+    SIGINT, so an interrupt prints no worker tracebacks), and on Linux a worker whose
+    parent dies gets SIGTERM (``PR_SET_PDEATHSIG``).
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> callable(worker_init)  # a ProcessPoolExecutor initializer
+    True
+    """
+    import signal
+
+    from symgait.verify.parallel import die_with_parent
+
+    die_with_parent()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _run_dask(name: str, cells: list[dict], todo: list[int], scheduler: Any,
@@ -206,13 +242,13 @@ def _run_dask(name: str, cells: list[dict], todo: list[int], scheduler: Any,
     try:
         from distributed import Client, as_completed
     except ImportError:  # pragma: no cover - dask is a test/optional dependency
-        raise InputError("--scheduler", scheduler,
+        raise InputError("scheduler", scheduler,
                          "needs dask.distributed (pip install 'symgait[dask]')") from None
     own = not isinstance(scheduler, Client)
     try:
         client = Client(scheduler, timeout=10) if own else scheduler
     except (OSError, TimeoutError, ValueError) as exc:
-        raise InputError("--scheduler", scheduler,
+        raise InputError("scheduler", scheduler,
                          f"must be the address of a running Dask scheduler ({exc})") from None
     try:
         futs = client.map(call_cell, [name] * len(todo), [cells[i] for i in todo],

@@ -49,8 +49,18 @@ def default_jobs() -> int:
     return max(1, min(4, n))
 
 
-def _die_with_parent() -> None:
-    """Worker initializer: on Linux, end this worker when the parent process dies."""
+def die_with_parent() -> None:
+    """Worker initializer: on Linux, end this worker when the parent process dies.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> callable(die_with_parent)  # a ProcessPoolExecutor initializer
+    True
+    """
     import ctypes
     import signal
 
@@ -126,7 +136,7 @@ def run_parallel(tasks: Sequence[Task], *, jobs: int,
         return results
     order = sorted(range(len(tasks)), key=lambda i: -times.get(key[i], 0.0))
     ctx = multiprocessing.get_context("spawn")
-    ex = ProcessPoolExecutor(min(jobs, len(tasks)), mp_context=ctx, initializer=_die_with_parent)
+    ex = ProcessPoolExecutor(min(jobs, len(tasks)), mp_context=ctx, initializer=die_with_parent)
     try:
         pending = {ex.submit(_call, *tasks[i]): i for i in order}
         while pending:
