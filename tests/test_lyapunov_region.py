@@ -90,3 +90,13 @@ def test_running_exponents_refuses_bad_times():
         with pytest.raises(InputError) as exc:
             running_exponents(0.05, 0.0, bad)
         assert exc.value.argument == "times"
+
+
+def test_seed_001_numbered_items_all_have_a_coverage_module():
+    """The lyapunov and standing coverage modules together list every numbered item of seed 001."""
+    from symgait.lyapunov.coverage import NUMBERED
+    from symgait.standing.printed import NUMBERED_ITEMS
+    from symgait.verify.contents import CONTENTS, SEEDS
+
+    wanted = {label for label, _ in CONTENTS[SEEDS["yang2007"]]}
+    assert wanted == set(NUMBERED) | {name for name, _ in NUMBERED_ITEMS}
