@@ -243,5 +243,20 @@ def fig_series_settings(outdir: Path, tables: dict) -> str:
         fig.savefig(outdir / png, dpi=100)
         plt.close(fig)
         text.append(f"![fig{name}]({png})")
+        if spec.shape[1] > 2:
+            text.append(_closest_pairs(rows))
     return "\n\n".join(text) + "\n\nFigs 5.3/5.4: every exponent of our spectra (5-D: three " \
         "of the five are spurious and change rank with the setting).\n"
+
+
+def _closest_pairs(rows: list[dict]) -> str:
+    """How often each pair of a wider spectrum is the one closest to the model (brute force)."""
+    from collections import Counter
+
+    from symgait.lyapunov.checks_tables import closest_pair
+
+    pairs = Counter(closest_pair(np.array(r["all"]), np.array(r["reference"]))[0] for r in rows)
+    cols = np.mean([np.mean(r["error"]) for r in rows])
+    return (f"Closest pair to the model over the {len(rows)} settings: " + ", ".join(
+        f"{p} {n}x" for p, n in pairs.most_common()) + f"; the printed choice (4, 5) "
+        f"{pairs.get((4, 5), 0)}x (its mean error {cols:.0f} % on average).")
