@@ -118,7 +118,7 @@ def _region_results(states: np.ndarray, tag: str = "") -> list[CheckResult]:
                     float(len(c["disagreements"])), 0.0),
         CheckResult(f"{base}.t_end", MODEL, "largest difference of the fall/leave time [s] "
                     "(event location: ours bisection on RK4, referee DOP853 events)",
-                    "ours", "referee", c["dt_end"], 1e-3),
+                    "ours", "referee", c["dt_end"], 1e-6),
         CheckResult(f"{base}.exponents", MODEL, "converging cells: largest relative difference "
                     "of the finite-time exponents over 10 s", "ours", "referee",
                     c["dlambda"], 1e-6),

@@ -37,6 +37,13 @@ from symgait.results import Result
 PAIRS = (("slip_posterior", "slip_anterior"), ("cop_heel", "cop_toe"))
 #: Events of one run are bounded (a chattering run ends as ``undecided``).
 MAX_EVENTS = 2000
+#: Step limits [s]. Events are found from sign changes at step ends, so an excursion
+#: shorter than a step (the interval of admissible torques empties and refills within it)
+#: would be missed: DOP853's own steps reach 0.07 s (the 61 ms excursion from
+#: (50 deg, -1.5 rad/s) was missed that way). Each piece therefore limits its steps to a
+#: quarter of the time the closest event function needs to reach zero at its current rate,
+#: within [MIN_STEP, MAX_STEP]; the compiled loop tests every 0.5 ms.
+MIN_STEP, MAX_STEP = 2e-4, 0.02
 _BIG = 1e9
 
 
@@ -270,9 +277,11 @@ class _State:
                 f, J = m.field_jac(y[:2], mode)
                 return np.concatenate([f, (J @ y[2:].reshape(2, 2)).ravel()])
 
-            t1 = min(duration, self.t + renorm)
+            step = self.step_limit([f for f, _ in evs], mode)
+            t1 = min(duration, self.t + renorm, self.t + 25 * step)
             sol = solve_ivp(rhs, (self.t, t1), np.concatenate([self.x, self.q.ravel()]),
-                            method="DOP853", rtol=rtol, atol=atol, events=funcs)
+                            method="DOP853", rtol=rtol, atol=atol, events=funcs,
+                            max_step=step)
             y, self.t = sol.y[:, -1], float(sol.t[-1])
             self.x, phi = y[:2].copy(), y[2:].reshape(2, 2)
             hit = [i for i, te in enumerate(sol.t_events) if te.size]
@@ -286,6 +295,21 @@ class _State:
             s[s == 0] = 1.0
             self.q = q * s
             self.logs += np.log(np.abs(np.diag(r)))
+
+    def step_limit(self, funcs: list, mode: tuple[str, int]) -> float:
+        """Largest step: a quarter of the time to the closest event at its current rate."""
+        x = self.x
+        f = self.m.field(x[None], mode)[0]
+        e = 1e-6  # s: central differences of each event function along the field
+        safe = math.inf
+        for g in funcs:
+            g0 = g(x)
+            if abs(g0) >= _BIG / 2:
+                continue
+            rate = (g(x + e * f) - g(x - e * f)) / (2 * e)
+            if rate < 0:
+                safe = min(safe, g0 / -rate)
+        return float(np.clip(0.25 * safe, MIN_STEP, MAX_STEP))
 
     def _event(self, i: int, evs: list, phi: np.ndarray) -> np.ndarray:
         """End the run (fall, leave) or switch mode; returns the frame after the event."""
