@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from typing import Any
 
 from symgait.errors import InputError
@@ -245,7 +246,8 @@ def cmd_region(args: argparse.Namespace) -> int:
           else contextlib.nullcontext()) as out:
         res = stability_region(args.dtheta_deg, args.dthetadot, duration=args.duration,
                                store=args.store, workers=args.workers,
-                               scheduler=args.scheduler, progress=not args.json,
+                               scheduler=args.scheduler,
+                               progress=not args.json and sys.stderr.isatty(),
                                params=overrides)
         if out is not None:
             out.write([np.array([r["theta"] for r in res]),
