@@ -6,6 +6,8 @@ import json
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from symgait.cli import main
 
@@ -272,7 +274,7 @@ def test_walker_record_refuses_and_writes_nothing(tmp_path, capsys, flag, value)
 # ------------------------------------------------------------------ phase states, draws, warning
 def test_phase_states_match_a_finely_sampled_referee():
     """States read at 100 Hz (cubic, within strides) equal those of the same walk at 4 kHz."""
-    from symgait.gait.checks import walker_recording_states
+    from symgait.gait.interval_coverage import walker_recording_states
     from symgait.walkers.record import record_batch
 
     coarse, fine = (record_batch("compass", 20, rate, 0.0, process_noise=1e-4, seed=2)[0]
@@ -308,16 +310,103 @@ def test_independent_draws_per_phase():
     assert not np.array_equal(diff.max_abs_interval[0], diff.max_abs_interval[1])
 
 
-def test_bootstrap_bias_warning():
-    """The compass walker's 4-D stride map at 40 strides: the bootstrap finds the upward bias
-    that makes its intervals under-cover; a 1-D AR(1) with 300 strides has none."""
+def test_coverage_warning_rule():
+    """The under-coverage warning fires by dimension and strides, in the measured regime only,
+    quotes the measured coverage at the nearest measured stride counts, and the thesis's
+    bias law (1 + 3 |lambda|)/(M - 1) at the estimate."""
+    from symgait.gait.phasewise import UNDERCOVERAGE_90, coverage_warning
+
+    w = coverage_warning(50, 4, 0.9, 0.6)
+    assert f"{UNDERCOVERAGE_90[40]:.2f} of them at 40 strides" in w.message
+    assert f"{UNDERCOVERAGE_90[60]:.2f} of them at 60 strides" in w.message
+    assert w.measured == {40: UNDERCOVERAGE_90[40], 60: UNDERCOVERAGE_90[60]}
+    assert w.bias_size == pytest.approx((1 + 3 * 0.6) / 49)
+    assert f"= {(1 + 3 * 0.6) / 49:.3f} at the median estimate 0.600" in w.message
+    assert "fewer strides: less" in coverage_warning(20, 4, 0.9, 0.6).message
+    assert "not 7" in coverage_warning(100, 7, 0.9, 0.6).message
+    assert "95% intervals to cover less than 95%" in coverage_warning(60, 4, 0.95, 0.6).message
+    for M, d in ((60, 3), (60, 2), (300, 4), (1000, 8)):
+        assert coverage_warning(M, d, 0.9, 0.6) is None, (M, d)
+    js = w.as_dict()
+    assert js["measured"] == [{"strides": 40, "coverage_90": UNDERCOVERAGE_90[40]},
+                              {"strides": 60, "coverage_90": UNDERCOVERAGE_90[60]}]
+    assert json.loads(json.dumps(js)) == js
+
+
+@settings(max_examples=200, deadline=None)
+@given(M=st.integers(3, 5000), d=st.integers(1, 12), level=st.floats(0.5, 0.999),
+       top=st.floats(0.0, 1.5))
+def test_coverage_warning_law(M, d, level, top):
+    """For every size: the warning fires exactly in its regime, quotes measured sizes that
+    bracket M (or the nearest one), and the bias law's size (1 + 3 |lambda|)/(M - 1)."""
+    from symgait.gait.phasewise import (
+        UNDERCOVER_DIM,
+        UNDERCOVER_STRIDES,
+        UNDERCOVERAGE_90,
+        coverage_warning,
+    )
+
+    w = coverage_warning(M, d, level, top)
+    assert (w is not None) == (d >= UNDERCOVER_DIM and M < UNDERCOVER_STRIDES)
+    if w is None:
+        return
+    sizes = sorted(w.measured)
+    assert all(UNDERCOVERAGE_90[m] == w.measured[m] for m in sizes)
+    lo, hi = min(UNDERCOVERAGE_90), max(UNDERCOVERAGE_90)
+    assert ((sizes[0] <= M <= sizes[-1]) or (M < lo and sizes == [lo])
+            or (M > hi and sizes == [hi]))
+    assert not any(sizes[0] < m < sizes[-1] for m in UNDERCOVERAGE_90)
+    assert w.bias_size * (M - 1) == pytest.approx(1 + 3 * top)
+    assert f"{100 * level:g}% intervals" in w.message
+
+
+def test_binomial_interval_against_its_definition():
+    """Clopper-Pearson ends: the binomial tail beyond the observed count is (1 - conf)/2 at
+    each end (scipy.stats.binom as the referee), 0 and 1 at the extreme counts."""
+    from scipy.stats import binom
+
+    from symgait.gait.interval_coverage import binomial_interval
+
+    for k, n in ((90, 100), (633, 1000), (3, 10)):
+        lo, hi = binomial_interval(k, n, 0.99)
+        assert binom.sf(k - 1, n, lo) == pytest.approx(0.005, rel=1e-6)
+        assert binom.cdf(k, n, hi) == pytest.approx(0.005, rel=1e-6)
+    assert binomial_interval(0, 50)[0] == 0.0 and binomial_interval(50, 50)[1] == 1.0
+
+
+def test_warnings_of_phase_multipliers():
+    """A 4-D compass-walker stride map at 40 strides warns of under-coverage; a 2-D map at
+    60 strides, where the intervals are nominal, does not, whatever its bootstrap bias."""
     from symgait.floquet.montecarlo import simulate
     from symgait.gait.phasewise import phase_multipliers
     from symgait.walkers.poincare import find_gait
 
     J = find_gait("compass").jacobian
-    short = phase_multipliers(simulate(J, 40, 9, seed=1), n_boot=100, seed=1)
-    assert np.median(short.bootstrap_bias) > 0.25
-    assert any("bootstrap finds" in w for w in short.warnings)
-    long = phase_multipliers(simulate(0.5, 300, 3, seed=1), n_boot=100, seed=1)
-    assert not any("bootstrap finds" in w for w in long.warnings)
+    short = phase_multipliers(simulate(J, 40, 3, seed=1), n_boot=50, seed=1)
+    assert sum("intervals to cover less" in w for w in short.warnings) == 1
+    two = phase_multipliers(simulate([[0.2, 0.5], [-0.4, 0.3]], 60, 9, seed=1), n_boot=50)
+    assert not any("cover less" in w for w in two.warnings)
+    assert short.undercoverage is not None and two.undercoverage is None
+    assert np.all(np.isfinite(two.bootstrap_bias))
+
+
+def test_cli_prints_the_coverage_warning(tmp_path, capsys):
+    """`gait floquet` on a 4-D compass recording of ~40 strides: the warning on stderr, in the
+    JSON `warnings` and as the JSON `undercoverage` record."""
+    out = tmp_path / "rec"
+    assert main(["walker", "record", "--model", "compass", "--duration", "30", "--rate", "100",
+                 "--engine", "compiled", "--noise", "1e-5", "--out", str(out), "--quiet"]) == 0
+    capsys.readouterr()
+    assert main(["gait", "floquet", str(out / "recording.csv"), "--events",
+                 str(out / "events.csv"), "--channels", "theta_s,theta_ns,theta_sdot,theta_nsdot",
+                 "--phases", "50", "--bootstrap", "50", "--json"]) == 0
+    cap = capsys.readouterr()
+    res = json.loads(cap.out)
+    assert res["dimension"] == 4 and res["n_strides"] < 300
+    assert sum("intervals to cover less than 95%" in w for w in res["warnings"]) == 1
+    assert "warning: expect the 95% intervals to cover less" in cap.err
+    under = res["undercoverage"]
+    assert under["dimension"] == 4 and under["n_strides"] == res["n_strides"]
+    assert under["message"] in res["warnings"]
+    top = res["phases"][0]["max_abs"]
+    assert under["bias_size"] == pytest.approx((1 + 3 * top) / (res["n_strides"] - 1))

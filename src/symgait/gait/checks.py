@@ -22,102 +22,139 @@ import numpy as np
 from symgait.verify.checks import CheckResult, check
 
 MODEL = "gait"
-#: Coverage design: compass walker, strides per recording, nominal level, resamples, sampling
-#: rate, measurement and per-stride process noise.  The process noise is small enough for the
-#: walker to stay in its linear regime (at 1e-3 its nonlinearity adds about +0.02 to the
-#: largest modulus the data show, 0.5 SD at 240 strides), so the exact multipliers of the
-#: linearised stride map are the truth; the measurement noise is a tenth of it.
-COVER = {"model": "compass", "strides": 60, "level": 0.90, "n_boot": 200, "rate": 100.0,
-         "noise": 1e-5, "process_noise": 1e-4}
-#: Stride counts of the heavy coverage check: the short one (where the interval is known to
-#: under-cover, docs/gait.md) and a long one (where it should be nominal).
-COVER_FULL = (60, 240)
+#: Coverage checks: (design, strides, recordings per seed, seeds).  ``section2d`` is an exactly
+#: 2-D walker section, where the intervals are nominal at 120 strides (conservative at 60:
+#: docs/gait.md); ``compass4d`` the compass walker's 4-D state, where they under-cover.
+NOMINAL = ("section2d", 120, 100, tuple(range(1, 11)))
+UNDER_QUICK = ("compass4d", 30, 100, tuple(range(1, 11)))
+UNDER_FULL = ("compass4d", 60, 100, tuple(range(1, 9)))
+CONSERVATIVE_FULL = ("section2d", 60, 100, tuple(range(1, 21)))
+#: Confidence of the exact binomial intervals of an observed coverage.
+CONFIDENCE = 0.99
+#: Seeds whose own binomial interval may miss the level without failing the check: for a
+#: nominal interval and 10 seeds at 99% the chance of two or more such seeds is below 0.5%.
+SEEDS_ALLOWED = 1
+#: "About the size of the thesis's law" (the warning's words): the measured upward bias of
+#: the largest modulus within this fraction of ``(1 + 3 |lambda|)/(M - 1)``.
+BIAS_LAW_REL = 0.25
+#: Misses on the high side, as a fraction of all misses, that mark a one-sided (biased)
+#: interval: an unbiased equal-tailed interval misses on each side about equally (0.5).
+ONE_SIDED = 0.9
 
 
-def walker_recording_states(r, phases: str, derivatives: bool = False, channels=None):
-    from symgait.gait.recording import Recording
-    from symgait.gait.strides import cut_strides, phase_states
+def _seeds_row(st, tag: str, inside: bool) -> CheckResult:
+    """Stability over seeds.
 
-    names = channels or r.names[:4]
-    rec = Recording(r.time, r.data, r.names).select(list(names))
-    return phase_states(rec, cut_strides(r.events), phases, derivatives=derivatives)
-
-
-def coverage_study(reps: int, phases: str = "50", seed: int = 11,
-                   strides: int | None = None) -> dict:
-    """Recordings of the compass walker, phase-wise intervals, coverage of the exact multiplier.
-
-    The recordings' states at each phase are stacked (recordings in place of
-    phases) into one vectorised :func:`~symgait.gait.phasewise.phase_multipliers`
-    call per phase, with independent bootstrap draws per recording.
+    ``inside=True``: seeds whose own binomial interval excludes the level, at most
+    :data:`SEEDS_ALLOWED`.  ``inside=False`` (under-coverage): seeds whose coverage is at or
+    above the level, none (for a nominal interval each seed would be so about half the time,
+    all ``S`` below by chance ``2**-S``; a seed's own interval is too wide to exclude the level
+    when the shortfall is a few points, as at 60 strides).
     """
-    from symgait.gait.phasewise import BOOT_BIAS_WARN, phase_multipliers
-    from symgait.walkers.record import record_batch
-
-    c = COVER
-    recs = record_batch(c["model"], strides or c["strides"], c["rate"], c["noise"],
-                        process_noise=c["process_noise"], reps=reps, seed=seed)
-    truth = float(np.max(np.abs(recs[0].stride_multipliers)))
-    per_rec = [walker_recording_states(r, phases).states for r in recs]      # (P, M, d) each
-    m = min(s.shape[1] for s in per_rec)
-    S = np.stack([s[:, :m] for s in per_rec], axis=1)                         # (P, reps, M, d)
-    hits, above, est, width, warned = [], [], [], [], []
-    for p, X in enumerate(S):
-        res = phase_multipliers(X, "vaah", n_boot=c["n_boot"], level=c["level"],
-                                seed=seed * 1000 + p, common_draws=False)
-        lo, hi = res.max_abs_interval[:, 0], res.max_abs_interval[:, 1]
-        hits.append((lo <= truth) & (truth <= hi))
-        above.append(lo > truth)
-        est.append(res.max_abs)
-        width.append(hi - lo)
-        warned.append(res.bootstrap_bias > BOOT_BIAS_WARN)
-    return {"truth": truth, "coverage": np.mean(hits, axis=1), "n": reps, "strides": m,
-            "above": np.mean(above, axis=1), "mean_estimate": np.mean(est, axis=1),
-            "mean_width": np.mean(width, axis=1), "warned": np.mean(warned, axis=1)}
+    n = len(st.seeds)
+    if inside:
+        bad, allowed = st.seeds_excluding(st.level), SEEDS_ALLOWED
+        what = (f"seeds (of {n}, {st.studies[0].reps} recordings each) whose own "
+                f"{100 * st.confidence:g}% binomial interval excludes the level {st.level:g} "
+                f"(at most {allowed})")
+    else:
+        bad, allowed = sum(x.coverage >= st.level for x in st.studies), 0
+        what = (f"seeds (of {n}, {st.studies[0].reps} recordings each) whose coverage reaches "
+                f"the level {st.level:g} (none; chance 2^-{n} for a nominal interval)")
+    return CheckResult(f"{tag}.seeds", MODEL, what, 0.0, float(bad), float(bad), float(allowed))
 
 
-def _coverage_results(reps: int, phases: str, tag: str, strides: int | None = None,
-                      nominal: bool = True) -> list[CheckResult]:
-    """Coverage against the nominal level per phase, or (``nominal=False``) the documented
-    under-coverage: the mean over the phases is below the level by more than 3 SE."""
-    st = coverage_study(reps, phases, strides=strides)
-    lvl = COVER["level"]
-    se = math.sqrt(lvl * (1 - lvl) / reps)
-    design = (f"over {reps} recordings of {st['strides']} strides (compiled engine, process "
-              f"noise {COVER['process_noise']}, measurement noise {COVER['noise']}, "
-              f"{COVER['rate']:g} Hz)")
-    head = (f"{100 * lvl:.0f}% bias-corrected interval of max |multiplier|: coverage of the "
-            f"compass walker's exact {st['truth']:.4f} {design}")
-    if not nominal:
-        cov = float(np.mean(st["coverage"]))
-        per = ", ".join(f"{c:.3f} at {p}%" for p, c in zip(phases.split(","), st["coverage"],
-                                                            strict=True))
-        return [CheckResult(f"gait.floquet.coverage.{tag}", MODEL,
-                            f"{head}: {per}, {100 * float(np.mean(st['above'])):.0f}% of "
-                            f"intervals above it; mean / ({lvl} - 3 SE) <= 1 confirms the "
-                            "documented under-coverage at short records", lvl, cov,
-                            cov / (lvl - 3 * se), 1.0)]
-    out = []
-    for p, cov, above in zip(phases.split(","), st["coverage"], st["above"], strict=True):
-        out.append(CheckResult(f"gait.floquet.coverage.{tag}.phase{p}", MODEL,
-                               f"{head} at phase {p}%, {100 * above:.0f}% of intervals above "
-                               f"it; |coverage - {lvl}| (3 SE + 0.01)", lvl, float(cov),
-                               abs(float(cov) - lvl), 3 * se + 0.01))
-    return out
+def nominal_coverage_results(design: str, strides: int, reps: int,
+                             seeds: tuple) -> list[CheckResult]:
+    """Level inside the pooled binomial interval, per seed too; mean estimate within 3 SE."""
+    from symgait.gait.interval_coverage import coverage_over_seeds
+
+    st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)
+    tag = f"gait.floquet.coverage.{design}.M{strides}"
+    lo, hi = st.interval
+    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; |coverage - level| within "
+                        "the binomial interval's half on the level's side (the level inside it)",
+                        st.level, st.coverage, abs(st.coverage - st.level),
+                        st.coverage - lo if st.level <= st.coverage else hi - st.coverage),
+            _seeds_row(st, tag, inside=True),
+            CheckResult(f"{tag}.bias", MODEL, "the same recordings: mean estimate vs the exact "
+                        "largest modulus, |difference| / its SE (3)", st.truth, st.mean_estimate,
+                        abs(st.mean_estimate - st.truth) / st.mean_se, 3.0)]
+
+
+def undercoverage_results(design: str, strides: int, reps: int,
+                          seeds: tuple) -> list[CheckResult]:
+    """The documented under-coverage, its cause, and the number the user's warning quotes.
+
+    Rows: the level above the pooled binomial interval (its upper end / level < 1), and
+    per seed; the mean estimate above the truth by more than 3 SE
+    (``(truth + 3 SE) / mean <= 1``), by about the size of the thesis's bias law (the
+    size the warning quotes); the misses one-sided (above the truth); and the
+    coverage the pipeline's warning quotes for this size
+    (:data:`symgait.gait.phasewise.UNDERCOVERAGE_90`) inside the pooled binomial interval,
+    so a change that fixes or worsens the intervals fails a row.
+    """
+    from symgait.gait.interval_coverage import coverage_over_seeds
+    from symgait.gait.phasewise import UNDERCOVERAGE_90, thesis_bias_size
+
+    st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)
+    tag = f"gait.floquet.undercoverage.{design}.M{strides}"
+    lo, hi = st.interval
+    miss = 1.0 - st.coverage
+    stated = UNDERCOVERAGE_90[strides]
+    side = min(1.0, st.above / miss) if miss else 0.0
+    law = thesis_bias_size(st.truth, st.studies[0].strides)
+    bias = st.mean_estimate - st.truth
+    return [CheckResult(f"{tag}.coverage", MODEL, f"{st.describe()}; the documented "
+                        "under-coverage: upper end of the binomial interval / level < 1",
+                        st.level, st.coverage, hi / st.level, 1.0),
+            _seeds_row(st, tag, inside=False),
+            CheckResult(f"{tag}.bias", MODEL, "its cause, the upward small-sample bias of the "
+                        "largest modulus: (exact + 3 SE) / mean estimate <= 1", st.truth,
+                        st.mean_estimate, (st.truth + 3 * st.mean_se) / st.mean_estimate, 1.0),
+            CheckResult(f"{tag}.bias_law", MODEL, "the size the warning quotes: mean estimate - "
+                        f"exact (SE {st.mean_se:.4f}) vs the thesis's (1 + 3 |lambda|)/(M - 1) "
+                        f"at the exact value, |relative difference| <= {BIAS_LAW_REL}",
+                        law, bias, abs(bias - law) / law, BIAS_LAW_REL),
+            CheckResult(f"{tag}.one_sided", MODEL, "the misses lie above the exact value: "
+                        f"1 - (misses above / all misses) <= {1 - ONE_SIDED:.1f}", 1.0, side,
+                        1.0 - side, 1 - ONE_SIDED),
+            CheckResult(f"{tag}.stated", MODEL, "the coverage the pipeline's warning quotes "
+                        f"for this size inside the binomial interval [{lo:.3f}, {hi:.3f}] of the "
+                        "measured one: |stated - measured| within its half on that side",
+                        stated, st.coverage, abs(stated - st.coverage),
+                        st.coverage - lo if stated <= st.coverage else hi - st.coverage)]
+
+
+def conservative_results(design: str, strides: int, reps: int,
+                         seeds: tuple) -> list[CheckResult]:
+    """The exact 2-D section at 60 strides over-covers slightly: level below the interval."""
+    from symgait.gait.interval_coverage import coverage_over_seeds
+
+    st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)
+    lo, _ = st.interval
+    return [CheckResult(f"gait.floquet.conservative.{design}.M{strides}.coverage", MODEL,
+                        f"{st.describe()}; the documented slight over-coverage: level / lower "
+                        "end of the binomial interval < 1", st.level, st.coverage,
+                        st.level / lo, 1.0)]
 
 
 @check(MODEL)
 def floquet_coverage() -> list[CheckResult]:
-    """Interval coverage over 100 synthetic recordings (phase 50%)."""
-    return _coverage_results(100, "50", "quick")
+    """Nominal coverage at an exactly 2-D walker section (simplest walker, 10 x 100 recordings)."""
+    return nominal_coverage_results(*NOMINAL)
+
+
+@check(MODEL)
+def floquet_undercoverage() -> list[CheckResult]:
+    """Documented under-coverage of the compass walker's 4-D state at 30 strides (10 x 100)."""
+    return undercoverage_results(*UNDER_QUICK)
 
 
 @check(MODEL, heavy=True)
 def floquet_coverage_full() -> list[CheckResult]:
-    """Coverage over 400 recordings: under-coverage at 60 strides (3 phases), nominal at 240."""
-    short, long = COVER_FULL
-    return (_coverage_results(400, "25,50,75", f"full.M{short}", short, nominal=False)
-            + _coverage_results(400, "50", f"full.M{long}", long))
+    """Under-coverage at 60 strides (8 x 100, the documented 0.82); the 2-D section at 60."""
+    return undercoverage_results(*UNDER_FULL) + conservative_results(*CONSERVATIVE_FULL)
 
 
 @check(MODEL)
