@@ -8,9 +8,9 @@
 * Figure 2.3: the semi-axes point along the left singular vectors and the area is
   ``pi |det A| = pi sigma_1 sigma_2``.
 
-The closed forms here (:func:`singular_values_2x2`) are the roots of the quadratic
-``s^2 - (||A||_F^2) s + det(A)^2 = 0``; the checks compare them with a brute-force
-sweep of the circle's image.
+The closed form here (:func:`singular_values_2x2`) gives the roots of
+``s^2 - ||A||_F^2 s + det(A)^2 = 0`` (the squared singular values) in a form free of
+cancellation; the checks compare it with a brute-force sweep of the circle's image.
 
 Examples
 --------
@@ -71,12 +71,11 @@ def singular_values_2x2(a: np.ndarray) -> np.ndarray:
     [1.618034, 0.618034]
     """
     a = np.asarray(a, float)
-    f2 = float(np.sum(a * a))
-    det = float(a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0])
-    disc = math.sqrt(max(f2 * f2 - 4.0 * det * det, 0.0))
-    big = 0.5 * (f2 + disc)
-    small = det * det / big if big > 0 else 0.0
-    return np.sqrt([big, small])
+    # sigma_1,2 = Q +- R with Q = |(a + d, c - b)| / 2, R = |(a - d, b + c)| / 2: the same
+    # roots as s^2 - ||A||_F^2 s + det(A)^2 = 0, without its cancellation when they are close
+    q = 0.5 * math.hypot(a[0, 0] + a[1, 1], a[1, 0] - a[0, 1])
+    r = 0.5 * math.hypot(a[0, 0] - a[1, 1], a[1, 0] + a[0, 1])
+    return np.array([q + r, abs(q - r)])
 
 
 def circle_image(a: np.ndarray, n: int = 100_000) -> tuple[np.ndarray, np.ndarray]:
