@@ -50,7 +50,7 @@ BASE: dict[str, list[str]] = {
     "codegen": ["--out", "{outdir}", "--model", "walking"],
     "standing bounds": ["--theta", "0.05", "--thetadot", "-0.1", "--json"],
     "standing simulate": ["--theta0", "0.05", "--thetadot0", "0", "--duration", "0.2", "--json"],
-    "standing region": ["--dtheta", "0.2", "--dthetadot", "0.5", "--duration", "0.2",
+    "standing region": ["--dtheta", "20", "--dthetadot", "1.0", "--duration", "0.2",
                         "--workers", "1", "--json"],
     "walking basin": ["--controller", "positional", "--points", "{csv:z,zdot,zc}", "--json"],
     "floquet estimate": ["{csv:x}", "--json"],   # the "good" x, y columns are collinear
@@ -85,9 +85,7 @@ EXCLUDED = {
 }
 
 #: Subcommands whose package is not yet hardened (issue 15); emptied as each is.
-NOT_YET_HARDENED = {
-    "standing region",
-}
+NOT_YET_HARDENED: set[str] = set()
 
 TRIED: Counter[str] = Counter()
 
@@ -427,13 +425,14 @@ def check_run(name: str, argv: list[str], ws: Workspace) -> None:
         return
     if "--json" in argv and out.strip():
         _no_nonfinite(out)
-    out_target = argv[argv.index("--out") + 1] if "--out" in argv else None
+    # outputs: --out, and --store (a directory of per-cell results that a sweep fills)
+    targets = [argv[argv.index(f) + 1] for f in ("--out", "--store") if f in argv]
     for k in set(before) | set(after):
         if before.get(k) == after.get(k):
             continue
-        inside = out_target is not None and (k == out_target or k.startswith(out_target + "/")
-                                             or os.path.realpath(out_target) == k)
-        assert inside, f"{shown}: succeeded but changed {k}, not --out"
+        inside = any(k == t or k.startswith(t + "/") or os.path.realpath(t) == k
+                     for t in targets)
+        assert inside, f"{shown}: succeeded but changed {k}, not --out or --store"
 
 
 @pytest.mark.slow

@@ -28,7 +28,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from symgait.errors import InputError
+from symgait.errors import InputError, require_int
 from symgait.io import atomic_write_text
 
 
@@ -76,6 +76,45 @@ def _load(path: Path) -> tuple[bool, Any]:
         return False, None
 
 
+def store_directory(store: str | os.PathLike[str]) -> Path:
+    """The directory of per-cell results, created if missing (with its parents).
+
+    Parameters
+    ----------
+    store : path-like
+        A directory, or a path where one can be made.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Raises
+    ------
+    InputError
+        Naming ``store``: the path is a file, or cannot be created or written.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> store_directory(pathlib.Path(tempfile.mkdtemp()) / "cells").is_dir()
+    True
+    """
+    root = Path(store)
+    if str(store) == "":
+        raise InputError("store", str(store), "must be a directory path")
+    if root.exists() and not root.is_dir():
+        raise InputError("store", str(store), "exists and is not a directory (the per-cell "
+                         "results go into a directory)")
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError("store", str(store), f"cannot be created ({exc.strerror or exc})") \
+            from None
+    if not os.access(root, os.W_OK | os.X_OK):
+        raise InputError("store", str(store), "is not a writable directory")
+    return root
+
+
 def run_sweep(func: str | Callable[..., Any], cells: Sequence[dict], *,
               store: str | os.PathLike[str] | None = None, workers: int | None = None,
               scheduler: Any = None, progress: bool = True, desc: str = "sweep") -> list[Any]:
@@ -91,7 +130,8 @@ def run_sweep(func: str | Callable[..., Any], cells: Sequence[dict], *,
         Directory of per-cell result files; finished cells found there are
         not recomputed.
     workers : int, optional
-        Local processes (default: CPU count; ``1`` = serial, in-process).
+        Local processes, at least 1 (default: CPU count; ``1`` = serial, in-process;
+        never more than there are cells to run).
     scheduler : str or distributed.Client, optional
         Dask scheduler address (``tcp://host:port``) or client.
     progress : bool
@@ -108,10 +148,11 @@ def run_sweep(func: str | Callable[..., Any], cells: Sequence[dict], *,
     cells = [dict(c) for c in cells]
     results: list[Any] = [None] * len(cells)
     done = [False] * len(cells)
-    root = Path(store) if store is not None else None
+    if workers is not None:
+        workers = require_int("workers", workers, 1, None)
+    root = store_directory(store) if store is not None else None
     paths: list[Path | None] = [None] * len(cells)
     if root is not None:
-        root.mkdir(parents=True, exist_ok=True)
         for i, c in enumerate(cells):
             paths[i] = root / f"{cell_key(name, c)}.json"
             if paths[i].exists():
@@ -149,15 +190,51 @@ def _run_pool(name: str, cells: list[dict], todo: list[int], workers: int,
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     ctx = mp.get_context("spawn")
-    ex = ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx)
+    ex = ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx,
+                             initializer=worker_init)
+    complete = False
     try:
         futs = {ex.submit(call_cell, name, cells[i]): i for i in todo}
         for fut in as_completed(futs):
             finish(futs[fut], fut.result())
-    except BaseException:
-        ex.shutdown(wait=False, cancel_futures=True)
-        raise
-    ex.shutdown(wait=True)
+        complete = True
+    finally:
+        if not complete:  # an error or an interrupt: stop the workers now, never orphan them
+            procs = list((getattr(ex, "_processes", None) or {}).values())
+            for proc in procs:
+                proc.terminate()
+            ex.shutdown(wait=False, cancel_futures=True)
+            for proc in procs:
+                proc.join(timeout=5)
+                if proc.is_alive():
+                    proc.kill()
+                    proc.join(timeout=5)
+        else:
+            ex.shutdown(wait=True)
+
+
+def worker_init() -> None:
+    """Initializer of sweep workers: die with the parent; leave SIGINT to the parent.
+
+    The parent stops its workers when it is interrupted (they ignore the terminal's
+    SIGINT, so an interrupt prints no worker tracebacks), and on Linux a worker whose
+    parent dies gets SIGTERM (``PR_SET_PDEATHSIG``).
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> callable(worker_init)  # a ProcessPoolExecutor initializer
+    True
+    """
+    import signal
+
+    from symgait.verify.parallel import die_with_parent
+
+    die_with_parent()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _run_dask(name: str, cells: list[dict], todo: list[int], scheduler: Any,
@@ -165,13 +242,13 @@ def _run_dask(name: str, cells: list[dict], todo: list[int], scheduler: Any,
     try:
         from distributed import Client, as_completed
     except ImportError:  # pragma: no cover - dask is a test/optional dependency
-        raise InputError("--scheduler", scheduler,
+        raise InputError("scheduler", scheduler,
                          "needs dask.distributed (pip install 'symgait[dask]')") from None
     own = not isinstance(scheduler, Client)
     try:
         client = Client(scheduler, timeout=10) if own else scheduler
     except (OSError, TimeoutError, ValueError) as exc:
-        raise InputError("--scheduler", scheduler,
+        raise InputError("scheduler", scheduler,
                          f"must be the address of a running Dask scheduler ({exc})") from None
     try:
         futs = client.map(call_cell, [name] * len(todo), [cells[i] for i in todo],
