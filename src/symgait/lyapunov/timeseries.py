@@ -644,6 +644,39 @@ def batch_means(per_block: np.ndarray, n_batches: int = BATCHES) -> np.ndarray:
     return sums / np.bincount(which, minlength=nb)[:, None]
 
 
+def nearest_pairs(lam: np.ndarray, mu: np.ndarray) -> list[tuple[float, int, int]]:
+    """Greedy one-to-one pairing of two spectra, nearest first.
+
+    Parameters
+    ----------
+    lam, mu : numpy.ndarray
+        The two spectra (any lengths).
+
+    Returns
+    -------
+    list of tuple
+        ``(|lam[i] - mu[j]|, i, j)`` by increasing distance, each ``i`` and
+        each ``j`` at most once (``min(len(lam), len(mu))`` pairs).
+
+    Examples
+    --------
+    >>> [(round(d, 3), i, j) for d, i, j in nearest_pairs(np.array([0.4, -1.6]),
+    ...                                                   np.array([-1.5, 0.41, 0.0]))]
+    [(0.01, 0, 1), (0.1, 1, 0)]
+    """
+    pairs = sorted((abs(float(lam[i]) - float(mu[j])), i, j)
+                   for i in range(lam.size) for j in range(mu.size))
+    used_i: set[int] = set()
+    used_j: set[int] = set()
+    out = []
+    for dist, i, j in pairs:
+        if i not in used_i and j not in used_j:
+            used_i.add(i)
+            used_j.add(j)
+            out.append((dist, i, j))
+    return out
+
+
 def stability(fwd: dict, alts: list[tuple[str, dict]]
               ) -> tuple[np.ndarray, list[str], np.ndarray]:
     """Does each forward exponent keep its value under the admissible alternative settings?
@@ -668,13 +701,9 @@ def stability(fwd: dict, alts: list[tuple[str, dict]]
     spread = np.zeros(d)
     for what, alt in alts:
         mu, bn = alt["exponents"], alt["batches"]
-        pairs = sorted((abs(lam[i] - mu[j]), i, j) for i in range(d) for j in range(mu.size))
-        used_i, used_j = set(), set()
-        for dist, i, j in pairs:
-            if i in used_i or j in used_j:
-                continue
+        used_i = set()
+        for dist, i, j in nearest_pairs(lam, mu):
             used_i.add(i)
-            used_j.add(j)
             if bm.shape[0] == bn.shape[0] and bm.shape[0] >= 2:
                 se = float(np.std(bm[:, i] - bn[:, j], ddof=1) / math.sqrt(bm.shape[0]))
             else:
@@ -759,13 +788,7 @@ def classify(fwd: dict, rev: dict | None, local_dim: int) -> tuple[list[str], li
         mse = rev["standard_errors"][::-1]
         ratio = rev["error"] / max(fwd["error"], 1e-300)
         r = 0.25 * max(1.0, 1.0 + math.log10(max(ratio, 1.0)))
-        pairs = sorted((abs(lam[i] - mu[j]), i, j) for i in range(d) for j in range(d))
-        used_i, used_j = set(), set()
-        for dist, i, j in pairs:
-            if i in used_i or j in used_j:
-                continue
-            used_i.add(i)
-            used_j.add(j)
+        for dist, i, j in nearest_pairs(lam, mu):
             tol = max(SE_SIGMAS * math.hypot(se[i], mse[j]), r * abs(lam[i]), 0.1 * lam1)
             if dist <= tol:
                 status[i], why[i] = "real", (f"time reversal: partner {mu[j]:.4g} within "
