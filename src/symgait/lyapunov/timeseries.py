@@ -484,16 +484,26 @@ def _check_room(n_vec: int, exclusion: int, evolve: int | None, emb, dim_given: 
 def alternative_runs(y: np.ndarray, choice, exclusion: int, max_refs: int,
                      cond_max: float | None, ridge: float, chains: int | None, dt: float,
                      cache: dict | None = None) -> list[tuple[str, dict]]:
-    """Forward spectra at the admissible alternative settings of ``choice`` (:func:`stability`)."""
-    out = []
-    for what, alt, ratio in choice.alternatives:
+    """Forward spectra at the admissible alternative settings of ``choice`` (:func:`stability`).
+
+    The runs are independent and spend their time in NumPy and the k-d tree,
+    which release the GIL, so two threads run them (same results, in order).
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    def one(item: tuple) -> tuple[str, dict]:
+        what, alt, ratio = item
         run = accumulate(chain_fits(y, alt, exclusion, max_refs, cond_max, ridge, False, chains,
                                     diagnostics=False, cache=cache), alt.evolve, dt)[0]
         run["setting"] = {"what": what, "local_dim": alt.local_dim, "order": alt.order,
                           "neighbours": alt.neighbours, "evolve": alt.evolve,
                           "error_ratio": ratio}
-        out.append((f"{what} ({_setting_text(alt)})", run))
-    return out
+        return f"{what} ({_setting_text(alt)})", run
+
+    if len(choice.alternatives) < 2:
+        return [one(a) for a in choice.alternatives]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return list(pool.map(one, choice.alternatives))
 
 
 def _setting_text(c) -> str:
