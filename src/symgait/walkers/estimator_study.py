@@ -115,7 +115,7 @@ class Sizes:
 
 
 #: ``SIZES[full]``: the quick report's and the full report's study.
-SIZES = {False: Sizes(200, 120, 60, 120, 300), True: Sizes(500, 500, 200, 500, 1000)}
+SIZES = {False: Sizes(200, 200, 60, 120, 300), True: Sizes(500, 500, 200, 500, 1000)}
 
 
 @dataclass(frozen=True)
