@@ -66,7 +66,25 @@ def _seeds_row(st, tag: str, inside: bool) -> CheckResult:
 
 def nominal_coverage_results(design: str, strides: int, reps: int,
                              seeds: tuple) -> list[CheckResult]:
-    """Level inside the pooled binomial interval, per seed too; mean estimate within 3 SE."""
+    """Level inside the pooled binomial interval, per seed too; mean estimate within 3 SE.
+
+    Parameters
+    ----------
+    design : {"section2d", "compass4d"}
+        Key of :data:`symgait.gait.interval_coverage.DESIGNS`.
+    strides : int
+        Strides per synthetic recording (``M``).
+    reps : int
+        Recordings per seed.
+    seeds : tuple of int
+        Seeds of the independent coverage studies (pooled).
+
+    Returns
+    -------
+    list of CheckResult
+        Three rows: ``<tag>.coverage`` (pooled), the per-seed row, and ``<tag>.bias``
+        (mean estimate within 3 SE of the exact largest modulus).
+    """
     from symgait.gait.interval_coverage import coverage_over_seeds
 
     st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)
@@ -93,6 +111,24 @@ def undercoverage_results(design: str, strides: int, reps: int,
     coverage the pipeline's warning quotes for this size
     (:data:`symgait.gait.phasewise.UNDERCOVERAGE_90`) inside the pooled binomial interval,
     so a change that fixes or worsens the intervals fails a row.
+
+    Parameters
+    ----------
+    design : {"section2d", "compass4d"}
+        Key of :data:`symgait.gait.interval_coverage.DESIGNS`.
+    strides : int
+        Strides per synthetic recording (``M``); must be a key of
+        :data:`symgait.gait.phasewise.UNDERCOVERAGE_90` (``KeyError`` otherwise).
+    reps : int
+        Recordings per seed.
+    seeds : tuple of int
+        Seeds of the independent coverage studies (pooled).
+
+    Returns
+    -------
+    list of CheckResult
+        Six rows: ``coverage``, per seed, ``bias``, ``bias_law``, ``one_sided`` and
+        ``stated``, under ``gait.floquet.undercoverage.<design>.M<strides>``.
     """
     from symgait.gait.interval_coverage import coverage_over_seeds
     from symgait.gait.phasewise import UNDERCOVERAGE_90, thesis_bias_size
@@ -128,7 +164,25 @@ def undercoverage_results(design: str, strides: int, reps: int,
 
 def conservative_results(design: str, strides: int, reps: int,
                          seeds: tuple) -> list[CheckResult]:
-    """The exact 2-D section at 60 strides over-covers slightly: level below the interval."""
+    """The exact 2-D section at 60 strides over-covers slightly: level below the interval.
+
+    Parameters
+    ----------
+    design : {"section2d", "compass4d"}
+        Key of :data:`symgait.gait.interval_coverage.DESIGNS`.
+    strides : int
+        Strides per synthetic recording (``M``).
+    reps : int
+        Recordings per seed.
+    seeds : tuple of int
+        Seeds of the independent coverage studies (pooled).
+
+    Returns
+    -------
+    list of CheckResult
+        One row, ``gait.floquet.conservative.<design>.M<strides>.coverage``: the level
+        divided by the lower end of the pooled binomial interval (passes below 1).
+    """
     from symgait.gait.interval_coverage import coverage_over_seeds
 
     st = coverage_over_seeds(design, strides, reps, seeds, confidence=CONFIDENCE)

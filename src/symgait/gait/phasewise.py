@@ -188,7 +188,35 @@ class PhaseMultipliers(Result):
 
 
 def standardise(X: np.ndarray, names: tuple) -> np.ndarray:
-    """Per phase and variable: mean 0, SD 1; constant or collinear variables are refused."""
+    """Per phase and variable: mean 0, SD 1; constant or collinear variables are refused.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (..., M, d)
+        States per phase (leading axes), stride (axis -2) and variable (axis -1).
+    names : tuple of str
+        The ``d`` variable names, used in the error messages.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., M, d)
+        ``X`` with each phase's variables centred and scaled to unit standard deviation
+        over the strides.
+
+    Raises
+    ------
+    InputError
+        ``channels``: a variable is constant over the strides (SD <= 1e-12 times its
+        scale) at some phase, or the variables are collinear there (smallest eigenvalue
+        of their correlation matrix below 1e-10 times the largest).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> Z = standardise(np.random.default_rng(0).normal(size=(3, 20, 2)), ("a", "b"))
+    >>> Z.shape, bool(np.allclose(Z.mean(axis=-2), 0)), bool(np.allclose(Z.std(axis=-2), 1))
+    ((3, 20, 2), True, True)
+    """
     mu = X.mean(axis=-2, keepdims=True)
     sd = X.std(axis=-2, keepdims=True)
     scale = np.maximum(np.abs(mu), 1.0)
@@ -270,7 +298,33 @@ def _bootstrap(Z: np.ndarray, method: str, correction: str, kind: str, n_boot: i
 
 
 def expected_bias(Z: np.ndarray, Jc: np.ndarray) -> np.ndarray:
-    """First-order bias of the largest modulus of ``yw``/``ls`` at the corrected fits ``Jc``."""
+    """First-order bias of the largest modulus of ``yw``/``ls`` at the corrected fits ``Jc``.
+
+    Parameters
+    ----------
+    Z : numpy.ndarray, shape (..., M, d)
+        Standardised states (:func:`standardise`), strides on axis -2.
+    Jc : numpy.ndarray, shape (..., d, d)
+        Bias-corrected Jacobian fits, one per leading index of ``Z``; shrunk to
+        spectral radius < 1 before the bias is evaluated.
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        Expected upward bias of the largest Floquet-multiplier modulus at each fit
+        (modulus of ``J + B`` minus that of ``J``; dimensionless).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rng = np.random.default_rng(0)
+    >>> x = np.zeros((200, 2))
+    >>> for k in range(1, 200):
+    ...     x[k] = 0.5 * x[k - 1] + rng.normal(size=2)
+    >>> b = expected_bias(standardise(x[None], ("a", "b")), 0.5 * np.eye(2)[None])
+    >>> b.shape, bool(np.isfinite(b).all())
+    ((1,), True)
+    """
     from symgait.floquet.var_bias import first_order_bias, residual_covariance, shrink_to_stable
 
     J = shrink_to_stable(Jc)

@@ -14,7 +14,20 @@ import numpy as np
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Markdown; writes ``gait_walker_fm.png``, ``gait_real_fm.png``, ``gait_placement.png``."""
+    """Markdown; writes ``gait_walker_fm.png``, ``gait_real_fm.png``, ``gait_placement.png``.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Report folder; created if missing. The three PNGs are written into it.
+    full : bool
+        Full mode: a 100-stride synthetic recording instead of 60.
+
+    Returns
+    -------
+    str
+        Markdown of the gait section of the ``symgait reproduce`` report.
+    """
     from symgait.gait.figures import plot_max_modulus, plot_placement
     from symgait.gait.interval_coverage import DESIGNS, walker_recording_states
     from symgait.gait.phasewise import phase_multipliers

@@ -187,7 +187,34 @@ def saltation_is_identity():
 def switch_surface_points(bound: str, n: int = 9, kp: float = 1e4, kd: float = 2e3):
     """States on the switching surface ``tau_PD = tau_<bound>`` (``bound`` = ``cop_heel``, the
     upper bound of Region 2, or ``cop_toe``, the lower bound of Region 3), found by Brent's
-    method on ``thetadot`` with the standing package's ``torque_bounds``."""
+    method on ``thetadot`` with the standing package's ``torque_bounds``.
+
+    Parameters
+    ----------
+    bound : {"cop_heel", "cop_toe"}
+        Which torque bound the PD torque meets (the key ``tau_<bound>`` of
+        :func:`symgait.standing.bounds.torque_bounds`).
+    n : int, optional
+        Number of angles ``theta`` in [-0.35, 0.35] rad tried (default 9).
+    kp : float, optional
+        Proportional gain [N m/rad] (default 1e4).
+    kd : float, optional
+        Derivative gain [N m s/rad] (default 2e3).
+
+    Returns
+    -------
+    pts : list of tuple of float
+        ``(theta, thetadot)`` on the surface [rad, rad/s], one for each tried angle at
+        which the indicator changes sign on ``thetadot`` in [-3, 3] rad/s (so at most ``n``).
+    h : callable
+        The indicator ``h(theta, thetadot) = kp theta + kd thetadot - tau_<bound>`` [N m].
+
+    Examples
+    --------
+    >>> pts, h = switch_surface_points("cop_heel", n=3)
+    >>> all(abs(h(th, td)) < 1e-6 for th, td in pts)
+    True
+    """
     from scipy.optimize import brentq
 
     from symgait.standing.bounds import torque_bounds

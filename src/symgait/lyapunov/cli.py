@@ -32,7 +32,20 @@ def _common_model_args(p: argparse.ArgumentParser) -> None:
 
 
 def cmd_model(args: argparse.Namespace) -> int:
-    """Model-based spectrum of the switching controller from one initial state."""
+    """Model-based spectrum of the switching controller from one initial state.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Reads ``theta0``, ``thetadot0`` [rad, rad/s], ``param`` (list of ``NAME=VALUE``
+        overrides of Table 3.3, or None), ``kp``, ``kd``, ``duration``, ``h`` [s],
+        ``scheme`` (``rk4`` or ``nsfd``) and ``json`` (bool).
+
+    Returns
+    -------
+    int
+        Exit status 0 (input errors are raised as InputError and mapped by the CLI).
+    """
     from symgait.lyapunov.controller import simulate
 
     run = simulate(args.theta0, args.thetadot0, params=_params(args.param), kp=args.kp,
@@ -51,7 +64,35 @@ def cmd_model(args: argparse.Namespace) -> int:
 
 
 def read_series(path: str, column: str | None) -> Any:
-    """One column of a CSV file (header optional; default the first column)."""
+    r"""One column of a CSV file (header optional; default the first column).
+
+    Parameters
+    ----------
+    path : str
+        CSV file; a header row is detected automatically (``header="auto"``).
+    column : str or None
+        Column name; None for the first column.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        The column as float64.
+
+    Raises
+    ------
+    InputError
+        ``file``: missing, unreadable, non-numeric, NaN/inf or ragged file, or no such
+        column.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     p = pathlib.Path(d) / "x.csv"
+    ...     _ = p.write_text("x,y\n1,2\n3,4\n")
+    ...     read_series(str(p), "y").tolist()
+    [2.0, 4.0]
+    """
     from symgait.io import read_csv
 
     table = read_csv(path, [column] if column else None, argument="file", header="auto")
@@ -59,7 +100,20 @@ def read_series(path: str, column: str | None) -> Any:
 
 
 def cmd_series(args: argparse.Namespace) -> int:
-    """Spectrum of a time series read from a CSV file."""
+    """Spectrum of a time series read from a CSV file.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Reads ``file``, ``column``, ``dim``, ``lag``, ``local_dim``, ``order``,
+        ``evolve``, ``neighbours``, ``theiler`` (int or None: chosen from the data),
+        ``dt`` (sampling interval), ``reverse`` (bool), ``max_refs`` (int) and ``json``.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     from symgait.lyapunov.timeseries import series_spectrum
     from symgait.results import dumps
 
@@ -76,7 +130,19 @@ def cmd_series(args: argparse.Namespace) -> int:
 
 
 def format_spectrum(res: Any) -> str:
-    """Text report of a :class:`~symgait.lyapunov.timeseries.SeriesSpectrum`."""
+    """Text report of a :class:`~symgait.lyapunov.timeseries.SeriesSpectrum`.
+
+    Parameters
+    ----------
+    res : SeriesSpectrum
+        Result of :func:`symgait.lyapunov.timeseries.series_spectrum`.
+
+    Returns
+    -------
+    str
+        Multi-line text: verdict, reliability, exponents with standard errors, the
+        classification of each exponent, the embedding, prediction error and work.
+    """
     def vals(v: Any, se: Any = None) -> str:
         if not len(v):
             return "none"
@@ -106,7 +172,25 @@ def format_spectrum(res: Any) -> str:
 
 
 def cmd_divergence(args: argparse.Namespace) -> int:
-    """Rosenstein and Kantz divergence curves of a CSV series."""
+    """Rosenstein and Kantz divergence curves of a CSV series.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Reads ``file``, ``column``, ``dim``, ``lag``, ``theiler`` (int or None),
+        ``period`` (stride period [samples] or None), ``dt``, ``horizon`` (int or None),
+        ``plot`` (PNG path or None) and ``json``.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+
+    Raises
+    ------
+    InputError
+        ``plot``: the name does not end in ``.png``.
+    """
     from symgait.lyapunov.divergence import divergence
     from symgait.results import dumps
 
@@ -127,7 +211,19 @@ def cmd_divergence(args: argparse.Namespace) -> int:
 
 
 def format_divergence(res: Any) -> str:
-    """Text report of a :class:`~symgait.lyapunov.divergence.DivergenceResult`."""
+    """Text report of a :class:`~symgait.lyapunov.divergence.DivergenceResult`.
+
+    Parameters
+    ----------
+    res : DivergenceResult
+        Result of :func:`symgait.lyapunov.divergence.divergence`.
+
+    Returns
+    -------
+    str
+        Multi-line text: verdict and reasons, the Rosenstein and Kantz slopes, the
+        short- and long-term slopes when a period was given, embedding and work.
+    """
     lines = [f"verdict: {res.verdict}"] + [f"  - {r}" for r in res.reasons]
     for name in ("rosenstein", "kantz"):
         a, b = getattr(res, f"{name}_range")
@@ -159,7 +255,18 @@ def _series_file_args(p: argparse.ArgumentParser) -> None:
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait lyapunov``."""
+    """Register ``symgait lyapunov``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level sub-command registry of ``symgait``.
+
+    Returns
+    -------
+    None
+        Adds ``lyapunov model``, ``lyapunov series`` and ``lyapunov divergence``.
+    """
     lp = subparsers.add_parser("lyapunov", help="Lyapunov exponents: model-based and from "
                                "time series (Yang 2007, ch. 4-5)")
     sub = lp.add_subparsers(dest="lyapunov_command", metavar="COMMAND", required=True)
@@ -193,7 +300,19 @@ def add_cli(subparsers: Any) -> None:
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    """``symgait standing simulate``: one run of the switching (or conventional) controller."""
+    """``symgait standing simulate``: one run of the switching (or conventional) controller.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Reads ``theta0``, ``thetadot0``, ``param``, ``kp``, ``kd``, ``duration``, ``h``,
+        ``scheme``, ``conventional`` (bool), ``out`` (CSV path or None) and ``json``.
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     from symgait.io import atomic_write_text
     from symgait.lyapunov.controller import simulate
 
@@ -216,7 +335,17 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def add_simulate_cli(subparsers: Any) -> None:
-    """Add ``simulate`` to the ``symgait standing`` sub-subparsers."""
+    """Add ``simulate`` to the ``symgait standing`` sub-subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The sub-subparsers of ``symgait standing``.
+
+    Returns
+    -------
+    None
+    """
     p = subparsers.add_parser("simulate", help="simulate the PD-based switching controller "
                               "(4.1) with exact event location")
     _common_model_args(p)
@@ -231,6 +360,18 @@ def cmd_region(args: argparse.Namespace) -> int:
 
     The ``--out`` target is checked before the first cell runs (the CSV appears only when
     the sweep completes).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Reads ``dtheta_deg`` [deg], ``dthetadot`` [rad/s], ``duration`` [s], ``param``,
+        ``workers`` (int or None), ``scheduler`` (Dask address or None), ``store``
+        (directory or None), ``out`` (CSV path or None) and ``json``.
+
+    Returns
+    -------
+    int
+        Exit status 0.
     """
     import contextlib
     from collections import Counter
@@ -266,7 +407,17 @@ def cmd_region(args: argparse.Namespace) -> int:
 
 
 def add_region_cli(subparsers: Any) -> None:
-    """Add ``region`` to the ``symgait standing`` sub-subparsers."""
+    """Add ``region`` to the ``symgait standing`` sub-subparsers.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The sub-subparsers of ``symgait standing``.
+
+    Returns
+    -------
+    None
+    """
     p = subparsers.add_parser("region", help="stability region over Gamma (sweep: local "
                               "processes or a Dask cluster)")
     p.add_argument("--dtheta", dest="dtheta_deg", type=float, default=5.0,
