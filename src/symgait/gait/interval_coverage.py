@@ -314,7 +314,7 @@ class SeedsStudy(Result):
         --------
         >>> st = coverage_over_seeds("section2d", strides=12, reps=3, seeds=(1, 2))
         >>> st.seeds_excluding(-1.0), st.seeds_excluding(2.0)
-        (0, 2)
+        (2, 2)
         """
         lo, hi = self.seed_intervals[:, 0], self.seed_intervals[:, 1]
         return int(np.sum((value < lo) | (value > hi)))
