@@ -145,7 +145,27 @@ def _functions(chunk: int, scheme: str = "rk4") -> dict[str, Any]:
 
 
 def loop_params(params: Any = None, kp: float = 10000.0, kd: float = 2000.0) -> np.ndarray:
-    """Closed-loop parameter vector (standing parameters, gains, mode 0)."""
+    """Closed-loop parameter vector (standing parameters, gains, mode 0).
+
+    Parameters
+    ----------
+    params : StandingParams, dict or None, optional
+        Standing-model parameters (None: Table 3.3).
+    kp : float, optional
+        Proportional gain [N m/rad] (default 1e4); must be finite.
+    kd : float, optional
+        Derivative gain [N m s/rad] (default 2e3); must be finite.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_p,)
+        Parameter vector of the compiled closed-loop field, the mode (0, PD) last.
+
+    Raises
+    ------
+    InputError
+        ``kp`` or ``kd`` not finite; a parameter of ``params`` out of range.
+    """
     from symgait.lyapunov.closedloop import closed_loop
 
     return closed_loop().with_params(params, require_finite("kp", kp),
@@ -158,6 +178,34 @@ def check_inputs(theta0: float, thetadot0: float, duration: float, h: float, kp:
 
     Raises :class:`~symgait.errors.InputError` naming the argument (bounded work
     included: ``duration / h`` steps at most :data:`MAX_STEPS`).
+
+    Parameters
+    ----------
+    theta0 : float
+        Initial angle [rad], ``|theta0| < pi/2``.
+    thetadot0 : float
+        Initial angular velocity [rad/s], finite.
+    duration : float
+        Simulated time [s], > 0 and at least one step ``h``.
+    h : float
+        Integration step [s], in (0, duration].
+    kp, kd : float
+        PD gains [N m/rad, N m s/rad], finite.
+    transient : float
+        Time [s] excluded from the exponents, in [0, duration).
+    scheme : str
+        Integrator, one of :data:`symgait.lyapunov.nsfd.SCHEMES`.
+
+    Returns
+    -------
+    tuple of float
+        ``(theta0, thetadot0, duration, h)`` as floats.
+
+    Raises
+    ------
+    InputError
+        Naming the offending argument; ``duration/h`` when the run would take more
+        than :data:`MAX_STEPS` steps.
 
     Examples
     --------
@@ -435,7 +483,22 @@ class _Integration:
 
 def indicator_gradient(x: np.ndarray, p: np.ndarray, old: int, new: int) -> np.ndarray:
     """Gradient of the switching indicator ``tau_old - tau_new`` at ``x`` (central differences
-    of the compiled torque expressions would lose digits; use CasADi's exact Jacobian)."""
+    of the compiled torque expressions would lose digits; use CasADi's exact Jacobian).
+
+    Parameters
+    ----------
+    x : numpy.ndarray, shape (2,)
+        State ``(theta, thetadot)`` [rad, rad/s].
+    p : numpy.ndarray
+        Closed-loop parameter vector (:func:`loop_params`).
+    old, new : int
+        Indices of the torques (control modes) before and after the switch.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2,)
+        ``d(tau_old - tau_new)/dx`` [N m/rad, N m s/rad].
+    """
     J = np.asarray(_taus_jacobian_fn()(x, p))
     return J[old] - J[new]
 

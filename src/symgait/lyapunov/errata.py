@@ -42,7 +42,19 @@ def _sampler(ds: Any):
 
 
 def errata(ds: Any) -> list:
-    """Printed versus derived, plus the errata that are not formulas."""
+    """Printed versus derived, plus the errata that are not formulas.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The lyapunov derivation set (its ``printed`` transcriptions and ``expr``).
+
+    Returns
+    -------
+    list of Erratum
+        The printed formulas that differ from the derivation (each with a numeric
+        counter-example), then (2.7), the exponents' unit (4.5.2) and the text errata.
+    """
     import numpy as np
     import sympy as sp
 

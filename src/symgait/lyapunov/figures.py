@@ -25,7 +25,24 @@ def _torques(run, conventional: bool = False):
 
 def fig_controller(outdir: Path, theta0: float, thetadot0: float, name: str,
                    duration: float = 5.0) -> str:
-    """Angle and torque with bounds: switching vs conventional PD (Figs 4.2, 5.1)."""
+    """Angle and torque with bounds: switching vs conventional PD (Figs 4.2, 5.1).
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder; the PNG is written into it.
+    theta0, thetadot0 : float
+        Initial state [rad, rad/s].
+    name : str
+        File name of the PNG.
+    duration : float, optional
+        Simulated time [s] (default 5).
+
+    Returns
+    -------
+    str
+        Markdown: the image link and a one-line summary of the switching run.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -101,6 +118,18 @@ def fig_region(outdir: Path, full: bool) -> str:
 
     Quick and full mode both classify the thesis's grid (5 deg x 0.1 rad/s,
     10 s per cell); full mode adds a grid twice as fine in each direction.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder; ``lyapunov_region.png`` is written into it.
+    full : bool
+        Add the 2.5 deg x 0.05 rad/s grid.
+
+    Returns
+    -------
+    str
+        Markdown: the image link and a table of outcomes per grid.
     """
     import matplotlib
 
@@ -151,6 +180,18 @@ def table_series(full: bool, outdir: Path | None = None) -> str:
     """Tables 5.2-5.4 on the biped's own series (20,000 samples, h = 5e-4), thesis beside ours.
 
     With ``outdir``, Figures 5.3 and 5.4 are drawn from the same rows.
+
+    Parameters
+    ----------
+    full : bool
+        Report mode (the tables are the same in both modes).
+    outdir : pathlib.Path or None, optional
+        Existing report folder for Figures 5.3 and 5.4; None: no figures.
+
+    Returns
+    -------
+    str
+        Markdown of the three tables (and the figure links).
     """
     from symgait.lyapunov.figures_coverage import fig_series_settings
     from symgait.lyapunov.series_tables import (
@@ -174,7 +215,22 @@ def table_series(full: bool, outdir: Path | None = None) -> str:
 
 
 def inertia_threshold(params, lo: float = 1.0, hi: float = 18.93, iters: int = 12) -> float:
-    """Largest I [kg m^2] (bisection) for which the run from (0, -0.6 rad/s) recovers."""
+    """Largest I [kg m^2] (bisection) for which the run from (0, -0.6 rad/s) recovers.
+
+    Parameters
+    ----------
+    params : StandingParams
+        Standing parameters; ``I`` is replaced by the bisection's values.
+    lo, hi : float, optional
+        Initial bracket of ``I`` [kg m^2] (``lo`` assumed to recover, ``hi`` not).
+    iters : int, optional
+        Bisection steps (default 12; each runs one 8 s simulation).
+
+    Returns
+    -------
+    float
+        Lower end of the final bracket [kg m^2].
+    """
     from symgait.lyapunov.controller import simulate
 
     def recovers(I: float) -> bool:
@@ -188,7 +244,18 @@ def inertia_threshold(params, lo: float = 1.0, hi: float = 18.93, iters: int = 1
 
 
 def table_inertia(full: bool) -> str:
-    """Fig 4.2's recovery from (0, -0.6 rad/s) against the pendulum inertia I."""
+    """Fig 4.2's recovery from (0, -0.6 rad/s) against the pendulum inertia I.
+
+    Parameters
+    ----------
+    full : bool
+        Also bisect for the largest ``I`` that recovers (:func:`inertia_threshold`).
+
+    Returns
+    -------
+    str
+        Markdown: a heading, the explanation and the table of outcomes against ``I``.
+    """
     from symgait.lyapunov.controller import simulate
     from symgait.lyapunov.linearisation import THESIS_EXPONENTS
     from symgait.standing.params import StandingParams
@@ -242,7 +309,20 @@ def table_schemes() -> str:
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Markdown of the lyapunov section, writing its PNGs into ``outdir``."""
+    """Markdown of the lyapunov section, writing its PNGs into ``outdir``.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder; the PNGs are written into it.
+    full : bool
+        Full mode (finer region grid, the whole validation suite, noise and held-out sets).
+
+    Returns
+    -------
+    str
+        Markdown of the lyapunov section.
+    """
     parts = ["## Lyapunov exponents and switching balance control (Yang 2007, ch. 2, 4, 5)", ""]
     from symgait.lyapunov import figures_coverage as fc
 

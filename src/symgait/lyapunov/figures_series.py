@@ -64,7 +64,22 @@ def plot_divergence(res: Any, path: str | Path) -> Path:
 
 
 def fig_validation(rows: list, path: Path, title: str) -> Path:
-    """Error per exponent (ours, nolds.lyap_e, nolds.lyap_r) for each system, log scale."""
+    """Error per exponent (ours, nolds.lyap_e, nolds.lyap_r) for each system, log scale.
+
+    Parameters
+    ----------
+    rows : list of ValidationRow
+        Rows of :func:`symgait.lyapunov.validation.run_suite`.
+    path : pathlib.Path
+        PNG file to write.
+    title : str
+        Title of the upper panel.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
     from symgait.io import pyplot, save_figure
     from symgait.lyapunov.validation import BAR, error_matrix
 
@@ -107,7 +122,18 @@ def ecg_series() -> np.ndarray:
 
 
 def real_data_section(outdir: Path) -> str:
-    """``lyapunov series`` and ``divergence`` with defaults on the bundled ECG, for the report."""
+    """``lyapunov series`` and ``divergence`` with defaults on the bundled ECG, for the report.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder; ``lyapunov_ecg_divergence.png`` is written into it.
+
+    Returns
+    -------
+    str
+        Markdown: verdict, exponents, embedding and divergence slopes on the ECG excerpt.
+    """
     from symgait.lyapunov.divergence import divergence
     from symgait.lyapunov.timeseries import series_spectrum
 
@@ -139,7 +165,20 @@ def real_data_section(outdir: Path) -> str:
 
 
 def series_section(outdir: Path, full: bool) -> str:
-    """The time-series validation part of the lyapunov report section."""
+    """The time-series validation part of the lyapunov report section.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder; the PNGs are written into it.
+    full : bool
+        Full mode: the whole suite at N = 5000 and 20000, noise and the held-out sets.
+
+    Returns
+    -------
+    str
+        Markdown of the time-series validation part.
+    """
     from symgait.lyapunov.checks_series import QUICK_5000
     from symgait.lyapunov.systems import (
         HELD_OUT,
@@ -207,7 +246,20 @@ def series_section(outdir: Path, full: bool) -> str:
 
 
 def ar2_section(lengths: tuple = (5000,), full: bool = False) -> str:
-    """AR(2) (roots of modulus 0.9) with 5 % measurement noise: the verdict."""
+    """AR(2) (roots of modulus 0.9) with 5 % measurement noise: the verdict.
+
+    Parameters
+    ----------
+    lengths : tuple of int, optional
+        Series lengths (default ``(5000,)``).
+    full : bool, optional
+        Three root angles (pi/2, pi/5, pi/12) instead of pi/5 only.
+
+    Returns
+    -------
+    str
+        Markdown table of verdicts, one row per angle and length.
+    """
     from symgait.lyapunov.systems import ar2_series
     from symgait.lyapunov.timeseries import series_spectrum
 

@@ -106,6 +106,20 @@ def polynomial_features(v: np.ndarray, order: int, constant: bool = False) -> np
     Built by products of columns (no powers).  With ``constant`` a leading
     column of ones is added.
 
+    Parameters
+    ----------
+    v : numpy.ndarray, shape (..., dim)
+        Points.
+    order : int
+        Highest total degree, >= 1.
+    constant : bool, optional
+        Prepend a column of ones.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., n_monomials (+ 1))
+        The monomials in the order of :func:`monomial_exponents`.
+
     Examples
     --------
     >>> polynomial_features(np.array([[2.0, 3.0]]), 2).tolist()
@@ -140,6 +154,33 @@ def neighbours(y: np.ndarray, refs: np.ndarray, k: int, theiler: int, limit: int
     references whose margin was eaten by temporal neighbours are queried
     again with the full ``k + 2 theiler + 1``.
     ``limit`` must leave at least ``k + 2 theiler + 1`` candidates.
+
+    Parameters
+    ----------
+    y : numpy.ndarray, shape (n, dim)
+        Embedded points.
+    refs : numpy.ndarray of int, shape (r,)
+        Indices of the reference points.
+    k : int
+        Neighbours per reference, >= 1.
+    theiler : int
+        Theiler window [samples], >= 0.
+    limit : int
+        Candidates are ``y[offset:limit]``.
+    tree : scipy.spatial.cKDTree, optional
+        Tree on ``y[offset:limit]`` (built when None).
+    offset : int, optional
+        First candidate index.
+
+    Returns
+    -------
+    numpy.ndarray of int64, shape (r, k)
+        Neighbour indices into ``y``, nearest first.
+
+    Raises
+    ------
+    RuntimeError
+        Fewer than ``k`` candidates outside the Theiler window (``limit`` too small).
 
     Examples
     --------

@@ -37,21 +37,55 @@ def derive() -> Any:
 
 
 def errata(ds: Any) -> list:
-    """Printed versus derived, plus the errata that are not formulas (:mod:`.errata`)."""
+    """Printed versus derived, plus the errata that are not formulas (:mod:`.errata`).
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The lyapunov derivation set.
+
+    Returns
+    -------
+    list of Erratum
+        See :func:`symgait.lyapunov.errata.errata`.
+    """
     from symgait.lyapunov.errata import errata as _errata
 
     return _errata(ds)
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Figures and tables of chapters 4 and 5 for the report."""
+    """Figures and tables of chapters 4 and 5 for the report.
+
+    Parameters
+    ----------
+    outdir : str or pathlib.Path
+        Existing report folder; the PNGs are written into it.
+    full : bool
+        Full mode (see :func:`symgait.lyapunov.figures.report_section`).
+
+    Returns
+    -------
+    str
+        Markdown of the section.
+    """
     from symgait.lyapunov.figures import report_section as _rs
 
     return _rs(Path(outdir), full)
 
 
 def add_cli(subparsers: Any) -> None:
-    """``symgait lyapunov model|series``."""
+    """``symgait lyapunov model|series``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level sub-command registry of ``symgait``.
+
+    Returns
+    -------
+    None
+    """
     from symgait.lyapunov.cli import add_cli as _add
 
     _add(subparsers)

@@ -51,6 +51,26 @@ def nsfd_step_sx(field: Any, x: Any, q: Any, p: Any, h: Any) -> tuple[Any, Any]:
 
     ``field(x, p) -> (f, J)`` is the closed-loop field of
     :func:`symgait.lyapunov.closedloop.closed_loop`.
+
+    Parameters
+    ----------
+    field : callable
+        ``field(x, p) -> (f, J)``, symbolic field and its Jacobian.
+    x : casadi.SX, shape (2, 1)
+        State ``(theta, thetadot)``.
+    q : casadi.SX, shape (2, n)
+        Tangent frame.
+    p : casadi.SX
+        Closed-loop parameters, the mode last (0: PD region).
+    h : casadi.SX or float
+        Step [s].
+
+    Returns
+    -------
+    x_new : casadi.SX, shape (2, 1)
+        State after the step.
+    q_new : casadi.SX, shape (2, n)
+        Tangent frame after the step.
     """
     import casadi as ca
 
@@ -74,6 +94,25 @@ def nsfd_jump(q: Any, f_old: Any, f_new: Any, H: Any) -> Any:
     denominator), then the derived non-local updates (4.45)-(4.51) with the rule chosen by
     the signs of ``alpha h_1`` and ``beta h_2``.  For the switching controller
     ``alpha = beta = 0`` on the switching surface and the frame is unchanged.
+
+    Parameters
+    ----------
+    q : array_like, shape (2, n)
+        Tangent frame before the switch.
+    f_old, f_new : array_like, shape (2,)
+        The fields before and after the switch at the switch point.
+    H : array_like, shape (2,)
+        Gradient of the switching surface.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, n)
+        Tangent frame after the switch.
+
+    Raises
+    ------
+    ZeroDivisionError
+        ``H @ f_old == 0`` (the trajectory is tangent to the surface).
 
     Examples
     --------

@@ -50,6 +50,22 @@ def derive_region1_velocity() -> sp.Expr:
 
 def derive_tangent_update(rule: str) -> sp.Expr:
     """``x_5'`` with the non-local rule ``"neg"`` (x_5 -> 2x_5' - x_5) or ``"pos"`` (2x_5 - x_5').
+
+    Parameters
+    ----------
+    rule : {"neg", "pos"}
+        Non-local rule (any value other than ``"neg"`` is taken as ``"pos"``).
+
+    Returns
+    -------
+    sympy.Expr
+        ``x_5^new`` in the symbols of :func:`nsfd_symbols`.
+
+    Examples
+    --------
+    >>> derive_tangent_update("pos").free_symbols == {nsfd_symbols()[k] for k in
+    ...     ("h", "x5", "x3n", "f21", "f22")}
+    True
     """
     s = nsfd_symbols()
     x5_nonlocal = (2 * s["x5n"] - s["x5"]) if rule == "neg" else (2 * s["x5"] - s["x5n"])
@@ -63,6 +79,16 @@ def saturated_field(constraint: str) -> sp.Expr:
 
     With ``c = L_f/2 - a`` (Table 3.3: the foot's centre of mass at mid-foot),
     the form the printed (4.12) and (4.24) assume.
+
+    Parameters
+    ----------
+    constraint : {"cop_heel", "cop_toe"}
+        The regular bound (``tau_<constraint>`` of the standing derivation).
+
+    Returns
+    -------
+    sympy.Expr
+        ``f_j2`` in ``x_1, x_2`` (:func:`nsfd_symbols`) and the standing symbols.
     """
     from symgait.models import derivation
     from symgait.standing import symbols as S

@@ -263,7 +263,23 @@ def printed_f22() -> sp.Expr:
 
 def printed_nsfd(seed: str = SEED) -> list:
     """Transcriptions of (2.30), (4.11), (4.12), (4.16), (4.21), (4.23), (4.24), (4.28),
-    and the switch-point schemes (4.45), (4.47), (4.49), (4.51) (in that order)."""
+    and the switch-point schemes (4.45), (4.47), (4.49), (4.51) (in that order).
+
+    Parameters
+    ----------
+    seed : str, optional
+        Seed file name recorded with each transcription.
+
+    Returns
+    -------
+    list of Printed
+        14 transcriptions.
+
+    Examples
+    --------
+    >>> [p.id for p in printed_nsfd()][:2]
+    ['yang2007:4.45', 'yang2007:4.47']
+    """
     return printed_first_switch(seed) + printed_region_schemes(seed) + printed_fields(seed)
 
 
@@ -275,7 +291,23 @@ def _scheme_symbols():
 
 
 def printed_first_switch(seed: str = SEED) -> list:
-    """(4.45), (4.47), (4.49), (4.51): the switch-point updates of the switch 1 -> 2."""
+    """(4.45), (4.47), (4.49), (4.51): the switch-point updates of the switch 1 -> 2.
+
+    Parameters
+    ----------
+    seed : str, optional
+        Seed file name recorded with each transcription.
+
+    Returns
+    -------
+    list of Printed
+        Four transcriptions.
+
+    Examples
+    --------
+    >>> [p.id for p in printed_first_switch()]
+    ['yang2007:4.45', 'yang2007:4.47', 'yang2007:4.49', 'yang2007:4.51']
+    """
     from symgait.symbolic import Printed
 
     _, s = _scheme_symbols()
@@ -298,7 +330,23 @@ def printed_first_switch(seed: str = SEED) -> list:
 
 
 def printed_region_schemes(seed: str = SEED) -> list:
-    """(2.30), (4.11), (4.23), (4.21): the denominator function and the region schemes."""
+    """(2.30), (4.11), (4.23), (4.21): the denominator function and the region schemes.
+
+    Parameters
+    ----------
+    seed : str, optional
+        Seed file name recorded with each transcription.
+
+    Returns
+    -------
+    list of Printed
+        Four transcriptions.
+
+    Examples
+    --------
+    >>> [p.id for p in printed_region_schemes()]
+    ['yang2007:2.30', 'yang2007:4.11', 'yang2007:4.23', 'yang2007:4.21']
+    """
     from symgait.symbolic import Printed
 
     S, s = _scheme_symbols()
@@ -322,7 +370,18 @@ def printed_region_schemes(seed: str = SEED) -> list:
 
 
 def printed_fields(seed: str = SEED) -> list:
-    """(4.12), (4.16a-b), (4.24), (4.28a-b): the saturated fields and their Jacobian entries."""
+    """(4.12), (4.16a-b), (4.24), (4.28a-b): the saturated fields and their Jacobian entries.
+
+    Parameters
+    ----------
+    seed : str, optional
+        Seed file name recorded with each transcription.
+
+    Returns
+    -------
+    list of Printed
+        Six transcriptions.
+    """
     from symgait.symbolic import Printed
 
     S, s = _scheme_symbols()

@@ -28,7 +28,32 @@ GAMMA = (0.0, math.radians(63.0), -3.0, 0.7)
 def classify_cell(theta: float, thetadot: float, duration: float = 10.0,
                   params: dict | None = None, kp: float = 10000.0, kd: float = 2000.0,
                   h: float = 5e-4) -> dict:
-    """Classify one initial state (a sweep cell function: JSON in, JSON out)."""
+    """Classify one initial state (a sweep cell function: JSON in, JSON out).
+
+    Parameters
+    ----------
+    theta, thetadot : float
+        Initial state [rad, rad/s].
+    duration : float, optional
+        Simulated time [s] (default 10).
+    params : dict or None, optional
+        Overrides of the Table 3.3 parameters.
+    kp, kd : float, optional
+        PD gains [N m/rad, N m s/rad].
+    h : float, optional
+        Integration step [s].
+
+    Returns
+    -------
+    dict
+        ``theta``, ``thetadot``, ``outcome`` (``converges``, ``undecided`` or the run's
+        ``falls`` / ``leaves``), ``t_end`` [s], ``exponents`` [1/s], ``n_switches``.
+
+    Raises
+    ------
+    InputError
+        As :func:`symgait.lyapunov.controller.simulate`.
+    """
     from symgait.lyapunov.controller import simulate
     from symgait.standing.params import StandingParams
 

@@ -83,12 +83,40 @@ class LocalMapChoice:
 
 
 def coefficients(local_dim: int, order: int) -> int:
-    """Coefficients of an order-``order`` map in ``local_dim`` variables, intercept included."""
+    """Coefficients of an order-``order`` map in ``local_dim`` variables, intercept included.
+
+    Parameters
+    ----------
+    local_dim : int
+        Number of variables, >= 1.
+    order : int
+        Polynomial order, >= 0.
+
+    Returns
+    -------
+    int
+        ``C(local_dim + order, order)``.
+
+    Examples
+    --------
+    >>> coefficients(2, 2)
+    6
+    """
     return math.comb(local_dim + order, order)
 
 
 def evolve_candidates(lag: int) -> list[int]:
     """1, 2, 4, ... below three quarters of the delay, and the delay itself.
+
+    Parameters
+    ----------
+    lag : int
+        Embedding delay [samples].
+
+    Returns
+    -------
+    list of int
+        Sorted candidate evolve times [samples].
 
     Examples
     --------
@@ -231,6 +259,25 @@ def admissible_alternatives(dl: int, p: int, k: int, e: int, cands: dict, evolve
     One per direction: another neighbour count (same order), another order,
     another evolve time, one more local dimension; each the best of its kind
     in the selection's scores.  Returns ``[(what, LocalMapChoice, ratio)]``.
+
+    Parameters
+    ----------
+    dl, p, k, e : int
+        The chosen local dimension, order, neighbour count and evolve time.
+    cands : dict
+        Mean prediction error per ``(order, neighbours)`` at ``dl``.
+    evolve_scores : dict
+        Mean error per evolve time.
+    per_dim : dict
+        ``local_dim -> (error, order, neighbours)`` of the best fit per dimension.
+    factor : float, optional
+        Largest admissible error ratio (default :data:`ADMISSIBLE`).
+
+    Returns
+    -------
+    list of tuple
+        ``(what, LocalMapChoice, ratio)``; ``what`` in ``neighbours``, ``order``,
+        ``evolve``, ``local_dim``.
     """
     out = []
     best = cands[(p, k)]

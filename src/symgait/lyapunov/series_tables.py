@@ -82,7 +82,20 @@ THESIS_TABLES: dict[str, ThesisTable] = {
 
 
 def printed_error_recomputed(table: str, key: tuple[int, int]) -> tuple[float, float]:
-    """Relative errors (%) recomputed from the printed exponents and the printed reference."""
+    """Relative errors (%) recomputed from the printed exponents and the printed reference.
+
+    Parameters
+    ----------
+    table : str
+        Key of :data:`THESIS_TABLES` (``"5.2"``, ``"5.3"``, ``"5.4"``).
+    key : tuple of int
+        ``(evolve, lag)`` of a row.
+
+    Returns
+    -------
+    tuple of float
+        Relative errors [%] of the two exponents against :data:`THESIS_REFERENCE`.
+    """
     lam_a, _, lam_b, _ = THESIS_TABLES[table].rows[key]
     return (100 * abs(lam_a - THESIS_REFERENCE[0]) / abs(THESIS_REFERENCE[0]),
             100 * abs(lam_b - THESIS_REFERENCE[1]) / abs(THESIS_REFERENCE[1]))
@@ -93,6 +106,20 @@ def biped_series(duration: float = 10.0, n: int = 20000):
 
     Returns ``(x, model_exponents)``: the first ``n`` samples and the
     model-based exponents (1/s, natural log) of that same run.
+
+    Parameters
+    ----------
+    duration : float, optional
+        Simulated time [s] (default 10).
+    n : int, optional
+        Samples kept (default 20000).
+
+    Returns
+    -------
+    x : numpy.ndarray, shape (n,)
+        ``theta`` [rad].
+    model_exponents : numpy.ndarray, shape (2,)
+        Model-based exponents [1/s].
     """
     from symgait.lyapunov.controller import simulate
 
@@ -109,6 +136,23 @@ def our_table(table: str, x=None, model=None, refit: bool = True) -> list[dict]:
     ``degenerate_fits``.  With ``refit``,
     rank-deficient local fits are refitted at the highest identifiable
     order (``cond_max = COND_MAX``, see :func:`~symgait.lyapunov.timeseries.series_spectrum`).
+
+    Parameters
+    ----------
+    table : str
+        Key of :data:`THESIS_TABLES`.
+    x : numpy.ndarray or None, optional
+        The series (None: :func:`biped_series`).
+    model : sequence of float or None, optional
+        Model-based exponents [1/s] of the run behind ``x`` (needed with ``x``).
+    refit : bool, optional
+        Refit rank-deficient local maps at a lower order.
+
+    Returns
+    -------
+    list of dict
+        One row per setting of the table (keys above, plus ``thesis``,
+        ``thesis_error``, ``reference``, ``n_jacobians``).
     """
     from symgait.lyapunov.timeseries import COND_MAX, series_spectrum, thesis_fit
 
@@ -132,7 +176,20 @@ def our_table(table: str, x=None, model=None, refit: bool = True) -> list[dict]:
 
 
 def table_markdown(table: str, rows: list[dict]) -> str:
-    """Markdown of one thesis table with our numbers beside it."""
+    """Markdown of one thesis table with our numbers beside it.
+
+    Parameters
+    ----------
+    table : str
+        Key of :data:`THESIS_TABLES`.
+    rows : list of dict
+        Rows of :func:`our_table` for that table (at least one).
+
+    Returns
+    -------
+    str
+        Markdown: heading line and table.
+    """
     t = THESIS_TABLES[table]
     a, b = t.columns
     head = (f"**{t.name}** (d_E = {t.dim}, order {t.order}; lambda_{a}, lambda_{b}; "

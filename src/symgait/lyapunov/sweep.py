@@ -33,7 +33,25 @@ from symgait.io import atomic_write_text
 
 
 def demo_cell(x: float, y: float = 0.0, sleep: float = 0.0) -> dict:
-    """A trivial sweep function (used by the examples and tests)."""
+    """A trivial sweep function (used by the examples and tests).
+
+    Parameters
+    ----------
+    x, y : float
+        Coordinates.
+    sleep : float, optional
+        Seconds to sleep first (to test interruption and scheduling).
+
+    Returns
+    -------
+    dict
+        ``x``, ``y`` and ``hypot``.
+
+    Examples
+    --------
+    >>> demo_cell(3.0, 4.0)
+    {'x': 3.0, 'y': 4.0, 'hypot': 5.0}
+    """
     import math
     import time
 
@@ -43,7 +61,22 @@ def demo_cell(x: float, y: float = 0.0, sleep: float = 0.0) -> dict:
 
 
 def resolve(func: str | Callable[..., Any]) -> Callable[..., Any]:
-    """A function from ``"module:name"`` (or the callable itself)."""
+    """A function from ``"module:name"`` (or the callable itself).
+
+    Parameters
+    ----------
+    func : str or callable
+        ``"module:name"`` or a callable.
+
+    Returns
+    -------
+    callable
+
+    Examples
+    --------
+    >>> resolve("symgait.lyapunov.sweep:demo_cell") is demo_cell
+    True
+    """
     if callable(func):
         return func
     mod, _, name = func.partition(":")
@@ -51,20 +84,72 @@ def resolve(func: str | Callable[..., Any]) -> Callable[..., Any]:
 
 
 def func_name(func: str | Callable[..., Any]) -> str:
-    """``"module:name"`` of a sweep function."""
+    """``"module:name"`` of a sweep function.
+
+    Parameters
+    ----------
+    func : str or callable
+        ``"module:name"`` (returned as is) or a module-level callable.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> func_name(demo_cell)
+    'symgait.lyapunov.sweep:demo_cell'
+    """
     if isinstance(func, str):
         return func
     return f"{func.__module__}:{func.__qualname__}"
 
 
 def cell_key(func: str | Callable[..., Any], cell: dict) -> str:
-    """Stable key of one cell of one sweep function."""
+    """Stable key of one cell of one sweep function.
+
+    Parameters
+    ----------
+    func : str or callable
+        The sweep function.
+    cell : dict
+        Its keyword arguments (JSON-serialisable; other numbers as floats).
+
+    Returns
+    -------
+    str
+        24 hexadecimal digits of a SHA-256 (independent of key order).
+
+    Examples
+    --------
+    >>> cell_key(demo_cell, {"x": 1, "y": 2}) == cell_key("symgait.lyapunov.sweep:demo_cell",
+    ...                                                   {"y": 2, "x": 1})
+    True
+    """
     text = json.dumps({"f": func_name(func), "cell": cell}, sort_keys=True, default=float)
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
 
 def call_cell(func: str, cell: dict) -> Any:
-    """Evaluate one cell (module level so that process pools and Dask can pickle it)."""
+    """Evaluate one cell (module level so that process pools and Dask can pickle it).
+
+    Parameters
+    ----------
+    func : str
+        ``"module:name"`` of the sweep function.
+    cell : dict
+        Its keyword arguments.
+
+    Returns
+    -------
+    object
+        What the function returns.
+
+    Examples
+    --------
+    >>> call_cell("symgait.lyapunov.sweep:demo_cell", {"x": 0.0, "y": 2.0})["hypot"]
+    2.0
+    """
     return resolve(func)(**cell)
 
 
