@@ -84,7 +84,22 @@ class System:
     measure: Callable[[np.ndarray], np.ndarray] | None = None
 
     def orbit(self, n: int) -> np.ndarray:
-        """``n`` states, ``dt`` apart, after the transient, shape ``(n, dim)``."""
+        """``n`` states, ``dt`` apart, after the transient, shape ``(n, dim)``.
+
+        Parameters
+        ----------
+        n : int
+            Number of states, >= 1.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, dim)
+
+        Raises
+        ------
+        InputError
+            ``n`` < 1.
+        """
         n = int(n)
         if n < 1:
             raise InputError("n", n, "must be >= 1")
@@ -97,6 +112,19 @@ class System:
 
         ``noise`` is the standard deviation of white Gaussian noise as a
         fraction of the clean series' standard deviation (0.01 = 1 %).
+
+        Parameters
+        ----------
+        n : int
+            Number of samples, >= 1.
+        noise : float, optional
+            Relative noise level (default 0: none).
+        seed : int or None, optional
+            Seed of the noise (default 0).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,)
         """
         states = self.orbit(n)
         x = states[:, self.observe] if self.measure is None else self.measure(states)
@@ -126,6 +154,19 @@ def rk4_sampler(s: System, chunk: int = 1000) -> Any:
     """A compiled CasADi function advancing ``chunk`` samples of the flow by RK4.
 
     ``f(x) -> (dim, chunk)`` states; each sample is ``dt / h`` RK4 steps.
+
+    Parameters
+    ----------
+    s : System
+        A flow (``kind == "flow"``) with ``rhs``, ``dt`` and ``h``.
+    chunk : int, optional
+        Samples per call (default 1000).
+
+    Returns
+    -------
+    callable
+        Compiled CasADi function ``f(x0) -> (dim, chunk)``; cached per
+        ``(name, dt, h, chunk)`` in the process.
     """
     import casadi as ca
 
@@ -726,6 +767,18 @@ def random_draws_2(count: int = 2, seed: int | None = None) -> list[System]:
     """Random parameters of the fourth set: Lorenz rho ~ U(25, 45) (dt 0.01), Roessler
     c ~ U(5, 7) (dt 0.1), delayed logistic a ~ U(2.2, 2.27) (``<family>_r<i>``).
 
+    Parameters
+    ----------
+    count : int, optional
+        Draws per family (default 2).
+    seed : int or None, optional
+        Seed of the draws (None: ``RANDOM_SEED + 1``).
+
+    Returns
+    -------
+    list of System
+        ``3 count`` systems, the three families in turn.
+
     Examples
     --------
     >>> [s.name for s in random_draws_2(1)]
@@ -759,6 +812,18 @@ def random_draws(count: int = 2, seed: int = RANDOM_SEED) -> list[System]:
 
     A draw may land in a periodic window: the truth (computed in the check)
     then has lambda_1 <= 0 and the method must not call the series chaotic.
+
+    Parameters
+    ----------
+    count : int, optional
+        Draws per family (default 2).
+    seed : int, optional
+        Seed of the draws (default :data:`RANDOM_SEED`).
+
+    Returns
+    -------
+    list of System
+        ``count`` systems per family, family by family.
 
     Examples
     --------
@@ -812,6 +877,23 @@ def ar2_series(n: int, r: float = 0.9, theta: float = math.pi / 5, noise: float 
     innovations, 500 samples of burn-in), then white Gaussian noise of
     ``noise`` times the standard deviation.  Its exponents are ``ln r``
     (twice); it is stochastic, not chaotic.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    r : float, optional
+        Modulus of the roots (default 0.9; < 1 for a stable process).
+    theta : float, optional
+        Angle of the roots [rad] (default pi/5).
+    noise : float, optional
+        Measurement noise as a fraction of the standard deviation (default 0.05).
+    seed : int or None, optional
+        Seed (default 0).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
 
     Examples
     --------

@@ -74,7 +74,22 @@ __all__ = ["COND_MAX", "SeriesSpectrum", "delay_embed", "local_jacobians",
            "thesis_fit"]
 
 def finite_or_none(v: float | None) -> float | None:
-    """``v`` as a float if finite, else ``None`` (JSON has no NaN)."""
+    """``v`` as a float if finite, else ``None`` (JSON has no NaN).
+
+    Parameters
+    ----------
+    v : float or None
+        A number.
+
+    Returns
+    -------
+    float or None
+
+    Examples
+    --------
+    >>> finite_or_none(2), finite_or_none(float("inf")), finite_or_none(None)
+    (2.0, None, None)
+    """
     return float(v) if v is not None and math.isfinite(v) else None
 
 
@@ -285,6 +300,26 @@ def _int(name: str, v, lo: int = 1, hi: int | None = None) -> int | None:
 def validate_series(x, name: str = "x", min_samples: int = MIN_SAMPLES) -> np.ndarray:
     """``x`` as a finite, non-constant 1-D float array of at least ``min_samples``.
 
+    Parameters
+    ----------
+    x : array_like
+        The series; a (n, 1) or (1, n) array is flattened.
+    name : str, optional
+        Argument named in the errors (default ``"x"``).
+    min_samples : int, optional
+        Fewest samples allowed (default :data:`MIN_SAMPLES`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        ``x`` as float64.
+
+    Raises
+    ------
+    InputError
+        ``name``: not numbers, not one-dimensional, a non-finite sample, too short, or
+        constant.
+
     Examples
     --------
     >>> validate_series([1.0, float("nan")] * 60)
@@ -488,6 +523,33 @@ def alternative_runs(y: np.ndarray, choice, exclusion: int, max_refs: int,
 
     The runs are independent and spend their time in NumPy and the k-d tree,
     which release the GIL, so two threads run them (same results, in order).
+
+    Parameters
+    ----------
+    y : numpy.ndarray, shape (n, dim)
+        Delay vectors.
+    choice : LocalMapChoice
+        The chosen settings; its ``alternatives`` are run.
+    exclusion : int
+        Theiler window [samples].
+    max_refs : int
+        Bound on the local maps per run.
+    cond_max : float or None
+        Refit threshold of the local designs' condition number (None: no refit).
+    ridge : float
+        Ridge parameter of the local fits.
+    chains : int or None
+        Reference chains (None: ``evolve``).
+    dt : float
+        Sampling interval (exponents per unit of ``dt``).
+    cache : dict or None, optional
+        Shared tree and neighbour sets (see :func:`chain_fits`).
+
+    Returns
+    -------
+    list of tuple
+        ``(label, run)`` per alternative, ``run`` as from :func:`accumulate` with a
+        ``setting`` entry.
     """
     from concurrent.futures import ThreadPoolExecutor
 
@@ -516,6 +578,22 @@ def confirm_stable(fwd: dict, alts: list[tuple[str, dict]], status: list[str], w
 
     And when the largest exponent is then undecided, every exponent is: an
     exponent's place in the spectrum (which one it is) is not known without it.
+
+    Parameters
+    ----------
+    fwd : dict
+        Forward run (:func:`accumulate`).
+    alts : list of tuple
+        ``(label, run)`` of :func:`alternative_runs`.
+    status, why : list of str
+        Classification and reason per exponent (:func:`classify`).
+
+    Returns
+    -------
+    status, why : list of str
+        Updated copies.
+    spread : numpy.ndarray
+        Largest change of each exponent over the alternatives (zeros without any).
     """
     status, why = list(status), list(why)
     if not alts:
@@ -535,7 +613,23 @@ def confirm_stable(fwd: dict, alts: list[tuple[str, dict]], status: list[str], w
 
 
 def undecided_below(status: list[str], why: list[str]) -> tuple[list[str], list[str]]:
-    """Without a decided largest exponent no exponent is real: which one it is is unknown."""
+    """Without a decided largest exponent no exponent is real: which one it is is unknown.
+
+    Parameters
+    ----------
+    status, why : list of str
+        Classification and reason per exponent, largest first.
+
+    Returns
+    -------
+    status, why : list of str
+        Copies; every ``"real"`` below an undecided largest exponent made undecided.
+
+    Examples
+    --------
+    >>> undecided_below(["undecided", "real"], ["a", "b"])[0]
+    ['undecided', 'undecided']
+    """
     status, why = list(status), list(why)
     if status and status[0] == "undecided":
         for i in range(1, len(status)):
@@ -562,6 +656,35 @@ def chain_fits(y: np.ndarray, choice, exclusion: int, max_refs: int, cond_max: f
     of one series) keeps the tree and the neighbour sets per evolve time;
     ``cache["k"][evolve]``, if set, is the most neighbours any run will ask
     for (the nearest ``k`` are a prefix of the nearest ``k' > k``).
+
+    Parameters
+    ----------
+    y : numpy.ndarray, shape (n, dim)
+        Delay vectors.
+    choice : LocalMapChoice
+        Local dimension, order, neighbours and evolve time.
+    exclusion : int
+        Theiler window [samples].
+    max_refs : int
+        Bound on the references (local maps) per run.
+    cond_max : float or None
+        Refit threshold of the condition number.
+    ridge : float
+        Ridge parameter.
+    reverse : bool
+        Also fit the time-reversed series.
+    chains : int or None, optional
+        Number of chains (None: ``evolve``).
+    diagnostics : bool, optional
+        Compute condition numbers and the flow-transport diagnostic.
+    cache : dict or None, optional
+        See above.
+
+    Returns
+    -------
+    list of dict
+        One (forward) or two (and reversed) runs: ``jacobians``, ``n_jacobians``,
+        ``degenerate``, ``error``, ``errors``, ``refs``, ``flow_transport``.
     """
     from scipy.spatial import cKDTree
 
@@ -613,6 +736,22 @@ def accumulate(runs: list[dict], evolve: int, dt: float) -> list[dict]:
 
     The chains of all runs (forward and reversed) go through one blocked QR
     loop (:func:`~symgait.lyapunov.qr.qr_log_chains`).
+
+    Parameters
+    ----------
+    runs : list of dict
+        Runs of :func:`chain_fits`.
+    evolve : int
+        Evolve time [samples].
+    dt : float
+        Sampling interval.
+
+    Returns
+    -------
+    list of dict
+        Per run, without the arrays of fits: ``exponents`` and ``standard_errors``
+        (largest first, per unit of ``dt``), ``block``, ``batches`` and the
+        diagnostics of the run.
     """
     from symgait.lyapunov.qr import qr_log_chains
 
@@ -643,6 +782,22 @@ def batch_means(per_block: np.ndarray, n_batches: int = BATCHES) -> np.ndarray:
     batches of two runs over the same stretch of series cover the same
     times whatever their block lengths (the paired differences of
     :func:`stability`).
+
+    Parameters
+    ----------
+    per_block : numpy.ndarray, shape (T, d)
+        Per-block exponent estimates in time order.
+    n_batches : int, optional
+        Number of batches (default :data:`BATCHES`; at most ``T``).
+
+    Returns
+    -------
+    numpy.ndarray, shape (min(n_batches, T), d)
+
+    Examples
+    --------
+    >>> batch_means(np.arange(8.0).reshape(4, 2), 2).tolist()
+    [[1.0, 2.0], [5.0, 6.0]]
     """
     nbk, d = per_block.shape
     nb = min(int(n_batches), nbk)
@@ -701,6 +856,20 @@ def stability(fwd: dict, alts: list[tuple[str, dict]]
     the others (the accuracy the bar asks of them).  Returns per exponent
     whether it is stable, why, and the largest change ``max_a |lambda - lambda_a|``
     (the spread over the settings, a systematic uncertainty beside the standard error).
+
+    Parameters
+    ----------
+    fwd : dict
+        Forward run (:func:`accumulate`): ``exponents``, ``standard_errors``, ``batches``.
+    alts : list of tuple
+        ``(label, run)`` of :func:`alternative_runs`.
+
+    Returns
+    -------
+    stable : numpy.ndarray of bool, shape (d,)
+    why : list of str
+    spread : numpy.ndarray, shape (d,)
+        ``inf`` for an exponent without a partner in some alternative.
     """
     lam, bm = fwd["exponents"], fwd["batches"]
     d = lam.size
@@ -739,6 +908,26 @@ def velocity_transport(y: np.ndarray, refs: np.ndarray, jac: np.ndarray, evolve:
 
     Small (< 0.2) when the series samples a flow finely enough for its local
     maps to carry the flow direction.
+
+    Parameters
+    ----------
+    y : numpy.ndarray, shape (n, dim)
+        Delay vectors.
+    refs : numpy.ndarray of int
+        Reference indices of the local maps.
+    jac : numpy.ndarray, shape (len(refs), local_dim, local_dim)
+        Their Jacobians.
+    evolve : int
+        Evolve time [samples].
+    local_dim : int
+        Local dimension (the newest ``local_dim`` coordinates).
+    n : int, optional
+        References used, evenly spread (default 2000).
+
+    Returns
+    -------
+    float
+        The median relative error; ``inf`` when no reference has both velocities.
     """
     yl = y[:, y.shape[1] - local_dim:]
     ok = np.flatnonzero((refs >= 1) & (refs + evolve + 1 < y.shape[0]))
@@ -760,6 +949,28 @@ def prediction_test(xs: np.ndarray, emb, choice, refs: np.ndarray, errors: np.nd
     ``errors`` are the out-of-sample prediction errors of the local maps at
     ``refs`` (the newest coordinate of each reference's image); the linear
     predictor is scored on the same targets.
+
+    Parameters
+    ----------
+    xs : numpy.ndarray, shape (n,)
+        The (validated) series.
+    emb : Embedding
+        Its embedding (``dim``, ``lag``).
+    choice : LocalMapChoice
+        Settings of the local maps (``evolve`` is the horizon).
+    refs : numpy.ndarray of int
+        Reference indices.
+    errors : numpy.ndarray
+        Prediction errors of the local maps at ``refs``.
+    n_max : int, optional
+        At most this many references, evenly spread (default 5000).
+
+    Returns
+    -------
+    dict
+        ``horizon``, ``local_mse``, ``linear_mse``, ``ratio`` (``inf`` if the linear
+        error is 0), ``z`` (paired z statistic of the squared-error differences),
+        ``ar_order``, ``references``, ``variance``.
     """
     from symgait.lyapunov.prediction import fit_autoregression
 
@@ -785,7 +996,24 @@ def prediction_test(xs: np.ndarray, emb, choice, refs: np.ndarray, errors: np.nd
 
 
 def classify(fwd: dict, rev: dict | None, local_dim: int) -> tuple[list[str], list[str]]:
-    """Real / spurious / undecided per forward exponent (time reversal; module notes)."""
+    """Real / spurious / undecided per forward exponent (time reversal; module notes).
+
+    Parameters
+    ----------
+    fwd : dict
+        Forward run (:func:`accumulate`), with ``error`` and ``flow_transport``.
+    rev : dict or None
+        Time-reversed run, or None.
+    local_dim : int
+        Local dimension (unused: the dimension is that of ``fwd``).
+
+    Returns
+    -------
+    status : list of str
+        ``"real"``, ``"spurious"`` or ``"undecided"`` per exponent, largest first.
+    why : list of str
+        The reason of each.
+    """
     lam, se = fwd["exponents"], fwd["standard_errors"]
     d = lam.size
     status = ["undecided"] * d
@@ -821,7 +1049,30 @@ def classify(fwd: dict, rev: dict | None, local_dim: int) -> tuple[list[str], li
 def decide(fwd: dict, status: list[str], why: list[str], pred: dict, unfolded: bool,
            reversal_real: bool | None = None, alts: list | None = None
            ) -> tuple[str, list[str], list[str], list[str]]:
-    """The chaos verdict (module notes); a non-chaotic series' positive exponents: undecided."""
+    """The chaos verdict (module notes); a non-chaotic series' positive exponents: undecided.
+
+    Parameters
+    ----------
+    fwd : dict
+        Forward run (:func:`accumulate`).
+    status, why : list of str
+        Classification per exponent (:func:`classify`).
+    pred : dict
+        Result of :func:`prediction_test`.
+    unfolded : bool
+        Whether false nearest neighbours unfolded the series.
+    reversal_real : bool or None, optional
+        Time reversal's verdict on the largest exponent (None: ``status[0] == "real"``).
+    alts : list or None, optional
+        ``(label, run)`` of :func:`alternative_runs`.
+
+    Returns
+    -------
+    verdict : {"chaotic", "not clearly chaotic"}
+    reasons : list of str
+    status, why : list of str
+        Updated copies.
+    """
     lam, se = fwd["exponents"], fwd["standard_errors"]
     reasons = []
     sig = lam[0] > SE_SIGMAS * se[0]
@@ -865,6 +1116,20 @@ def thesis_fit(dim: int, order: int, lag: int) -> dict:
     Theiler window ``lag`` (0 for ``lag = 1``), plain least squares
     (``ridge = 0``), no time reversal, one chain of references: the settings of Tables 5.2-5.4 and
     of this package before the choices were made from the data.
+
+    Parameters
+    ----------
+    dim : int
+        Embedding (and local) dimension.
+    order : int
+        Order of the local maps.
+    lag : int
+        Delay [samples].
+
+    Returns
+    -------
+    dict
+        Keyword arguments for :func:`series_spectrum`.
 
     Examples
     --------
