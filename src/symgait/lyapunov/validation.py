@@ -112,6 +112,23 @@ def spectrum_errors(est: list[float], truth: list[float], kind: str, dim: int) -
     exponents left without a true partner within ``0.3 |lambda_true| +
     0.15 lambda_1`` (greedy one-to-one), plus any beyond the system's dimension.
 
+    Parameters
+    ----------
+    est : list of float
+        Estimated exponents, largest first (may be empty).
+    truth : list of float
+        True exponents, largest first; ``truth[0] != 0``.
+    kind : {"map", "flow"}
+        Kind of the generating system.
+    dim : int
+        Its dimension.
+
+    Returns
+    -------
+    dict
+        ``lambda1`` (float), ``negative`` and ``zero`` (float or None where they do
+        not apply; ``inf`` for a missing exponent) and ``spurious`` (int).
+
     Examples
     --------
     >>> spectrum_errors([0.4, -1.7, -9.0], [0.42, -1.62], "map", 2)["spurious"]
@@ -153,6 +170,22 @@ def answer_errors(est: list[float], truth: list[float], kind: str, dim: int) -> 
     ``violations`` counts them: 0 means the method answered within the bar or
     abstained.
 
+    Parameters
+    ----------
+    est : list of float
+        Reported exponents, largest first (empty: the method abstained).
+    truth : list of float
+        True exponents, largest first.
+    kind : {"map", "flow"}
+        Kind of the generating system.
+    dim : int
+        Its dimension.
+
+    Returns
+    -------
+    dict
+        ``lambda1``, ``negative``, ``zero`` (bool), ``spurious`` and ``violations`` (int).
+
     Examples
     --------
     >>> answer_errors([], [0.42, -1.62], "map", 2)["violations"]
@@ -180,6 +213,15 @@ def chaotic_truth(truth: list[float]) -> bool:
     draw in a window) the right answer is the verdict "not clearly chaotic",
     and a "chaotic" verdict is the wrong one.
 
+    Parameters
+    ----------
+    truth : list of float
+        True exponents, largest first (not all zero).
+
+    Returns
+    -------
+    bool
+
     Examples
     --------
     >>> chaotic_truth([0.42, -1.62]), chaotic_truth([-0.0006, -0.35])
@@ -199,6 +241,21 @@ def outcome(passes: bool, reliable: bool, violations: int, warned: bool = False)
     for is missing (undecided); ``"wrong"``: reliable and a reported value is
     outside the bar -- a confident wrong answer, the failure.
 
+    Parameters
+    ----------
+    passes : bool
+        The whole bar holds (:func:`meets_bar`).
+    reliable : bool
+        The result's own reliability flag.
+    violations : int
+        Wrong reported values (:func:`answer_errors`).
+    warned : bool, optional
+        The result warned that lambda_1 is not determined to 5 %.
+
+    Returns
+    -------
+    {"meets", "flagged", "warned", "partial", "wrong"}
+
     Examples
     --------
     >>> outcome(False, False, 1), outcome(False, True, 1), outcome(True, True, 0)
@@ -216,7 +273,22 @@ def outcome(passes: bool, reliable: bool, violations: int, warned: bool = False)
 
 
 def meets_bar(err: dict) -> bool:
-    """Whether errors from :func:`spectrum_errors` meet :data:`BAR` (and nothing is spurious)."""
+    """Whether errors from :func:`spectrum_errors` meet :data:`BAR` (and nothing is spurious).
+
+    Parameters
+    ----------
+    err : dict
+        Result of :func:`spectrum_errors`.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> meets_bar(spectrum_errors([0.42, -1.62], [0.42, -1.62], "map", 2))
+    True
+    """
     ok = err["lambda1"] <= BAR["lambda1"] and err["spurious"] == 0
     if err.get("negative") is not None:
         ok = ok and err["negative"] <= BAR["negative"]
@@ -316,7 +388,20 @@ def _pct(v: float | None) -> str:
 
 
 def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
-    """Markdown table: per system, truth, ours, nolds and the errors (%)."""
+    """Markdown table: per system, truth, ours, nolds and the errors (%).
+
+    Parameters
+    ----------
+    rows : list of ValidationRow
+        Rows of :func:`run_suite`.
+    nolds : bool, optional
+        Add the four columns of nolds' estimates (default True).
+
+    Returns
+    -------
+    str
+        Markdown table, one line per row.
+    """
     head = ("| system | N | noise | truth (ensemble) | along the series | ours (real) | "
             "verdict | err lambda_1 % | err neg. (maps) % | zero / lambda_1 % (flows) | "
             "spurious | reliable | +- lambda_1 % | outcome | wrong reported | Rosenstein err % |")
@@ -350,6 +435,16 @@ def table_markdown(rows: list[ValidationRow], nolds: bool = True) -> str:
 def outcome_counts(rows: list[ValidationRow]) -> dict[str, int]:
     """How many rows have each :func:`outcome`.
 
+    Parameters
+    ----------
+    rows : list of ValidationRow
+        Rows of :func:`run_suite`.
+
+    Returns
+    -------
+    dict of str to int
+        Count per outcome (rows with another outcome are not counted).
+
     Examples
     --------
     >>> outcome_counts([])
@@ -363,12 +458,41 @@ def outcome_counts(rows: list[ValidationRow]) -> dict[str, int]:
 
 
 def run_suite(names, n: int, noises=(0.0,), nolds: bool = False) -> list[ValidationRow]:
-    """:func:`validate` for every system name, noise level (and seed 1)."""
+    """:func:`validate` for every system name, noise level (and seed 1).
+
+    Parameters
+    ----------
+    names : iterable of str
+        System names of :mod:`symgait.lyapunov.systems`.
+    n : int
+        Series length [samples].
+    noises : iterable of float, optional
+        Relative measurement-noise levels (default ``(0.0,)``).
+    nolds : bool, optional
+        Also run nolds' estimators (needs the ``bench`` extra).
+
+    Returns
+    -------
+    list of ValidationRow
+        One row per system and noise level, systems outermost.
+    """
     return [validate(k, int(n), float(s), 1, bool(nolds)) for k in names for s in noises]
 
 
 def error_matrix(rows: list[ValidationRow]) -> dict[str, np.ndarray]:
-    """Per row: our, nolds.lyap_e's and nolds.lyap_r's lambda_1 errors and the second ones."""
+    """Per row: our, nolds.lyap_e's and nolds.lyap_r's lambda_1 errors and the second ones.
+
+    Parameters
+    ----------
+    rows : list of ValidationRow
+        Rows of :func:`run_suite`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``ours_l1``, ``ours_l2``, ``nolds_e_l1``, ``nolds_e_l2``, ``nolds_r_l1`` and
+        ``div_l1``, one value per row (NaN where not computed).
+    """
     def g(r, k):
         v = r.errors.get(k)
         return np.nan if v is None else float(v)

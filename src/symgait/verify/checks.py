@@ -107,6 +107,19 @@ def check(model: str, *, heavy: bool = False) -> Callable[[CheckFunction], Check
     The function takes no arguments and returns a :class:`CheckResult` or an
     iterable of them.  ``heavy`` checks (minutes, not seconds) run only with
     ``symgait check --full`` and ``symgait reproduce --full``.
+
+    Parameters
+    ----------
+    model : str
+        Model key of the check.
+    heavy : bool, optional
+        Run only in full mode (default False).
+
+    Returns
+    -------
+    callable
+        Decorator that registers the function (once per qualified name) and
+        returns it unchanged.
     """
 
     def deco(func: CheckFunction) -> CheckFunction:
@@ -124,6 +137,19 @@ def registered_checks(
     """Import the check modules of ``models`` (default: all) and list their checks.
 
     Heavy checks are listed only when ``full`` is true.
+
+    Parameters
+    ----------
+    models : iterable of str or None, optional
+        Model keys (None: every available model).
+    full : bool, optional
+        Include heavy checks.
+
+    Returns
+    -------
+    list of _Registered
+        The registrations (``name``, ``model``, ``func``, ``heavy``) in
+        registration order.
     """
     from symgait.models import available_models, model_module
 
@@ -298,7 +324,19 @@ def registration(name: str) -> _Registered:
 
 
 def run_one(reg: _Registered) -> list[CheckResult]:
-    """Run one registered check function, turning an exception into a failure."""
+    """Run one registered check function, turning an exception into a failure.
+
+    Parameters
+    ----------
+    reg : _Registered
+        A registration of :func:`registered_checks`.
+
+    Returns
+    -------
+    list of CheckResult
+        The check's results, or one failing result (error ``inf``) naming the
+        exception it raised.
+    """
     try:
         out = reg.func()
         return [out] if isinstance(out, CheckResult) else list(out)
@@ -312,7 +350,24 @@ def run_one(reg: _Registered) -> list[CheckResult]:
 
 
 def format_table(results: list[CheckResult]) -> str:
-    """A fixed-width text table of check results."""
+    """A fixed-width text table of check results.
+
+    Parameters
+    ----------
+    results : list of CheckResult
+        Results to list.
+
+    Returns
+    -------
+    str
+        One line per result (long cells cut with ``~``) and a pass/fail count.
+
+    Examples
+    --------
+    >>> print(format_table([]))
+    id  what is compared  closed form  numeric  error  tol  status
+    0 passed, 0 failed
+    """
     head = ("id", "what is compared", "closed form", "numeric", "error", "tol", "status")
     rows = [head]
     for r in results:

@@ -100,7 +100,22 @@ def compass_scipy_referee() -> list[CheckResult]:
 def saltation_jacobian(sm: Any, x0: np.ndarray, p: np.ndarray) -> np.ndarray:
     """``DDelta (I - f g_x / (g_x f)) Phi_x`` at the strike from ``x0``: the continuous-time
     saltation formula with the vector field ``f`` (not the discrete step's derivative) and
-    the flow's Jacobian ``Phi_x`` at a fixed time (CasADi's functions, evaluated here)."""
+    the flow's Jacobian ``Phi_x`` at a fixed time (CasADi's functions, evaluated here).
+
+    Parameters
+    ----------
+    sm : StrideMap
+        Compiled stride map of the walker (:func:`symgait.walkers.poincare.stride_map`).
+    x0 : numpy.ndarray, shape (n,)
+        State just after heel strike.
+    p : numpy.ndarray
+        Parameter vector (:func:`symgait.walkers.poincare.parameter_vector`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, n)
+        Jacobian of the stride map at ``x0``.
+    """
     b = sm.strides(np.asarray(x0, dtype=float)[None, :], p, flow_jacobian=True)
     xe, Phi = b.x_minus[0], b.flow_jacobian[0]
     n = len(xe)
@@ -112,6 +127,22 @@ def saltation_jacobian(sm: Any, x0: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 
 def jacobian_checks(model: str, params: dict | None) -> list[CheckResult]:
+    """Stride-map Jacobian of a walker's gait against two referees, and the decay of a perturbation.
+
+    Parameters
+    ----------
+    model : str
+        Walker (``simplest``, ``compass`` or ``fivelink``).
+    params : dict or None
+        Parameter overrides of the gait (None: the defaults).
+
+    Returns
+    -------
+    list of CheckResult
+        ``walkers.<model>.jacobian_fd`` (AD vs central differences),
+        ``.saltation`` (vs the saltation formula) and ``.decay`` (30-stride decay
+        rate of a 1e-4 perturbation vs the spectral radius).
+    """
     from symgait.walkers.poincare import find_gait, parameter_vector, stride_map
 
     g = find_gait(model, params)

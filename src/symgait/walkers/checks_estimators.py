@@ -62,13 +62,45 @@ class Effect:
 
 
 def mean_effect(per_rep: np.ndarray) -> Effect:
-    """Mean of per-replication values and its standard error."""
+    """Mean of per-replication values and its standard error.
+
+    Parameters
+    ----------
+    per_rep : array_like, shape (n,)
+        One value per replication, n >= 2.
+
+    Returns
+    -------
+    Effect
+        Mean and standard error ``sd / sqrt(n)``.
+
+    Examples
+    --------
+    >>> mean_effect([1.0, 3.0])
+    Effect(value=2.0, se=1.0)
+    """
     v = np.asarray(per_rep, float)
     return Effect(float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v))))
 
 
 def statistic(spec: str, X: np.ndarray, M: int, stat: str) -> np.ndarray:
-    """Per-replication mean or maximum estimated modulus from the first ``M`` strides."""
+    """Per-replication mean or maximum estimated modulus from the first ``M`` strides.
+
+    Parameters
+    ----------
+    spec : str
+        Estimator, ``method`` or ``method/correction``.
+    X : numpy.ndarray, shape (reps, >= M, d)
+        Stride data.
+    M : int
+        Strides used.
+    stat : {"mean", "max"}
+        Statistic of the moduli (any value other than ``"mean"``: max).
+
+    Returns
+    -------
+    numpy.ndarray, shape (reps,)
+    """
     mods = moduli(spec, X, M)
     return mods.mean(axis=-1) if stat == "mean" else mods.max(axis=-1)
 
@@ -77,7 +109,21 @@ _MODULI: dict[tuple[str, int, int], tuple[np.ndarray, np.ndarray]] = {}
 
 
 def moduli(spec: str, X: np.ndarray, M: int) -> np.ndarray:
-    """Estimated moduli ``(reps, d)``, computed once per estimator, series and ``M``."""
+    """Estimated moduli ``(reps, d)``, computed once per estimator, series and ``M``.
+
+    Parameters
+    ----------
+    spec : str
+        Estimator, ``method`` or ``method/correction``.
+    X : numpy.ndarray, shape (reps, >= M, d)
+        Stride data (cached by identity: do not modify it in place).
+    M : int
+        Strides used.
+
+    Returns
+    -------
+    numpy.ndarray, shape (reps, d)
+    """
     from symgait.walkers.truth import estimates
 
     key = (spec, id(X), int(M))
@@ -88,13 +134,50 @@ def moduli(spec: str, X: np.ndarray, M: int) -> np.ndarray:
 
 def bias_effect(spec: str, X: np.ndarray, exact: float, stat: str,
                 Ms: Sequence[int] = CLAIM_MS) -> Effect:
-    """Bias of the statistic against the exact value, averaged over ``Ms``."""
+    """Bias of the statistic against the exact value, averaged over ``Ms``.
+
+    Parameters
+    ----------
+    spec : str
+        Estimator.
+    X : numpy.ndarray, shape (reps, >= max(Ms), d)
+        Stride data.
+    exact : float
+        Exact value of the statistic.
+    stat : {"mean", "max"}
+        Statistic of the moduli.
+    Ms : sequence of int, optional
+        Strides per estimate (default :data:`CLAIM_MS`).
+
+    Returns
+    -------
+    Effect
+    """
     return mean_effect(np.mean([statistic(spec, X, M, stat) for M in Ms], axis=0) - exact)
 
 
 def abs_bias_gap(a: str, b: str, X: np.ndarray, exact: float, stat: str,
                  Ms: Sequence[int] = CLAIM_MS) -> Effect:
-    """``|bias_a| - |bias_b|`` averaged over ``Ms`` (paired: the same series; delta method)."""
+    """``|bias_a| - |bias_b|`` averaged over ``Ms`` (paired: the same series; delta method).
+
+    Parameters
+    ----------
+    a, b : str
+        The two estimators.
+    X : numpy.ndarray, shape (reps, >= max(Ms), d)
+        Stride data.
+    exact : float
+        Exact value of the statistic.
+    stat : {"mean", "max"}
+        Statistic of the moduli.
+    Ms : sequence of int, optional
+        Strides per estimate (default :data:`CLAIM_MS`).
+
+    Returns
+    -------
+    Effect
+        Negative when ``a`` is the less biased.
+    """
     gaps, infl = [], []
     for M in Ms:
         va, vb = statistic(a, X, M, stat), statistic(b, X, M, stat)
@@ -106,14 +189,43 @@ def abs_bias_gap(a: str, b: str, X: np.ndarray, exact: float, stat: str,
 
 
 def independent_gap(x: Effect, y: Effect) -> Effect:
-    """``x - y`` of two independent estimates."""
+    """``x - y`` of two independent estimates.
+
+    Parameters
+    ----------
+    x, y : Effect
+        Independent estimates.
+
+    Returns
+    -------
+    Effect
+        Difference, standard errors added in quadrature.
+
+    Examples
+    --------
+    >>> independent_gap(Effect(3.0, 3.0), Effect(1.0, 4.0))
+    Effect(value=2.0, se=5.0)
+    """
     return Effect(x.value - y.value, math.hypot(x.se, y.se))
 
 
 @functools.lru_cache(maxsize=3)
 def check_series(kind: str) -> tuple[np.ndarray, Any]:
     """The checks' stride data and gait: ``"normal"`` (300 strides), ``"lognormal"`` (100,
-    independent draws) or ``"high"`` (100, the normal draws at sqrt(2) x the noise)."""
+    independent draws) or ``"high"`` (100, the normal draws at sqrt(2) x the noise).
+
+    Parameters
+    ----------
+    kind : {"normal", "lognormal", "high"}
+        Which data (any other value: ``"high"``).
+
+    Returns
+    -------
+    X : numpy.ndarray, shape (reps, strides, d)
+        Noisy stride data.
+    gait : object
+        The gait behind them (exact multipliers).
+    """
     from symgait.walkers.estimator_study import HIGH_NOISE_FACTOR, SEED_STEP
     from symgait.walkers.truth import walker_data
 

@@ -59,6 +59,16 @@ def referee_impact(x: np.ndarray) -> np.ndarray:
     Extended coordinates ``(x0, y0, th1..th5)`` with the stance foot free;
     ``M_e (qd+ - qd-) = E^T F``, ``E qd+ = 0`` (``E``: Jacobian of the swing
     foot); then relabelling.  Mass matrix from the centre-of-mass Jacobians.
+
+    Parameters
+    ----------
+    x : numpy.ndarray, shape (10,)
+        State just before heel strike: 5 angles [rad], 5 rates [rad/s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (10,)
+        State just after, legs relabelled.
     """
     q, qd = np.asarray(x[:5], float), np.asarray(x[5:], float)
     qe = np.concatenate([[0.0, 0.0], q])

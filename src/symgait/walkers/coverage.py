@@ -43,14 +43,47 @@ def _item(item: str, verdict: str, detail: str, where: str) -> CoverageItem:
 
 def decide(effect: Effect, expect: str) -> str:
     """``agrees`` when ``effect`` is as the claim says (``"negative"``, ``"positive"``,
-    ``"nonzero"``: beyond 3 SE; ``"zero"``: within 3 SE), else ``differs``."""
+    ``"nonzero"``: beyond 3 SE; ``"zero"``: within 3 SE), else ``differs``.
+
+    Parameters
+    ----------
+    effect : Effect
+        Estimate and standard error.
+    expect : {"negative", "positive", "nonzero", "zero"}
+        The claim (``KeyError`` otherwise).
+
+    Returns
+    -------
+    {"agrees", "differs"}
+
+    Examples
+    --------
+    >>> from symgait.walkers.checks_estimators import Effect
+    >>> decide(Effect(-1.0, 0.1), "negative"), decide(Effect(0.1, 0.1), "nonzero")
+    ('agrees', 'differs')
+    """
     z = effect.z
     ok = {"negative": z < -Z, "positive": z > Z, "nonzero": abs(z) > Z, "zero": abs(z) <= Z}
     return "agrees" if ok[expect] else "differs"
 
 
 def compare_cells(study: Any, table: int, system: str) -> tuple[int, int, list[float]]:
-    """Printed cells of a table within 3 SE of ``|our bias|``: ``(agree, total, z values)``."""
+    """Printed cells of a table within 3 SE of ``|our bias|``: ``(agree, total, z values)``.
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The estimator study.
+    table : {7, 8, 9}
+        Thesis table.
+    system : str
+        System of the study compared (e.g. ``"linear"``).
+
+    Returns
+    -------
+    tuple
+        ``(cells within 3 SE, cells, z value of each)``.
+    """
     from symgait.walkers.printed import ACTUAL, TABLE_NOISE, WALKER_M_GRID, walker_tables
 
     rows = walker_tables()[table]["rows"]
@@ -77,6 +110,18 @@ def table_verdict(study: Any, table: int) -> tuple[str, str]:
     (:func:`symgait.walkers.estimator_study.spectrum_sensitivity`) give biases
     that differ beyond 3 SE in some cells.  Otherwise the printed cells are
     compared with the linear map's: ``agrees`` when every one is within 3 SE.
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The estimator study.
+    table : {7, 8, 9}
+        Thesis table.
+
+    Returns
+    -------
+    tuple of str
+        ``(verdict, reason)``.
 
     Examples
     --------
@@ -233,7 +278,19 @@ CLAIM_MEANING = {
 
 
 def actual_spread(results: dict[str, Any]) -> str:
-    """How far one 300-stride estimate is from the truth, against the printed biases."""
+    """How far one 300-stride estimate is from the truth, against the printed biases.
+
+    Parameters
+    ----------
+    results : dict of str to CheckResult
+        Check results by short name; needs ``actual300_spread`` and
+        ``actual300_initial_only``.
+
+    Returns
+    -------
+    str
+        A sentence (starting with ``".  "``) for a coverage detail.
+    """
     import math
 
     from symgait.walkers.printed import ACTUAL, ACTUAL_STRIDES, walker_tables
@@ -251,7 +308,18 @@ def actual_spread(results: dict[str, Any]) -> str:
 
 
 def initial_only(results: dict[str, Any]) -> str:
-    """The other reading of the procedure (one perturbation, noise-free strides), for a detail."""
+    """The other reading of the procedure (one perturbation, noise-free strides), for a detail.
+
+    Parameters
+    ----------
+    results : dict of str to CheckResult
+        Check results by short name; needs ``actual300_initial_only``.
+
+    Returns
+    -------
+    str
+        A sentence (starting with ``".  "``).
+    """
     r = results["actual300_initial_only"]
     if r.status != "pass":
         return (f".  Read as one initial perturbation and noise-free strides: check "

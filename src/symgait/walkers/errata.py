@@ -19,7 +19,19 @@ from typing import Any
 
 
 def errata(ds: Any) -> list:
-    """Printed (published) forms against the derivation; impact forms on ``phi = 2 theta``."""
+    """Printed (published) forms against the derivation; impact forms on ``phi = 2 theta``.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The walkers' derivation set.
+
+    Returns
+    -------
+    list of Erratum
+        Printed formulas that differ from the derivation, then the published
+        numbers' and the walking model's errata.
+    """
     import sympy as sp
 
     from symgait.symbolic import compare_printed

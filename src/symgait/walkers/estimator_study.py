@@ -206,12 +206,55 @@ class WalkerStudy(Result):
 
     def cell(self, system: str, dist: str, method: str, M: int, stat: str, *,
              high: bool = False) -> Cell:
-        """One cell (``high``: the higher noise level); KeyError if absent."""
+        """One cell (``high``: the higher noise level); KeyError if absent.
+
+        Parameters
+        ----------
+        system : str
+            Walker or linear system.
+        dist : str
+            Noise distribution.
+        method : str
+            Estimator.
+        M : int
+            Strides.
+        stat : {"mean", "max"}
+            Statistic.
+        high : bool, optional
+            The higher noise level (five-link biped only).
+
+        Returns
+        -------
+        Cell
+        """
         return self._index[(system, dist, method, M, stat, high)]  # type: ignore[attr-defined]
 
     def series(self, system: str, dist: str, method: str, stat: str, *,
                high: bool = False) -> list[Cell]:
-        """The cells of one estimator against ``M`` (up to 100 strides), in order of ``M``."""
+        """The cells of one estimator against ``M`` (up to 100 strides), in order of ``M``.
+
+        Parameters
+        ----------
+        system : str
+            Walker or linear system.
+        dist : str
+            Noise distribution.
+        method : str
+            Estimator.
+        stat : {"mean", "max"}
+            Statistic.
+        high : bool, optional
+            The higher noise level.
+
+        Returns
+        -------
+        list of Cell
+
+        Raises
+        ------
+        KeyError
+            A cell is absent.
+        """
         ms = M_LINEAR if system in LINEAR_SYSTEMS else M_WALKER[system]
         return [self.cell(system, dist, method, M, stat, high=high) for M in ms]
 
@@ -222,6 +265,22 @@ def linear_spectrum(kind: str = "spread") -> np.ndarray:
     The thesis prints no other moduli.  ``kind="spread"``: the maximum and nine
     values evenly spaced from 0.05 whose mean makes the overall mean 0.3061;
     ``kind="equal"``: the nine others all equal (0.2464).
+
+    Parameters
+    ----------
+    kind : {"spread", "equal"}, optional
+        Spacing of the nine other moduli (any value other than ``"equal"``: spread).
+
+    Returns
+    -------
+    numpy.ndarray, shape (10,)
+        The moduli, largest first.
+
+    Examples
+    --------
+    >>> lam = linear_spectrum("equal")
+    >>> round(float(lam.mean()), 4), round(float(lam[1]), 4)
+    (0.3061, 0.2464)
     """
     d = 10
     rest = (d * ACTUAL["mean"] - ACTUAL["max"]) / (d - 1)
@@ -232,7 +291,30 @@ def linear_spectrum(kind: str = "spread") -> np.ndarray:
 
 def summarise(system: str, dist: str, noise: float, D: np.ndarray, exact: np.ndarray,
               Ms: Sequence[int], methods: Sequence[str] = METHODS) -> list[Cell]:
-    """Cells of every method and ``M`` from series ``D`` (``(reps, >= max(Ms), d)``)."""
+    """Cells of every method and ``M`` from series ``D`` (``(reps, >= max(Ms), d)``).
+
+    Parameters
+    ----------
+    system : str
+        System name recorded in the cells.
+    dist : str
+        Noise distribution recorded.
+    noise : float
+        Noise SD recorded.
+    D : numpy.ndarray, shape (reps, >= max(Ms), d)
+        Stride data.
+    exact : array_like, shape (d,)
+        Exact multipliers.
+    Ms : sequence of int
+        Strides per estimate.
+    methods : sequence of str, optional
+        Estimators (default :data:`METHODS`).
+
+    Returns
+    -------
+    list of Cell
+        Two (mean, max) per method and ``M``.
+    """
     from symgait.walkers.truth import estimates
 
     out = []
@@ -254,6 +336,28 @@ def normal_series(model: str, reps: int, reps_300: int, noise: float, seed: int,
 
     Replication ``r`` uses seed ``seed + r`` either way, so the first 100
     strides are the same as a 100-stride batch.  Returns ``(D100, D300, gait)``.
+
+    Parameters
+    ----------
+    model : str
+        Walker.
+    reps : int
+        Series of 100 strides.
+    reps_300 : int
+        Of them, run on to 300 strides.
+    noise : float
+        Noise SD per component and stride.
+    seed : int
+        Seed of the first replication.
+    progress : bool, optional
+        Show progress bars.
+
+    Returns
+    -------
+    D100 : numpy.ndarray, shape (reps, 100, d)
+    D300 : numpy.ndarray, shape (reps_300, 300, d)
+    gait : object
+        The walker's gait.
     """
     from symgait.walkers.truth import walker_data
 
@@ -267,7 +371,21 @@ def normal_series(model: str, reps: int, reps_300: int, noise: float, seed: int,
 
 
 def walker_cells(model: str, size: Sizes, progress: bool = False) -> list[Cell]:
-    """Every cell of one walker: three distributions, 300 strides, higher noise (five-link)."""
+    """Every cell of one walker: three distributions, 300 strides, higher noise (five-link).
+
+    Parameters
+    ----------
+    model : str
+        Walker (``simplest``, ``compass``, ``fivelink``).
+    size : Sizes
+        Replications.
+    progress : bool, optional
+        Show progress bars.
+
+    Returns
+    -------
+    list of Cell
+    """
     from symgait.walkers.truth import walker_data
 
     sd = STUDY_NOISE[model]
@@ -291,7 +409,21 @@ def walker_cells(model: str, size: Sizes, progress: bool = False) -> list[Cell]:
 
 
 def linear_cells(reps: int, seed: int = SEED, system: str = "linear") -> list[Cell]:
-    """A linear map of :data:`LINEAR_SYSTEMS`, three distributions, ``M = 20, ..., 100``."""
+    """A linear map of :data:`LINEAR_SYSTEMS`, three distributions, ``M = 20, ..., 100``.
+
+    Parameters
+    ----------
+    reps : int
+        Series per distribution.
+    seed : int, optional
+        Base seed (default :data:`SEED`).
+    system : str, optional
+        Key of :data:`LINEAR_SYSTEMS` (default ``"linear"``).
+
+    Returns
+    -------
+    list of Cell
+    """
     from symgait.floquet.montecarlo import simulate
 
     lam = linear_spectrum(LINEAR_SYSTEMS[system])
@@ -313,6 +445,15 @@ def spectrum_sensitivity(study: WalkerStudy, dist: str, z: float = 3.0
     :data:`LINEAR_SYSTEMS`, which share the printed mean and maximum modulus:
     the cells whose biases differ by more than ``z`` standard errors of the
     difference (independent series).
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The study (with ``linear`` and ``linear_alt`` cells).
+    dist : str
+        Noise distribution.
+    z : float, optional
+        Threshold in standard errors (default 3).
 
     Returns
     -------
@@ -342,7 +483,19 @@ def spectrum_sensitivity(study: WalkerStudy, dist: str, z: float = 3.0
 
 
 def compute(full: bool = False, *, progress: bool = False) -> WalkerStudy:
-    """Run the study (no cache): every walker and the linear map."""
+    """Run the study (no cache): every walker and the linear map.
+
+    Parameters
+    ----------
+    full : bool, optional
+        Full-report sizes (:data:`SIZES`).
+    progress : bool, optional
+        Show progress bars.
+
+    Returns
+    -------
+    WalkerStudy
+    """
     size = SIZES[bool(full)]
     cells: list[Cell] = []
     for model in WALKERS:

@@ -22,7 +22,18 @@ WALKERS = ("simplest", "compass", "fivelink")
 
 
 def gait_figure(path: Path) -> Path:
-    """Angles and angular velocities over one stride of each walker (five-link: angles)."""
+    """Angles and angular velocities over one stride of each walker (five-link: angles).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
     from symgait.walkers.poincare import find_gait, parameter_vector, stride_map
 
     plt = pyplot()
@@ -54,6 +65,18 @@ def multipliers_figure(path: Path, n: int = 24) -> Path:
 
     A red line marks a loss of stability (period doubling or fold), a grey one
     where a family ends with the gait still stable.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        PNG file to write.
+    n : int, optional
+        Slopes per continuation range (default 24).
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     from symgait.walkers.continuation import continue_gait, family_end, stability_boundary
 
@@ -102,6 +125,22 @@ def basin_figure(result: Any, path: Path, *, argument: str = "out",
     the gait's fixed point is marked.  A grid is drawn as an image, given
     points as a scatter.  Written by :func:`symgait.io.save_figure`
     (``argument`` names the path in errors).
+
+    Parameters
+    ----------
+    result : BasinResult
+        Result of :func:`symgait.walkers.basins.basin`.
+    path : pathlib.Path
+        PNG file to write.
+    argument : str, optional
+        Argument named in errors (default ``"out"``).
+    make_parents : bool, optional
+        Create missing parent directories (default True).
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     plt = pyplot()
     r = result
@@ -153,6 +192,16 @@ def fivelink_joints(q: np.ndarray) -> dict[str, np.ndarray]:
     centres of mass (``com_1`` .. ``com_5``), from the segment angles of
     :mod:`symgait.walkers.fivelink`.
 
+    Parameters
+    ----------
+    q : array_like, shape (5,)
+        Segment angles [rad].
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Points ``(x, y)`` [m].
+
     Examples
     --------
     >>> p = fivelink_joints(np.zeros(5))
@@ -182,6 +231,16 @@ def fivelink_sketch(path: Path) -> Path:
 
     The posture of the gait's fixed point (just after heel strike, both feet
     on the ground), segment angles marked, centres of mass with their masses.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     from symgait.walkers.fivelink import PHYSICAL as P
     from symgait.walkers.poincare import find_gait
@@ -229,6 +288,24 @@ def estimator_figure(study: Any, stat: str, dist: str, numbers: tuple[int, ...],
     ``M`` for Yule-Walker, Burg and VAAH (band: +- 1 SD of one estimate),
     beside the exact value; for the walkers, the thesis's "actual" procedure
     (Yule-Walker from 300 strides, its mean) as a dashed line.
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The estimator study.
+    stat : {"mean", "max"}
+        Statistic of the moduli.
+    dist : str
+        Noise distribution.
+    numbers : tuple of int
+        Thesis figure numbers (for the title).
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
     """
     plt = pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(14, 3.8))
@@ -255,7 +332,20 @@ def estimator_figure(study: Any, stat: str, dist: str, numbers: tuple[int, ...],
 
 
 def noise_level_figure(study: Any, path: Path) -> Path:
-    """Seed 000 Figures 40-41 on the five-link biped: VAAH (and Yule-Walker) at two noise levels."""
+    """Seed 000 Figures 40-41 on the five-link biped: VAAH (and Yule-Walker) at two noise levels.
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The estimator study (with the higher noise level).
+    path : pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
     from symgait.walkers.estimator_study import HIGH_NOISE_MODEL as model
 
     plt = pyplot()

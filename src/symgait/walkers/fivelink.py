@@ -212,7 +212,23 @@ GUESS = (0.15, 0.25, -0.1, -0.15, -0.25, -2.93, 0.61, -0.21, -1.10, -1.16)
 
 
 def q_minus(posture: dict[str, float] | None = None) -> Any:
-    """Nominal posture just before heel strike (both feet on flat ground)."""
+    """Nominal posture just before heel strike (both feet on flat ground).
+
+    Parameters
+    ----------
+    posture : dict or None, optional
+        ``alpha``, ``beta``, ``torso`` [rad] (None: :data:`POSTURE`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (5,)
+        Segment angles [rad].
+
+    Examples
+    --------
+    >>> q_minus({"alpha": 0.1, "beta": 0.0, "torso": 0.0}).tolist()
+    [-0.1, -0.1, 0.0, 0.1, 0.1]
+    """
     import numpy as np
 
     p = POSTURE if posture is None else posture
@@ -260,6 +276,16 @@ def stride_functions(alpha: tuple[tuple[float, ...], ...] | None = None) -> tupl
     ``(-swing-foot height, 1/2 - s, hip height)``: heel strike when the first
     rises through zero with the phase ``s`` past one half, a fall when the hip
     reaches the ground.
+
+    Parameters
+    ----------
+    alpha : tuple of tuple of float or None, optional
+        Bezier coefficients (None: the hand design).
+
+    Returns
+    -------
+    f, impact, guard : casadi.Function
+        Closed-loop field, impact (with its Jacobian) and guard.
     """
     import casadi as ca
     import numpy as np

@@ -28,7 +28,17 @@ def derive() -> Any:
 
 
 def errata(ds: Any) -> list:
-    """Printed forms and numbers against the derivation (:mod:`symgait.walkers.errata`)."""
+    """Printed forms and numbers against the derivation (:mod:`symgait.walkers.errata`).
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The walkers' derivation set.
+
+    Returns
+    -------
+    list of Erratum
+    """
     from symgait.walkers.errata import errata as _errata
 
     return _errata(ds)
@@ -42,6 +52,16 @@ def extra_files(ds: Any) -> dict[str, str]:
     specifications, which the derivation writes itself).
 
     See ``docs/walkers.md`` ("Generated C") for how to call it.
+
+    Parameters
+    ----------
+    ds : DerivationSet
+        The walkers' derivation set.
+
+    Returns
+    -------
+    dict of str to str
+        File name under ``derivations/walkers/`` -> C text, sorted by name.
     """
     from symgait.walkers.compiled import SPEC_PIECES, build_sources
     from symgait.walkers.stridemap import MODELS
@@ -56,14 +76,37 @@ def extra_files(ds: Any) -> dict[str, str]:
 
 
 def report_section(outdir: Path, full: bool) -> str:
-    """Markdown for the reproduction report, with the gait and multiplier figures."""
+    """Markdown for the reproduction report, with the gait and multiplier figures.
+
+    Parameters
+    ----------
+    outdir : str or pathlib.Path
+        Existing report folder; the PNGs are written into it.
+    full : bool
+        Full mode (more slopes, a finer basin grid, larger study).
+
+    Returns
+    -------
+    str
+        Markdown of the section.
+    """
     from symgait.walkers.report import report_markdown
 
     return report_markdown(Path(outdir), full)
 
 
 def add_cli(subparsers: Any) -> None:
-    """Register ``symgait walker ...``."""
+    """Register ``symgait walker ...``.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        The top-level sub-command registry of ``symgait``.
+
+    Returns
+    -------
+    None
+    """
     from symgait.walkers.cli import add_cli as _add
 
     _add(subparsers)

@@ -27,7 +27,20 @@ REPORT_SPAN = {"simplest": (0.15, 0.35, -0.35, -0.15), "compass": None}
 
 
 def report_markdown(outdir: Path, full: bool) -> str:
-    """The walkers' section of the reproduction report (writes its PNGs into ``outdir``)."""
+    """The walkers' section of the reproduction report (writes its PNGs into ``outdir``).
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder.
+    full : bool
+        Full mode.
+
+    Returns
+    -------
+    str
+        Markdown of the section.
+    """
     from symgait.walkers.figures import gait_figure, multipliers_figure
     from symgait.walkers.poincare import find_gait
 
@@ -49,7 +62,20 @@ def report_markdown(outdir: Path, full: bool) -> str:
 
 
 def basin_section(outdir: Path, grid: int) -> list[str]:
-    """Basins of the passive walkers on ``grid x grid`` states (figures ``walkers_basin_*.png``)."""
+    """Basins of the passive walkers on ``grid x grid`` states (figures ``walkers_basin_*.png``).
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder.
+    grid : int
+        Points per axis.
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     from symgait.walkers.basins import basin
     from symgait.walkers.figures import basin_figure
 
@@ -114,7 +140,22 @@ def figure_pairs() -> list[tuple[tuple[str, str], tuple[int, ...]]]:
 
 
 def figure_file(numbers: tuple[int, ...]) -> str:
-    """File name of our figure for thesis figures ``numbers`` (``walkers_fig25_31.png``)."""
+    """File name of our figure for thesis figures ``numbers`` (``walkers_fig25_31.png``).
+
+    Parameters
+    ----------
+    numbers : tuple of int
+        Thesis figure numbers.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> figure_file((25, 31))
+    'walkers_fig25_31.png'
+    """
     return "walkers_fig" + "_".join(str(n) for n in numbers) + ".png"
 
 
@@ -124,7 +165,20 @@ def _fmt(cell: Any) -> str:
 
 
 def thesis_table(study: Any, table: int) -> list[str]:
-    """Table 7, 8 or 9: the printed biases beside ours (five-link biped, linear map)."""
+    """Table 7, 8 or 9: the printed biases beside ours (five-link biped, linear map).
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The estimator study.
+    table : {7, 8, 9}
+        Thesis table.
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     from symgait.walkers.estimator_study import (
         M_LINEAR,
         M_WALKER,
@@ -164,7 +218,22 @@ def thesis_table(study: Any, table: int) -> list[str]:
 
 
 def bias_rows(study: Any, system: str, dist: str) -> list[dict[str, Any]]:
-    """Study cells as the rows of :func:`symgait.walkers.truth.estimator_bias`."""
+    """Study cells as the rows of :func:`symgait.walkers.truth.estimator_bias`.
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The estimator study.
+    system : str
+        Walker.
+    dist : str
+        Noise distribution.
+
+    Returns
+    -------
+    list of dict
+        One row per method and ``M``.
+    """
     from symgait.walkers.estimator_study import METHODS
     from symgait.walkers.truth import split_method
 
@@ -181,7 +250,18 @@ def bias_rows(study: Any, system: str, dist: str) -> list[dict[str, Any]]:
 
 
 def actual_table(study: Any) -> list[str]:
-    """The thesis's "actual" procedure (Yule-Walker from 300 strides) beside the exact values."""
+    """The thesis's "actual" procedure (Yule-Walker from 300 strides) beside the exact values.
+
+    Parameters
+    ----------
+    study : WalkerStudy
+        The estimator study.
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     from symgait.walkers.printed import ACTUAL, ACTUAL_STRIDES
 
     lines = [f"| walker | stat | exact | {ACTUAL_STRIDES}-stride yw: mean of the estimates | SD of "
@@ -198,7 +278,20 @@ def actual_table(study: Any) -> list[str]:
 
 def thesis_section(outdir: Path, full: bool) -> list[str]:  # long: one report section, in order
     """Seed 000 ch. 3.2.3 and 4.2 on our walkers: Figure 24, the 'actual' multipliers,
-    Tables 7-9 beside ours, Figures 25-36 and 40-41 (writes the PNGs into ``outdir``)."""
+    Tables 7-9 beside ours, Figures 25-36 and 40-41 (writes the PNGs into ``outdir``).
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Existing report folder.
+    full : bool
+        Full-report study sizes.
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
     from symgait.walkers.estimator_study import HIGH_NOISE_FACTOR, linear_spectrum, study
     from symgait.walkers.figures import estimator_figure, fivelink_sketch, noise_level_figure
     from symgait.walkers.printed import UNSTATED
