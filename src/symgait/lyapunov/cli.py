@@ -266,6 +266,13 @@ def add_cli(subparsers: Any) -> None:
     -------
     None
         Adds ``lyapunov model``, ``lyapunov series`` and ``lyapunov divergence``.
+
+    Examples
+    --------
+    >>> p = argparse.ArgumentParser()
+    >>> add_cli(p.add_subparsers())
+    >>> p.parse_args(["lyapunov", "model", "--theta0", "0.1", "--thetadot0", "0"]).kp
+    10000.0
     """
     lp = subparsers.add_parser("lyapunov", help="Lyapunov exponents: model-based and from "
                                "time series (Yang 2007, ch. 4-5)")
@@ -345,6 +352,13 @@ def add_simulate_cli(subparsers: Any) -> None:
     Returns
     -------
     None
+
+    Examples
+    --------
+    >>> p = argparse.ArgumentParser()
+    >>> add_simulate_cli(p.add_subparsers())
+    >>> p.parse_args(["simulate", "--theta0", "0.1", "--thetadot0", "0"]).duration
+    10.0
     """
     p = subparsers.add_parser("simulate", help="simulate the PD-based switching controller "
                               "(4.1) with exact event location")
@@ -417,6 +431,13 @@ def add_region_cli(subparsers: Any) -> None:
     Returns
     -------
     None
+
+    Examples
+    --------
+    >>> p = argparse.ArgumentParser()
+    >>> add_region_cli(p.add_subparsers())
+    >>> p.parse_args(["region", "--dtheta", "2.5"]).dtheta_deg
+    2.5
     """
     p = subparsers.add_parser("region", help="stability region over Gamma (sweep: local "
                               "processes or a Dask cluster)")

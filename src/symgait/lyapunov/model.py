@@ -85,6 +85,14 @@ def add_cli(subparsers: Any) -> None:
     Returns
     -------
     None
+
+    Examples
+    --------
+    >>> import argparse
+    >>> p = argparse.ArgumentParser()
+    >>> add_cli(p.add_subparsers())
+    >>> p.parse_args(["lyapunov", "series", "x.csv"]).max_refs
+    20000
     """
     from symgait.lyapunov.cli import add_cli as _add
 

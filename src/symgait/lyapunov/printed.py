@@ -381,6 +381,11 @@ def printed_fields(seed: str = SEED) -> list:
     -------
     list of Printed
         Six transcriptions.
+
+    Examples
+    --------
+    >>> [p.id for p in printed_fields()][:3]
+    ['yang2007:4.12', 'yang2007:4.16a', 'yang2007:4.16b']
     """
     from symgait.symbolic import Printed
 

@@ -278,6 +278,13 @@ def admissible_alternatives(dl: int, p: int, k: int, e: int, cands: dict, evolve
     list of tuple
         ``(what, LocalMapChoice, ratio)``; ``what`` in ``neighbours``, ``order``,
         ``evolve``, ``local_dim``.
+
+    Examples
+    --------
+    >>> alts = admissible_alternatives(2, 1, 10, 1, {(1, 10): 1.0, (1, 20): 1.5, (2, 10): 3.0},
+    ...                                {1: 1.0}, {2: (1.0, 1, 10)})
+    >>> [(what, ratio) for what, _, ratio in alts]
+    [('neighbours', 1.5)]
     """
     out = []
     best = cands[(p, k)]

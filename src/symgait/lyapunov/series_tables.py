@@ -95,6 +95,11 @@ def printed_error_recomputed(table: str, key: tuple[int, int]) -> tuple[float, f
     -------
     tuple of float
         Relative errors [%] of the two exponents against :data:`THESIS_REFERENCE`.
+
+    Examples
+    --------
+    >>> [round(v, 2) for v in printed_error_recomputed("5.2", (400, 100))]
+    [70.69, 78.3]
     """
     lam_a, _, lam_b, _ = THESIS_TABLES[table].rows[key]
     return (100 * abs(lam_a - THESIS_REFERENCE[0]) / abs(THESIS_REFERENCE[0]),

@@ -99,6 +99,11 @@ class System:
         ------
         InputError
             ``n`` < 1.
+
+        Examples
+        --------
+        >>> SYSTEMS["henon"].orbit(3).shape
+        (3, 2)
         """
         n = int(n)
         if n < 1:
@@ -125,6 +130,11 @@ class System:
         Returns
         -------
         numpy.ndarray, shape (n,)
+
+        Examples
+        --------
+        >>> SYSTEMS["henon"].series(5, noise=0.01).shape
+        (5,)
         """
         states = self.orbit(n)
         x = states[:, self.observe] if self.measure is None else self.measure(states)

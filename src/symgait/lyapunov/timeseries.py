@@ -752,6 +752,12 @@ def accumulate(runs: list[dict], evolve: int, dt: float) -> list[dict]:
         Per run, without the arrays of fits: ``exponents`` and ``standard_errors``
         (largest first, per unit of ``dt``), ``block``, ``batches`` and the
         diagnostics of the run.
+
+    Examples
+    --------
+    >>> J = np.repeat(np.diag([2.0, 0.5])[None, None], 200, axis=1)   # one chain, 200 maps
+    >>> np.round(accumulate([{"jacobians": J}], evolve=1, dt=1.0)[0]["exponents"], 6).tolist()
+    [0.693147, -0.693147]
     """
     from symgait.lyapunov.qr import qr_log_chains
 
@@ -870,6 +876,17 @@ def stability(fwd: dict, alts: list[tuple[str, dict]]
     why : list of str
     spread : numpy.ndarray, shape (d,)
         ``inf`` for an exponent without a partner in some alternative.
+
+    Examples
+    --------
+    >>> bm = np.array([[0.5, -1.0], [0.52, -1.02], [0.48, -0.98]])
+    >>> fwd = {"exponents": np.array([0.5, -1.0]), "standard_errors": np.array([0.01, 0.01]),
+    ...        "batches": bm}
+    >>> alt = {"exponents": np.array([0.51, -1.5]), "standard_errors": np.array([0.01, 0.01]),
+    ...        "batches": bm + [0.01, -0.5]}
+    >>> ok, why, spread = stability(fwd, [("order 1", alt)])
+    >>> ok.tolist(), spread.round(3).tolist()
+    ([True, False], [0.01, 0.5])
     """
     lam, bm = fwd["exponents"], fwd["batches"]
     d = lam.size
@@ -1013,6 +1030,11 @@ def classify(fwd: dict, rev: dict | None, local_dim: int) -> tuple[list[str], li
         ``"real"``, ``"spurious"`` or ``"undecided"`` per exponent, largest first.
     why : list of str
         The reason of each.
+
+    Examples
+    --------
+    >>> classify({"exponents": np.array([0.5]), "standard_errors": np.array([0.1])}, None, 1)[0]
+    ['real']
     """
     lam, se = fwd["exponents"], fwd["standard_errors"]
     d = lam.size

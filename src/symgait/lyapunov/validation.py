@@ -492,6 +492,11 @@ def error_matrix(rows: list[ValidationRow]) -> dict[str, np.ndarray]:
     dict of str to numpy.ndarray
         ``ours_l1``, ``ours_l2``, ``nolds_e_l1``, ``nolds_e_l2``, ``nolds_r_l1`` and
         ``div_l1``, one value per row (NaN where not computed).
+
+    Examples
+    --------
+    >>> error_matrix([])["ours_l1"].shape
+    (0,)
     """
     def g(r, k):
         v = r.errors.get(k)

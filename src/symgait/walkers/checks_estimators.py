@@ -100,6 +100,12 @@ def statistic(spec: str, X: np.ndarray, M: int, stat: str) -> np.ndarray:
     Returns
     -------
     numpy.ndarray, shape (reps,)
+
+    Examples
+    --------
+    >>> X = np.random.default_rng(0).normal(size=(5, 40, 2))
+    >>> statistic("yw", X, 20, "max").shape
+    (5,)
     """
     mods = moduli(spec, X, M)
     return mods.mean(axis=-1) if stat == "mean" else mods.max(axis=-1)
@@ -152,6 +158,13 @@ def bias_effect(spec: str, X: np.ndarray, exact: float, stat: str,
     Returns
     -------
     Effect
+
+    Examples
+    --------
+    >>> X = np.random.default_rng(0).normal(size=(5, 100, 2))   # white noise: exact moduli 0
+    >>> e = bias_effect("yw", X, 0.0, "mean")
+    >>> bool(e.value > 0 and e.se > 0)
+    True
     """
     return mean_effect(np.mean([statistic(spec, X, M, stat) for M in Ms], axis=0) - exact)
 

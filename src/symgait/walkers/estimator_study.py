@@ -314,6 +314,13 @@ def summarise(system: str, dist: str, noise: float, D: np.ndarray, exact: np.nda
     -------
     list of Cell
         Two (mean, max) per method and ``M``.
+
+    Examples
+    --------
+    >>> D = np.random.default_rng(0).normal(size=(5, 40, 2))
+    >>> cells = summarise("linear", "normal", 1.0, D, [0.5, 0.2], (20, 40), methods=("yw",))
+    >>> [(c.M, c.stat) for c in cells]
+    [(20, 'mean'), (20, 'max'), (40, 'mean'), (40, 'max')]
     """
     from symgait.walkers.truth import estimates
 
