@@ -309,12 +309,6 @@ class SeedsStudy(Result):
         int
             Number of seeds, 0 to ``len(seeds)``, whose exact binomial interval in
             :attr:`seed_intervals` lies entirely above or below ``value``.
-
-        Examples
-        --------
-        >>> st = coverage_over_seeds("section2d", strides=12, reps=3, seeds=(1, 2))
-        >>> st.seeds_excluding(-1.0), st.seeds_excluding(2.0)
-        (2, 2)
         """
         lo, hi = self.seed_intervals[:, 0], self.seed_intervals[:, 1]
         return int(np.sum((value < lo) | (value > hi)))

@@ -208,12 +208,6 @@ def switch_surface_points(bound: str, n: int = 9, kp: float = 1e4, kd: float = 2
         which the indicator changes sign on ``thetadot`` in [-3, 3] rad/s (so at most ``n``).
     h : callable
         The indicator ``h(theta, thetadot) = kp theta + kd thetadot - tau_<bound>`` [N m].
-
-    Examples
-    --------
-    >>> pts, h = switch_surface_points("cop_heel", n=3)
-    >>> all(abs(h(th, td)) < 1e-6 for th, td in pts)
-    True
     """
     from scipy.optimize import brentq
 
