@@ -221,6 +221,8 @@ def run_sweep(func: str | Callable[..., Any], cells: Sequence[dict], *,
         Dask scheduler address (``tcp://host:port``) or client.
     progress : bool
         Show a tqdm progress bar.
+    desc : str, optional
+        Label of the progress bar (default ``"sweep"``).
 
     Returns
     -------
