@@ -297,7 +297,19 @@ class SeedsStudy(Result):
         return self.studies[0].level
 
     def seeds_excluding(self, value: float) -> int:
-        """Seeds whose binomial interval does not contain ``value``."""
+        """Seeds whose binomial interval does not contain ``value``.
+
+        Parameters
+        ----------
+        value : float
+            A coverage level in [0, 1] (e.g. :attr:`level`).
+
+        Returns
+        -------
+        int
+            Number of seeds, 0 to ``len(seeds)``, whose exact binomial interval in
+            :attr:`seed_intervals` lies entirely above or below ``value``.
+        """
         lo, hi = self.seed_intervals[:, 0], self.seed_intervals[:, 1]
         return int(np.sum((value < lo) | (value > hi)))
 
