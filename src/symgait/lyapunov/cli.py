@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from typing import Any
@@ -56,7 +55,9 @@ def cmd_model(args: argparse.Namespace) -> int:
            "exponents_bits": [float(v / math.log(2.0)) for v in run.exponents],
            "n_switches": run.n_switches, "final_state": [float(v) for v in run.x[-1]]}
     if args.json:
-        print(json.dumps(out, indent=1))
+        from symgait.results import dumps
+
+        print(dumps(out))
     else:
         print(f"outcome {run.outcome} at t = {run.t_end:.4f} s, {run.n_switches} switches")
         print("exponents [1/s]: " + ", ".join(f"{v:.6g}" for v in run.exponents))
@@ -320,22 +321,25 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     int
         Exit status 0.
     """
-    from symgait.io import atomic_write_text
+    import numpy as np
+
+    from symgait.io import write_csv
     from symgait.lyapunov.controller import simulate
+    from symgait.results import dumps
 
     run = simulate(args.theta0, args.thetadot0, params=_params(args.param), kp=args.kp,
                    kd=args.kd, duration=args.duration, h=args.h,
                    conventional=args.conventional, scheme=args.scheme)
     if args.out:
-        lines = ["t,theta,thetadot,mode"] + [f"{t:.10g},{x[0]:.17g},{x[1]:.17g},{m}"
-                                             for t, x, m in zip(run.t, run.x, run.mode,
-                                                                strict=True)]
-        atomic_write_text(args.out, "\n".join(lines) + "\n")
+        x = np.asarray(run.x, dtype=float)
+        write_csv(args.out, ["t", "theta", "thetadot", "mode"],
+                  [np.round(np.asarray(run.t, dtype=float), 12), x[:, 0], x[:, 1],
+                   np.asarray(run.mode).astype(str)], argument="out")
     out = {"outcome": run.outcome, "t_end": run.t_end, "n_switches": run.n_switches,
            "final_state": [float(v) for v in run.x[-1]],
            "exponents": [float(v) for v in run.exponents],
            "events": [{"t": t, "event": e} for t, e in run.events]}
-    print(json.dumps(out, indent=1) if args.json else
+    print(dumps(out) if args.json else
           f"{run.outcome} at t = {run.t_end:.4f} s; {run.n_switches} switches; final state "
           f"{run.x[-1].tolist()}")
     return 0
