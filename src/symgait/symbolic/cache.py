@@ -23,6 +23,7 @@ import inspect
 import os
 import pickle
 import platform
+from collections.abc import Callable
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -159,6 +160,44 @@ def cached(name: str, key: str, build: Any) -> Any:
 _LOADED: dict[tuple[str, str], Any] = {}
 
 
+def seeded_sympy(fn: Callable[[], Any], seed: int = 0) -> Any:
+    """``fn()`` with SymPy's random generator seeded, its state restored afterwards.
+
+    SymPy's multivariate factorisation (Wang's algorithm, reached from
+    ``simplify`` and ``trigsimp``) draws random evaluation points from an
+    unseeded generator: the result is unique, but the run time is not, and
+    an unlucky draw turned a 13 s derivation into more than ten minutes.
+    Seeding makes a derivation's run time as reproducible as its output.
+
+    Parameters
+    ----------
+    fn : callable
+        Called with no arguments.
+    seed : int
+        The seed (default 0).
+
+    Returns
+    -------
+    object
+        What ``fn`` returns.
+
+    Examples
+    --------
+    >>> from sympy.core.random import randint
+    >>> seeded_sympy(lambda: randint(0, 10**6)) == seeded_sympy(lambda: randint(0, 10**6))
+    True
+    """
+    import sympy.core.random as sympy_random
+
+    state = (sympy_random.rng.getstate(), sympy_random._assumptions_rng.getstate())
+    sympy_random.seed(seed)
+    try:
+        return fn()
+    finally:
+        sympy_random.rng.setstate(state[0])
+        sympy_random._assumptions_rng.setstate(state[1])
+
+
 def cached_derivation(model: ModuleType) -> Any:
     """The model's :class:`~symgait.symbolic.DerivationSet`, from cache or derived.
 
@@ -177,5 +216,6 @@ def cached_derivation(model: ModuleType) -> Any:
     """
     key = source_key(tuple(model.DERIVATION_MODULES) + (model.__name__,))
     if (model.NAME, key) not in _LOADED:
-        _LOADED[(model.NAME, key)] = cached(model.NAME, key, model.derive)
+        _LOADED[(model.NAME, key)] = cached(model.NAME, key,
+                                            lambda: seeded_sympy(model.derive))
     return _LOADED[(model.NAME, key)]
