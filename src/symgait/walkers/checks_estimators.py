@@ -112,6 +112,8 @@ def statistic(spec: str, X: np.ndarray, M: int, stat: str) -> np.ndarray:
 
 
 _MODULI: dict[tuple[str, int, int], tuple[np.ndarray, np.ndarray]] = {}
+#: Most entries kept in :data:`_MODULI` (the oldest go first): a long session stays bounded.
+MODULI_KEPT = 64
 
 
 def moduli(spec: str, X: np.ndarray, M: int) -> np.ndarray:
@@ -134,6 +136,8 @@ def moduli(spec: str, X: np.ndarray, M: int) -> np.ndarray:
 
     key = (spec, id(X), int(M))
     if key not in _MODULI or _MODULI[key][0] is not X:
+        while len(_MODULI) >= MODULI_KEPT:
+            del _MODULI[next(iter(_MODULI))]
         _MODULI[key] = (X, np.abs(estimates(spec, X[:, :M, :])))
     return _MODULI[key][1]
 
