@@ -54,9 +54,10 @@ def test_sweep_pool_stops_its_workers_on_error():
 
     cells = [{"theta": 0.05 * k, "thetadot": 0.0, "duration": 0.1} for k in range(6)]
     cells[3]["params"] = {"m": -1.0}
+    before = set(multiprocessing.active_children())  # other tests' children in this process
     with pytest.raises(InputError):
         run_sweep("symgait.lyapunov.region:classify_cell", cells, workers=2, progress=False)
-    assert multiprocessing.active_children() == []
+    assert set(multiprocessing.active_children()) - before == set()
 
 
 @settings(max_examples=60, deadline=None)
