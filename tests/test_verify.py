@@ -16,9 +16,13 @@ def test_parallel_results_keep_task_order():
     assert out == [i * i for i in range(7)] and sorted(seen) == list(range(7))
 
 
-def test_parallel_errors_propagate():
+def test_parallel_errors_propagate_and_no_worker_outlives_them():
+    import multiprocessing
+
+    before = set(multiprocessing.active_children())
     with pytest.raises(ZeroDivisionError):
         run_parallel([("operator.truediv", (1, 0)), ("operator.add", (1, 1))], jobs=2)
+    assert set(multiprocessing.active_children()) - before == set()
 
 
 def test_contents_lists_every_numbered_item_once():

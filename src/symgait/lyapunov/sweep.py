@@ -287,15 +287,9 @@ def _run_pool(name: str, cells: list[dict], todo: list[int], workers: int,
         complete = True
     finally:
         if not complete:  # an error or an interrupt: stop the workers now, never orphan them
-            procs = list((getattr(ex, "_processes", None) or {}).values())
-            for proc in procs:
-                proc.terminate()
-            ex.shutdown(wait=False, cancel_futures=True)
-            for proc in procs:
-                proc.join(timeout=5)
-                if proc.is_alive():
-                    proc.kill()
-                    proc.join(timeout=5)
+            from symgait.verify.parallel import stop_workers
+
+            stop_workers(ex)
         else:
             ex.shutdown(wait=True)
 

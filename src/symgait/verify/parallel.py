@@ -147,10 +147,41 @@ def run_parallel(tasks: Sequence[Task], *, jobs: int,
                 if done:
                     done(i, results[i])
     except BaseException:
-        for proc in list(getattr(ex, "_processes", {}).values()):
-            proc.terminate()
-        ex.shutdown(wait=False, cancel_futures=True)
+        stop_workers(ex)
         raise
     ex.shutdown(wait=True)
     _save_times(times)
     return results
+
+
+def stop_workers(ex: ProcessPoolExecutor, timeout: float = 5.0) -> None:
+    """Stop a process pool now (after an error or an interrupt): no worker outlives it.
+
+    Terminates every worker, cancels what is queued, and reaps each worker
+    (killing one that has not ended within ``timeout`` seconds).
+
+    Parameters
+    ----------
+    ex : concurrent.futures.ProcessPoolExecutor
+        The pool.
+    timeout : float
+        Seconds to wait for each worker after SIGTERM, and again after SIGKILL.
+
+    Returns
+    -------
+    None
+
+    Examples
+    --------
+    >>> ex = ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"))
+    >>> stop_workers(ex)                     # a pool that never started a worker
+    """
+    procs = list((getattr(ex, "_processes", None) or {}).values())
+    for proc in procs:
+        proc.terminate()
+    ex.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        proc.join(timeout=timeout)
+        if proc.is_alive():
+            proc.kill()
+            proc.join(timeout=timeout)
