@@ -993,8 +993,8 @@ def pyplot() -> Any:
 
 
 def save_figure(fig: Any, path: str | os.PathLike[str], *, tight: bool = True,
-                argument: str = "out", make_parents: bool = True) -> Path:
-    """Write ``fig`` as a PNG (110 dpi) under the output policy, close it, return the path.
+                argument: str = "out", make_parents: bool = True, dpi: int = 110) -> Path:
+    """Write ``fig`` as a PNG under the output policy, close it, return the path.
 
     Parameters
     ----------
@@ -1008,6 +1008,8 @@ def save_figure(fig: Any, path: str | os.PathLike[str], *, tight: bool = True,
         The parameter the path came from.
     make_parents : bool
         Create missing parent directories (``False`` for a user's ``--out``).
+    dpi : int
+        Resolution (default 110).
 
     Returns
     -------
@@ -1026,7 +1028,7 @@ def save_figure(fig: Any, path: str | os.PathLike[str], *, tight: bool = True,
         fig.tight_layout()
     buf = io.BytesIO()
     try:
-        fig.savefig(buf, format="png", dpi=110)
+        fig.savefig(buf, format="png", dpi=dpi)
     finally:
         pyplot().close(fig)
     return write_bytes(path, buf.getvalue(), argument=argument, make_parents=make_parents)

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from symgait.io import pyplot, save_figure
+
 
 def _torques(run, conventional: bool = False):
     from symgait.lyapunov.closedloop import closed_loop
@@ -43,12 +45,9 @@ def fig_controller(outdir: Path, theta0: float, thetadot0: float, name: str,
     str
         Markdown: the image link and a one-line summary of the switching run.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     from symgait.lyapunov.controller import simulate
+
+    plt = pyplot()
 
     sw = simulate(theta0, thetadot0, duration=duration)
     pd = simulate(theta0, thetadot0, duration=duration, conventional=True)
@@ -72,9 +71,7 @@ def fig_controller(outdir: Path, theta0: float, thetadot0: float, name: str,
     ax[1].set_ylabel("tau [N m]")
     ax[1].legend(fontsize=7)
     fig.suptitle(f"from theta0 = {theta0:.4g} rad, thetadot0 = {thetadot0:.4g} rad/s")
-    fig.tight_layout()
-    fig.savefig(outdir / name, dpi=110)
-    plt.close(fig)
+    save_figure(fig, outdir / name)
     return (f"![{name}]({name})\n\nSwitching run: {sw.outcome} at t = {sw.t_end:.3f} s, "
             f"{sw.n_switches} switches; conventional PD torque leaves the bounds.\n")
 
@@ -131,17 +128,14 @@ def fig_region(outdir: Path, full: bool) -> str:
     str
         Markdown: the image link and a table of outcomes per grid.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
     from collections import Counter
 
-    import matplotlib.pyplot as plt
     from matplotlib.patches import Patch
 
     from symgait.lyapunov.region import stability_region
     from symgait.standing.figures import REGION_COLORS, REGION_NAMES
 
+    plt = pyplot()
     grids = [(5.0, 0.1)] + ([(2.5, 0.05)] if full else [])
     dur = 10.0
     results = [(g, stability_region(*g, duration=dur, progress=False, workers=2)) for g in grids]
@@ -157,8 +151,7 @@ def fig_region(outdir: Path, full: bool) -> str:
     fig.legend(handles=handles + ax0.get_legend_handles_labels()[0], loc="lower center",
                ncol=3, fontsize=7, frameon=False)
     fig.tight_layout(rect=(0, 0.2, 1, 1))
-    fig.savefig(outdir / "lyapunov_region.png", dpi=110)
-    plt.close(fig)
+    save_figure(fig, outdir / "lyapunov_region.png", tight=False)
     lines = ["![region](lyapunov_region.png)", "",
              "Figs 4.3 / 4.6: initial states of Gamma (0 <= theta < 63 deg, -3 <= thetadot <= "
              "0.7 rad/s) classified by the switching controller, over the controllable regions "

@@ -15,14 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from symgait.io import pyplot, save_figure
 
 
 def fig_geometry(outdir: Path) -> str:
@@ -46,7 +39,7 @@ def fig_geometry(outdir: Path) -> str:
     """
     from symgait.lyapunov.geometry import circle_image, gram_schmidt_2, singular_values_2x2
 
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(1, 3, figsize=(11, 3.8))
     dx1, dx2 = np.array([1.6, 0.5]), np.array([0.9, 1.3])
     v1, v2, u1, u2 = gram_schmidt_2(dx1, dx2)
@@ -77,9 +70,7 @@ def fig_geometry(outdir: Path) -> str:
         a.axhline(0, color="0.8", lw=0.5)
         a.axvline(0, color="0.8", lw=0.5)
     ax[1].legend(fontsize=7, loc="lower right")
-    fig.tight_layout()
-    fig.savefig(outdir / "lyapunov_fig2.png", dpi=100)
-    plt.close(fig)
+    save_figure(fig, outdir / "lyapunov_fig2.png", dpi=100)
     return ("![fig2](lyapunov_fig2.png)\n\nFigs 2.1-2.3 redrawn: (2.6) orthogonalises dx1, dx2 "
             "into v1, v2 and normalises them into u1, u2 (the exponents use ||v_i||); the image "
             "of the unit circle under A is the ellipse whose semi-axes are the singular values "
@@ -113,7 +104,7 @@ def fig_named_runs(outdir: Path) -> str:
 
     p = StandingParams.table33()
     runs = named_runs()
-    plt = _plt()
+    plt = pyplot()
     s1 = runs["S1"]["criteria"]
     run = simulate(s1.theta0, s1.thetadot0, duration=10.0)
     fig, ax = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
@@ -130,9 +121,7 @@ def fig_named_runs(outdir: Path) -> str:
     ax[1].set_xlabel("t [s]")
     ax[1].legend(fontsize=8)
     fig.suptitle("Fig 4.4: S1 = (10 deg, -1.1 rad/s)")
-    fig.tight_layout()
-    fig.savefig(outdir / "lyapunov_fig4_4.png", dpi=100)
-    plt.close(fig)
+    save_figure(fig, outdir / "lyapunov_fig4_4.png", dpi=100)
     d3 = runs["D3"]
     th = np.radians(np.linspace(0, 63, 300))
     b = torque_bounds(th, np.zeros_like(th))
@@ -144,9 +133,7 @@ def fig_named_runs(outdir: Path) -> str:
     ax.set_ylabel("thetadot [rad/s]")
     ax.set_title("Fig 4.5: D3 is beyond the friction critical velocity at t = 0")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(outdir / "lyapunov_fig4_5.png", dpi=100)
-    plt.close(fig)
+    save_figure(fig, outdir / "lyapunov_fig4_5.png", dpi=100)
     return ("![fig4_4](lyapunov_fig4_4.png)\n\n![fig4_5](lyapunov_fig4_5.png)\n\n"
             f"Figs 4.4/4.5: S1 {s1.outcome} at {s1.t_end:.3f} s (COM over the foot at "
             f"{s1.t_over_support:.3f} s; thetadot(1 s) = {s1.thetadot_at_1s:.3f} rad/s, printed "
@@ -179,7 +166,7 @@ def fig_running_exponents(outdir: Path) -> str:
 
     times = np.geomspace(0.5, 100.0, 30)
     lam = running_exponents(math.pi / 36, -0.1, times) / math.log(2.0)
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4))
     for k in range(2):
         ax.semilogx(times, lam[:, k], "o-", ms=3, label=f"lambda_{k + 1} (ours)")
@@ -189,9 +176,7 @@ def fig_running_exponents(outdir: Path) -> str:
     ax.set_ylabel("exponent [bits/s]")
     ax.set_title("Fig 5.2: model-based exponents from (pi/36, -0.1 rad/s)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(outdir / "lyapunov_fig5_2.png", dpi=100)
-    plt.close(fig)
+    save_figure(fig, outdir / "lyapunov_fig5_2.png", dpi=100)
     return ("![fig5_2](lyapunov_fig5_2.png)\n\nFig 5.2: after 100 s ours "
             f"{lam[-1, 0]:.4f}, {lam[-1, 1]:.4f} bits/s; printed {THESIS_EXPONENTS[0]}, "
             f"{THESIS_EXPONENTS[1]} (check lyapunov.biped.thesis.*).\n")
@@ -220,7 +205,7 @@ def fig_series_settings(outdir: Path, tables: dict) -> str:
     >>> fig_series_settings(pathlib.Path(tempfile.mkdtemp()), {"5.4": rows}).count("png")
     1
     """
-    plt = _plt()
+    plt = pyplot()
     text = []
     for name, rows in tables.items():
         fig, ax = plt.subplots(figsize=(8, 4))
@@ -238,10 +223,8 @@ def fig_series_settings(outdir: Path, tables: dict) -> str:
         ax.set_ylabel("bits/s (dotted: our model-based)")
         ax.set_title(f"Fig {name}: Table {name}'s settings")
         ax.legend(fontsize=7, ncol=2)
-        fig.tight_layout()
         png = f"lyapunov_fig{name.replace('.', '_')}.png"
-        fig.savefig(outdir / png, dpi=100)
-        plt.close(fig)
+        save_figure(fig, outdir / png, dpi=100)
         text.append(f"![fig{name}]({png})")
         if spec.shape[1] > 2:
             text.append(_closest_pairs(rows))
